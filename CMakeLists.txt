@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.25)
+project(millimap VERSION 0.1.0 LANGUAGES CXX)
+
+# Simulation and synthetic-data testbed for mmWave-radar indoor mapping.
+# Layers, lowest first: sim (with its core), mapping, models (the only user of libtorch), tools.
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(MILLIMAP_WERROR "Treat project warnings as errors (CI turns it on)" OFF)
+option(MILLIMAP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(MILLIMAP_BUILD_TESTS "Build the GoogleTest suites" ON)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(MillimapTargets)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(embree 3 REQUIRED)
+find_package(TBB REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs ml)
+find_package(assimp REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(Threads REQUIRED)
+find_package(Torch REQUIRED)
+find_package(octomap REQUIRED)
+find_package(benchmark REQUIRED)
+
+add_subdirectory(sim)
+add_subdirectory(mapping)
+add_subdirectory(models)
+add_subdirectory(tools)
+
+if(MILLIMAP_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,20 @@
+# millimap_core: errors, YAML access, logging, progress, atomic files, seeded random numbers.
+millimap_library(millimap_core ${CMAKE_CURRENT_SOURCE_DIR}/core
+  PUBLIC_DEPS yaml-cpp spdlog::spdlog Eigen3::Eigen Threads::Threads)
+
+# Version and git hash, regenerated at every build but rewritten only when they change.
+add_custom_target(millimap_version
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${PROJECT_BINARY_DIR}/generated/millimap_version.h
+          -DVERSION=${PROJECT_VERSION} -P ${PROJECT_SOURCE_DIR}/cmake/WriteVersion.cmake
+  BYPRODUCTS ${PROJECT_BINARY_DIR}/generated/millimap_version.h
+  COMMENT "Writing version header")
+
+# millimap_sim: scenes, materials, Embree, radar, lidar, smoke, trajectories, recordings.
+file(GLOB_RECURSE sim_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(FILTER sim_sources EXCLUDE REGEX "/sim/core/")
+add_library(millimap_sim STATIC ${sim_sources})
+target_include_directories(millimap_sim PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(millimap_sim
+  PUBLIC millimap_core embree TBB::tbb opencv_core opencv_imgproc opencv_imgcodecs
+  PRIVATE assimp::assimp)
+millimap_configure_target(millimap_sim)

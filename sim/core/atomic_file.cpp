@@ -1,0 +1,64 @@
+#include "sim/core/atomic_file.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <system_error>
+
+#include "sim/core/error.h"
+
+namespace millimap {
+namespace fs = std::filesystem;
+
+namespace {
+std::string TemporaryPathFor(const fs::path& target) {
+  // Hidden, per-process name with the target's extension, so format-by-extension writers work.
+  const std::string name = "." + target.stem().string() + ".tmp" + std::to_string(getpid()) +
+                           target.extension().string();
+  return (target.parent_path() / name).string();
+}
+}  // namespace
+
+void CreateDirectories(const std::string& dir) {
+  if (dir.empty()) return;
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) ThrowInputError(dir, "cannot create directory: " + ec.message());
+}
+
+void WriteViaTemporary(const std::string& path,
+                       const std::function<bool(const std::string&)>& write) {
+  const fs::path target(path);
+  CreateDirectories(target.parent_path().string());
+  const std::string tmp = TemporaryPathFor(target);
+  bool ok = false;
+  try {
+    ok = write(tmp);
+  } catch (...) {
+    std::remove(tmp.c_str());
+    throw;
+  }
+  if (!ok) {
+    std::remove(tmp.c_str());
+    ThrowInputError(path, "cannot write file");
+  }
+  std::error_code ec;
+  fs::rename(tmp, target, ec);
+  if (ec) {
+    std::remove(tmp.c_str());
+    ThrowInputError(path, "cannot rename temporary file into place: " + ec.message());
+  }
+}
+
+void WriteFileAtomic(const std::string& path, const std::string& bytes) {
+  WriteViaTemporary(path, [&bytes](const std::string& tmp) {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    out.flush();
+    return static_cast<bool>(out);
+  });
+}
+
+}  // namespace millimap

@@ -1,0 +1,21 @@
+#pragma once
+// Atomic file output: everything is written to a temporary file beside the target, then renamed
+// over it, so an interrupted run never leaves a half-written file under the final name.
+
+#include <functional>
+#include <string>
+
+namespace millimap {
+
+// Writes `bytes` to `path` atomically. Throws InputError naming the path on failure.
+void WriteFileAtomic(const std::string& path, const std::string& bytes);
+
+// For writers that take a path (cv::imwrite, ...): `write` receives a temporary path with the
+// same extension, in the same directory, and returns false on failure; the file is then renamed
+// to `path`. Creates missing parent directories.
+void WriteViaTemporary(const std::string& path, const std::function<bool(const std::string&)>& write);
+
+// Creates a directory and its parents; throws InputError naming it on failure.
+void CreateDirectories(const std::string& dir);
+
+}  // namespace millimap

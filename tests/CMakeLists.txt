@@ -1,0 +1,42 @@
+# One GoogleTest executable per folder of tests/ (tests/sim/radar -> test_sim_radar), from its
+# *_test.cpp files, registered with ctest by gtest_discover_tests.
+# Labels: tests in tests/e2e are "e2e", the rest "unit"; any test whose name contains "Slow"
+# is "slow" instead. `ctest -L unit` runs the fast ones.
+include(GoogleTest)
+
+file(GLOB_RECURSE test_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+set(test_dirs)
+foreach(f ${test_files})
+  get_filename_component(d ${f} DIRECTORY)
+  list(APPEND test_dirs ${d})
+endforeach()
+list(REMOVE_DUPLICATES test_dirs)
+
+foreach(dir ${test_dirs})
+  file(RELATIVE_PATH rel ${CMAKE_CURRENT_SOURCE_DIR} ${dir})
+  string(REPLACE "/" "_" name "test_${rel}")
+  file(GLOB sources CONFIGURE_DEPENDS ${dir}/*.cpp)
+  add_executable(${name} ${sources})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    MILLIMAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    MILLIMAP_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+    MILLIMAP_BINARY="$<TARGET_FILE:millimap>")
+  target_link_libraries(${name} PRIVATE millimap_config millimap_mapping millimap_sim GTest::gtest
+    GTest::gmock GTest::gtest_main)
+  if(rel MATCHES "^models")
+    target_link_libraries(${name} PRIVATE millimap_models torch)
+    target_precompile_headers(${name} PRIVATE ${PROJECT_SOURCE_DIR}/models/internal/torch_pch.h)
+  endif()
+  if(rel MATCHES "^e2e")
+    add_dependencies(${name} millimap)
+    set(label e2e)
+  else()
+    set(label unit)
+  endif()
+  millimap_configure_target(${name})
+  gtest_discover_tests(${name} TEST_FILTER "-*Slow*" PROPERTIES LABELS ${label}
+    DISCOVERY_TIMEOUT 120 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  gtest_discover_tests(${name} TEST_FILTER "*Slow*" PROPERTIES LABELS slow
+    DISCOVERY_TIMEOUT 120 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endforeach()

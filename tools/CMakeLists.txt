@@ -1,0 +1,17 @@
+# The config layer: YAML files into validated option structs, in one place (tools/config).
+file(GLOB config_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/config/*.cpp)
+add_library(millimap_config STATIC ${config_sources})
+target_include_directories(millimap_config PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(millimap_config PRIVATE MILLIMAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(millimap_config PUBLIC millimap_mapping millimap_sim millimap_core)
+millimap_configure_target(millimap_config)
+
+# The millimap program: one subcommand per file in tools/commands, each a thin shell over
+# library calls.
+file(GLOB command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
+add_executable(millimap ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp ${command_sources})
+add_dependencies(millimap millimap_version)
+target_include_directories(millimap PRIVATE ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
+target_link_libraries(millimap PRIVATE millimap_config millimap_models millimap_mapping
+  millimap_sim CLI11::CLI11 benchmark::benchmark)
+millimap_configure_target(millimap)

@@ -1,0 +1,88 @@
+// `millimap selfcheck`: checks that the libraries this build links work on this machine, with
+// known answers, and that the bundled configs parse.
+
+#include <opencv2/imgcodecs.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "models/map_prior.h"
+#include "sim/core/config_node.h"
+#include "sim/core/error.h"
+#include "tools/commands/commands.h"
+#include "tools/config/config_paths.h"
+
+namespace millimap::tools {
+namespace {
+
+struct Check {
+  std::string name;
+  std::function<std::string()> run;  // returns "" on success, else what went wrong
+};
+
+std::string CheckBundledConfigs() {
+  const std::string dir = config::DataDir() + "/configs";
+  if (!std::filesystem::is_directory(dir)) return "no configs folder at " + dir;
+  int count = 0;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(dir)) {
+    if (entry.path().extension() != ".yaml") continue;
+    ConfigNode::LoadFile(entry.path().string());  // throws InputError naming the file
+    ++count;
+  }
+  return count > 0 ? "" : "no YAML files in " + dir;
+}
+
+std::string CheckOpenCvPng() {
+  cv::Mat image(8, 8, CV_8UC1, cv::Scalar(205));
+  image.at<uint8_t>(3, 4) = 0;
+  std::vector<uint8_t> bytes;
+  if (!cv::imencode(".png", image, bytes)) return "PNG encoding failed";
+  const cv::Mat back = cv::imdecode(bytes, cv::IMREAD_UNCHANGED);
+  if (back.empty() || cv::countNonZero(back != image) != 0) return "PNG round trip changed pixels";
+  return "";
+}
+
+std::string CheckTorchMapPrior() {
+  // A horizontal line against a blank map: the horizontal detector [[-1,-1,-1],[2,2,2],...]
+  // responds 2 per pixel on the line and -1 on its two neighbouring rows, so the distance is
+  // positive; a map against itself is exactly 0.
+  cv::Mat blank(16, 16, CV_32FC1, cv::Scalar(0));
+  cv::Mat line = blank.clone();
+  line.row(8).setTo(1);
+  if (models::MapPriorDistance(line, line) != 0.0) return "distance of a map to itself is not 0";
+  if (!(models::MapPriorDistance(line, blank) > 0.0)) return "a line gives no response";
+  return "";
+}
+
+int RunSelfcheck() {
+  const std::vector<Check> checks = {
+      {"bundled configs parse", CheckBundledConfigs},
+      {"OpenCV PNG round trip", CheckOpenCvPng},
+      {"libtorch " + models::TorchVersion() + " map-prior loss", CheckTorchMapPrior},
+  };
+  int failures = 0;
+  for (const Check& check : checks) {
+    std::string problem;
+    try {
+      problem = check.run();
+    } catch (const std::exception& e) {
+      problem = e.what();
+    }
+    std::printf("%-40s %s\n", check.name.c_str(), problem.empty() ? "ok" : ("FAIL: " + problem).c_str());
+    failures += problem.empty() ? 0 : 1;
+  }
+  std::printf("%zu passed, %d failed\n", checks.size() - failures, failures);
+  return failures == 0 ? 0 : 1;
+}
+
+}  // namespace
+
+void AddSelfcheckCommand(CLI::App& app, CommandContext& context) {
+  CLI::App* cmd = app.add_subcommand("selfcheck", "Check that this build's libraries work here");
+  cmd->callback([&context] { context.exit_code = RunSelfcheck(); });
+}
+
+}  // namespace millimap::tools

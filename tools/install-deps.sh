@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Installs every Debian package that building, testing and running millimap need.
+# Non-interactive and idempotent; the only install step of the project.
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build git pkg-config
+  libembree-dev libtbb-dev          # ray tracing (Embree 3) and its task scheduler
+  libeigen3-dev                     # linear algebra
+  libopencv-dev                     # images, contours, ml baselines
+  libtorch-dev                      # networks (only models/ links it)
+  libassimp-dev                     # mesh import
+  libyaml-cpp-dev                   # configs and floor plans
+  libcli11-dev                      # the millimap command line
+  libspdlog-dev libfmt-dev          # logging
+  libgtest-dev libgmock-dev         # tests
+  libbenchmark-dev                  # benchmarks
+  liboctomap-dev                    # peer for the mapping benchmark
+)
+
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -q
+$SUDO apt-get install -y -q --no-install-recommends "${packages[@]}"
