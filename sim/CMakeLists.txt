@@ -1,6 +1,6 @@
 # millimap_core: errors, YAML access, logging, progress, atomic files, seeded random numbers.
 millimap_library(millimap_core ${CMAKE_CURRENT_SOURCE_DIR}/core
-  PUBLIC_DEPS yaml-cpp spdlog::spdlog Eigen3::Eigen Threads::Threads)
+  PUBLIC_DEPS yaml-cpp spdlog::spdlog Eigen3::Eigen Threads::Threads opencv_core opencv_imgcodecs)
 
 # Version and git hash, regenerated at every build but rewritten only when they change.
 add_custom_target(millimap_version

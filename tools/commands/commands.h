@@ -5,12 +5,19 @@
 
 #include <CLI/CLI.hpp>
 
+#include <string>
+
 namespace millimap::tools {
 
 struct CommandContext {
   int exit_code = 0;  // what `millimap` returns when the callback finishes without throwing
 };
 
+// The subcommand `name` of `parent`, created with `description` on first use. Lets several
+// files add to one group, e.g. `scene generate` and `scene import`, or `bench radar`.
+CLI::App* CommandGroup(CLI::App& parent, const std::string& name, const std::string& description);
+
+// One line per subcommand file; main.cpp calls each.
 void AddSelfcheckCommand(CLI::App& app, CommandContext& context);
 
 }  // namespace millimap::tools

@@ -1,6 +1,6 @@
-#include "mapping/map_cells.h"
+#include "sim/core/ros_map.h"
 
-namespace millimap::mapping {
+namespace millimap {
 
 CellState ClassifyPixel(uint8_t pixel, const MapThresholds& thresholds) {
   const double occ = thresholds.negate ? pixel / 255.0 : (255.0 - pixel) / 255.0;
@@ -18,4 +18,4 @@ uint8_t PixelFor(CellState state) {
   return kUnknownPixel;
 }
 
-}  // namespace millimap::mapping
+}  // namespace millimap

@@ -1,12 +1,17 @@
 #pragma once
+// The ROS map_server map format, shared by every layer (scene import, ground truth, mapping).
 // Cell values and thresholds of ROS map_server maps (FACTS.md section 5): map_saver writes
 // 0 for occupied, 254 for free and 205 for unknown; loading maps a pixel p to
 // occ = (255 - p) / 255 (or p / 255 with negate), occupied above occupied_thresh, free below
 // free_thresh, unknown in between.
 
-#include <cstdint>
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
 
-namespace millimap::mapping {
+#include <cstdint>
+#include <string>
+
+namespace millimap {
 
 enum class CellState : uint8_t { kFree = 0, kOccupied = 1, kUnknown = 2 };
 
@@ -28,4 +33,13 @@ CellState ClassifyPixel(uint8_t pixel, const MapThresholds& thresholds = {});
 // map_saver's pixel for a state.
 uint8_t PixelFor(CellState state);
 
-}  // namespace millimap::mapping
+// A map as map_server holds it: the image (row 0 = top = largest y) plus its YAML keys.
+struct RosMap {
+  cv::Mat image;                        // CV_8UC1
+  double resolution = 0.05;             // m per pixel
+  Eigen::Vector3d origin{0, 0, 0};      // x, y, yaw of the lower-left pixel's corner
+  MapThresholds thresholds;
+  std::string mode = "trinary";         // trinary, scale or raw
+};
+
+}  // namespace millimap

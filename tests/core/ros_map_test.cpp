@@ -1,8 +1,8 @@
-#include "mapping/map_cells.h"
+#include "sim/core/ros_map.h"
 
 #include <gtest/gtest.h>
 
-namespace millimap::mapping {
+namespace millimap {
 namespace {
 
 TEST(MapCells, MapServerThresholds) {
@@ -31,4 +31,4 @@ TEST(MapCells, SaverPixelsReadBackAsTheirState) {
 }
 
 }  // namespace
-}  // namespace millimap::mapping
+}  // namespace millimap
