@@ -1,0 +1,183 @@
+# Library of constructions: what each wall, door, pane, lift door, floor and piece of furniture of
+# a scene is built of. Parsed by tools/config/construction_config.cpp (LoadConstructionLibrary);
+# the radio response of a construction is computed by sim/materials/construction_response.h
+# (transfer-matrix method over the layers, ITU-R P.2040 permittivities, FACTS.md section 3).
+#
+# Keys
+#   design_band_ghz      [min, max], GHz: every layer's material must be defined by ITU-R P.2040
+#                        over this whole band (checked at load; the AWR1443 chirps 77-81 GHz).
+#   constructions        map: construction name -> its description:
+#     class              semantic class for the maps and the SOI classifier:
+#                        wall, door, glass, lift or other.
+#     layers             list, front (the face a sensor sees first) to back, of:
+#       material         ITU-R P.2040 material: concrete, plasterboard, wood, glass,
+#                        ceiling_board, chipboard, floorboard, metal; or air (cavities).
+#                        Brick, marble and plywood are not defined at 77-81 GHz: not allowed.
+#       thickness_mm     mm, > 0.
+#     lidar              the surface at 905 nm (lidar):
+#       reflectance      diffuse (Lambertian) reflectance, in [0, 1].
+#       transmittance    fraction of the beam passing through (glass), in [0, 1], default 0;
+#                        reflectance + transmittance <= 1.
+#     roughness_rms_mm   mm, >= 0: rms surface height for the radar. The specular amplitude is
+#                        reduced by exp(-2 (k sigma cos theta)^2) (Beckmann-Spizzichino); at
+#                        79 GHz (lambda = 3.8 mm) the Rayleigh criterion for "smooth" at normal
+#                        incidence is sigma < lambda / 8 = 0.47 mm.
+#
+# Sources and assumptions
+#   - Layer build-ups: common European interior practice (12.5 mm gypsum board on 75 mm studs;
+#     rendered block; 40 mm door leaves; 6-12-6 insulated glazing units).
+#   - Lidar reflectances are ASSUMED, of the order of near-infrared (900 nm) reflectance spectra
+#     of building materials in public spectral libraries (e.g. ECOSTRESS/ASTER): light paint
+#     0.7-0.9, bare concrete 0.3-0.4, wood 0.4-0.6, metals 0.5-0.6 (mostly specular).
+#   - Glass: clear soda-lime glass transmits ~0.9 at 905 nm: each air-glass face reflects
+#     ((n - 1) / (n + 1))^2 = 4 % (n = 1.5), bulk absorption ~1 % per 6 mm, so a single pane
+#     passes 0.96^2 * 0.99 = 0.91 and a double-glazing unit (4 faces) 0.96^4 * 0.98 = 0.83.
+#     Its "reflectance" is the small diffuse part of those face reflections.
+#   - Roughness values are ASSUMED typical finishes (mm scale, see each entry).
+
+design_band_ghz: [77, 81]   # GHz, the AWR1443 chirp (FACTS.md section 2)
+
+constructions:
+  stud_wall:                # gypsum-board partition on metal studs, 75 mm cavity
+    class: wall             # semantic class
+    layers:                 # front to back
+      - {material: plasterboard, thickness_mm: 12.5}   # gypsum board
+      - {material: air, thickness_mm: 75}              # stud cavity (no insulation)
+      - {material: plasterboard, thickness_mm: 12.5}   # gypsum board
+    lidar:
+      reflectance: 0.80     # white emulsion paint (assumed, see header)
+      transmittance: 0.0    # opaque
+    roughness_rms_mm: 0.2   # painted paper face: smooth at 79 GHz (assumed)
+
+  concrete_block_plaster:   # concrete blockwork with 10 mm gypsum finish on both faces
+    class: wall             # semantic class
+    layers:                 # front to back
+      - {material: plasterboard, thickness_mm: 10}     # gypsum plaster / dry lining
+      - {material: concrete, thickness_mm: 100}        # block
+      - {material: plasterboard, thickness_mm: 10}     # gypsum plaster / dry lining
+    lidar:
+      reflectance: 0.75     # painted plaster (assumed)
+      transmittance: 0.0    # opaque
+    roughness_rms_mm: 0.5   # hand-finished plaster, slightly uneven (assumed)
+
+  concrete_wall:            # cast concrete wall (core walls, stair shafts)
+    class: wall             # semantic class
+    layers:                 # front to back
+      - {material: concrete, thickness_mm: 200}
+    lidar:
+      reflectance: 0.35     # bare grey concrete (assumed, see header)
+      transmittance: 0.0    # opaque
+    roughness_rms_mm: 1.0   # as-cast concrete with formwork marks (assumed)
+
+  hollow_wood_door:         # interior flush door: two skins on a hollow core
+    class: door             # semantic class
+    layers:                 # front to back
+      - {material: wood, thickness_mm: 4}              # hardboard / veneer skin
+      - {material: air, thickness_mm: 32}              # hollow (honeycomb) core
+      - {material: wood, thickness_mm: 4}              # skin
+    lidar:
+      reflectance: 0.55     # painted or light veneer (assumed)
+      transmittance: 0.0    # opaque
+    roughness_rms_mm: 0.1   # smooth factory finish (assumed)
+
+  solid_wood_door:          # solid-core door leaf (fire door)
+    class: door             # semantic class
+    layers:                 # front to back
+      - {material: wood, thickness_mm: 40}
+    lidar:
+      reflectance: 0.50     # lacquered wood (assumed)
+      transmittance: 0.0    # opaque
+    roughness_rms_mm: 0.1   # smooth factory finish (assumed)
+
+  glass_6mm:                # single pane, internal glazed screens and doors
+    class: glass            # semantic class
+    layers:                 # front to back
+      - {material: glass, thickness_mm: 6}
+    lidar:
+      reflectance: 0.05     # diffuse share of the 2 x 4 % face reflections (see header)
+      transmittance: 0.90   # clear glass at 905 nm (see header)
+    roughness_rms_mm: 0.001 # float glass: optically smooth
+
+  double_glazing:           # insulated glazing unit 6-12-6 (external windows, facades)
+    class: glass            # semantic class
+    layers:                 # front to back
+      - {material: glass, thickness_mm: 6}             # pane
+      - {material: air, thickness_mm: 12}              # sealed gap (air or argon: eta ~ 1)
+      - {material: glass, thickness_mm: 6}             # pane
+    lidar:
+      reflectance: 0.08     # diffuse share of 4 face reflections (assumed)
+      transmittance: 0.83   # 0.96^4 * 0.98 (see header)
+    roughness_rms_mm: 0.001 # float glass: optically smooth
+
+  glass_handrail:           # toughened glass balustrade (atria, stairs, mezzanines)
+    class: glass            # semantic class
+    layers:                 # front to back
+      - {material: glass, thickness_mm: 10}
+    lidar:
+      reflectance: 0.05     # diffuse share of the face reflections (assumed)
+      transmittance: 0.90   # 0.96^2 * 0.98 at 10 mm (see header)
+    roughness_rms_mm: 0.001 # float glass: optically smooth
+
+  steel_lift_door:          # lift landing door, stainless steel sheet
+    class: lift             # semantic class
+    layers:                 # front to back
+      - {material: metal, thickness_mm: 1.5}
+    lidar:
+      reflectance: 0.55     # brushed stainless steel, largely specular (assumed)
+      transmittance: 0.0    # opaque
+    roughness_rms_mm: 0.002 # brushed finish, micrometre scale (assumed)
+
+  concrete_slab:            # floor and ceiling slab
+    class: other            # semantic class (floors and ceilings are not mapped as walls)
+    layers:                 # front to back
+      - {material: concrete, thickness_mm: 200}
+    lidar:
+      reflectance: 0.35     # bare or sealed concrete (assumed)
+      transmittance: 0.0    # opaque
+    roughness_rms_mm: 1.0   # power-floated / soffit concrete (assumed)
+
+  concrete_pillar:          # structural column
+    class: other            # semantic class
+    layers:                 # front to back
+      - {material: concrete, thickness_mm: 400}
+    lidar:
+      reflectance: 0.40     # concrete, often painted (assumed)
+      transmittance: 0.0    # opaque
+    roughness_rms_mm: 0.8   # as-cast concrete (assumed)
+
+  chipboard_furniture:      # cabinets, desks, shelving (melamine-faced chipboard)
+    class: other            # semantic class
+    layers:                 # front to back
+      - {material: chipboard, thickness_mm: 18}
+    lidar:
+      reflectance: 0.60     # light melamine face (assumed)
+      transmittance: 0.0    # opaque
+    roughness_rms_mm: 0.05  # laminate face (assumed)
+
+  metal_cabinet:            # steel filing cabinet / locker
+    class: other            # semantic class
+    layers:                 # front to back
+      - {material: metal, thickness_mm: 1}
+    lidar:
+      reflectance: 0.50     # powder-coated steel (assumed)
+      transmittance: 0.0    # opaque
+    roughness_rms_mm: 0.01  # powder coating (assumed)
+
+  ceiling_tile:             # suspended-ceiling mineral-fibre tile
+    class: other            # semantic class
+    layers:                 # front to back
+      - {material: ceiling_board, thickness_mm: 15}
+    lidar:
+      reflectance: 0.80     # white tile (assumed)
+      transmittance: 0.0    # opaque
+    roughness_rms_mm: 0.5   # fissured tile face (assumed)
+
+  wood_floor:               # engineered floorboards on a concrete slab
+    class: other            # semantic class
+    layers:                 # front (top) to back
+      - {material: floorboard, thickness_mm: 14}       # floorboards
+      - {material: concrete, thickness_mm: 200}        # slab
+    lidar:
+      reflectance: 0.45     # lacquered oak (assumed)
+      transmittance: 0.0    # opaque
+    roughness_rms_mm: 0.1   # lacquered boards (assumed)

@@ -1,0 +1,26 @@
+#pragma once
+// The library of constructions (walls, doors, panes, furniture: stacks of ITU-R P.2040 layers
+// with lidar surface properties), read from YAML; the bundled one is configs/constructions.yaml,
+// whose header documents every key.
+//
+// Every error is an InputError naming file, line and key, e.g.
+//   configs/constructions.yaml:31: key 'constructions.stud_wall.layers[1].material': unknown
+//   material 'brick'; ITU-R P.2040 defines it only below 40-60 GHz ... (known: concrete, ...)
+
+#include <string>
+
+#include "sim/core/config_node.h"
+#include "sim/scene/construction.h"
+
+namespace millimap::config {
+
+// Parses the construction library at `path`.
+ConstructionLibrary LoadConstructionLibrary(const std::string& path);
+
+// Parses an already loaded document (for tests and embedded configs).
+ConstructionLibrary ParseConstructionLibrary(const ConfigNode& root);
+
+// The bundled library, BundledConfig("constructions.yaml").
+ConstructionLibrary LoadBundledConstructionLibrary();
+
+}  // namespace millimap::config
