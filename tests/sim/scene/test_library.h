@@ -1,0 +1,43 @@
+#pragma once
+// A construction library built in code for the scene tests (configs/constructions.yaml has its
+// own loader and tests): every name the shipped scenes use, with plausible layers.
+
+#include <string>
+
+#include "sim/scene/construction.h"
+
+namespace millimap::testing {
+
+inline Construction MakeConstruction(const std::string& name, SemanticClass c,
+                                     const std::string& material, double thickness) {
+  Construction k;
+  k.name = name;
+  k.semantic_class = c;
+  k.layers = {{material, thickness}};
+  return k;
+}
+
+inline ConstructionLibrary TestLibrary() {
+  ConstructionLibrary lib;
+  const SemanticClass wall = SemanticClass::kWall, door = SemanticClass::kDoor,
+                      glass = SemanticClass::kGlass, lift = SemanticClass::kLift,
+                      other = SemanticClass::kOther;
+  lib.Add(MakeConstruction("stud_wall", wall, "plasterboard", 0.1));
+  lib.Add(MakeConstruction("concrete_block_plaster", wall, "concrete", 0.2));
+  lib.Add(MakeConstruction("concrete_wall", wall, "concrete", 0.2));
+  lib.Add(MakeConstruction("hollow_wood_door", door, "wood", 0.04));
+  lib.Add(MakeConstruction("solid_wood_door", door, "wood", 0.05));
+  lib.Add(MakeConstruction("glass_6mm", glass, "glass", 0.006));
+  lib.Add(MakeConstruction("double_glazing", glass, "glass", 0.024));
+  lib.Add(MakeConstruction("glass_handrail", glass, "glass", 0.012));
+  lib.Add(MakeConstruction("steel_lift_door", lift, "metal", 0.05));
+  lib.Add(MakeConstruction("concrete_slab", other, "concrete", 0.2));
+  lib.Add(MakeConstruction("concrete_pillar", wall, "concrete", 0.4));
+  lib.Add(MakeConstruction("chipboard_furniture", other, "chipboard", 0.02));
+  lib.Add(MakeConstruction("metal_cabinet", other, "metal", 0.002));
+  return lib;
+}
+
+inline std::string CorridorPath() { return std::string(MILLIMAP_SOURCE_DIR) + "/scenes/corridor.yaml"; }
+
+}  // namespace millimap::testing
