@@ -1,0 +1,35 @@
+#pragma once
+// Floor plan -> closed triangle mesh. Walls become prisms per segment, mitred at joints (square
+// ends where a joint turns too sharply), with holes where openings are; each closed opening gets
+// a panel box of its own construction and element, centred in the wall; objects are prisms over
+// their footprints; floor and ceiling slabs span the plan's bounds. Every piece is a closed
+// solid with outward-facing (counter-clockwise seen from outside) triangles; pieces of one wall
+// touch along shared faces. Every triangle is tagged with its construction, element and the
+// construction's semantic class.
+
+#include <Eigen/Core>
+
+#include <vector>
+
+#include "sim/scene/construction.h"
+#include "sim/scene/floor_plan.h"
+#include "sim/scene/triangle_mesh.h"
+
+namespace millimap {
+
+struct ExtrudeOptions {
+  double default_slab_thickness = 0.2;  // m, for a slab construction whose layers sum to 0
+  double slab_margin = 0.0;             // m, the slabs extend this far beyond the walls' bounds
+};
+
+// The mesh of a plan; the plan must pass ValidateFloorPlan (throws InputError for an unknown
+// construction). Element ids are the plan's ids plus "floor" and "ceiling".
+TriangleMesh ExtrudeFloorPlan(const FloorPlan& plan, const ConstructionLibrary& library,
+                              const ExtrudeOptions& options = {});
+
+// Appends a closed prism over `footprint` (a simple polygon, either orientation) from z0 to z1
+// (z1 > z0), every triangle tagged `tag`.
+void AddPrism(const std::vector<Eigen::Vector2d>& footprint, double z0, double z1,
+              const TriangleTag& tag, TriangleMesh* mesh);
+
+}  // namespace millimap
