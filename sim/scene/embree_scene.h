@@ -1,6 +1,9 @@
 #pragma once
 // Ray queries against a triangle scene through Embree 3. This header is the whole interface:
 // no Embree type appears in it, so version details stay in embree_scene.cpp.
+//
+// One Embree device serves the whole process (created on first use, thread-safe). A scene is
+// immutable once built; every query is const and may run from any number of threads at once.
 
 #include <Eigen/Core>
 
@@ -17,8 +20,8 @@ namespace millimap {
 
 struct Ray {
   Eigen::Vector3f origin{0, 0, 0};     // m, scene frame
-  Eigen::Vector3f direction{1, 0, 0};  // unit
-  float t_near = 0.0f;                 // m
+  Eigen::Vector3f direction{1, 0, 0};  // unit (t_near, t_far and distances are then in m)
+  float t_near = 0.0f;                 // m, >= 0
   float t_far = std::numeric_limits<float>::infinity();  // m
 };
 
@@ -32,27 +35,57 @@ struct RayHit {
   SemanticClass semantic_class = SemanticClass::kOther;
 };
 
+// How the acceleration structure is built.
+struct EmbreeSceneOptions {
+  // Higher quality builds more slowly and traces faster. "low", "medium" or "high" in configs;
+  // see the build figures in embree_scene.cpp.
+  enum class Quality { kLow, kMedium, kHigh };
+  Quality quality = Quality::kHigh;
+  // Watertight intersection (RTC_SCENE_FLAG_ROBUST): rays through shared edges and vertices of
+  // a closed mesh cannot slip between two triangles. A radar or lidar ray leaking through a
+  // wall corner would be a false path, so this is on by default.
+  bool robust = true;
+};
+
+// How the batched queries trace: Embree ray packets of 8 or 16 (SOA), or its ray-stream
+// interface rtcIntersect1M over arrays of single rays. All give the same hits as the single-ray
+// queries; they differ only in speed (kDefault is the fastest we measured on a CPU with
+// AVX-512, see embree_scene.cpp).
+enum class RayBatchKernel { kDefault, kPacket8, kPacket16, kStream };
+
 class EmbreeScene {
  public:
   // Builds the acceleration structure; the mesh is copied in. Embree errors become
-  // std::runtime_error through the device's error callback.
-  static std::unique_ptr<EmbreeScene> Create(const TriangleMesh& mesh);
+  // std::runtime_error through the device's error callback; an inconsistent mesh (index out of
+  // range, a tag per triangle missing, a non-finite vertex) is std::invalid_argument.
+  static std::unique_ptr<EmbreeScene> Create(const TriangleMesh& mesh,
+                                             const EmbreeSceneOptions& options = {});
   ~EmbreeScene();
+  EmbreeScene(const EmbreeScene&) = delete;
+  EmbreeScene& operator=(const EmbreeScene&) = delete;
 
   // Closest hit along the ray; thread-safe.
   RayHit Intersect(const Ray& ray) const;
   // True when anything lies between t_near and t_far; thread-safe.
   bool Occluded(const Ray& ray) const;
   // Batched forms (packets of 8/16 rays inside); `hits` / `occluded` are resized to rays.size().
-  void Intersect(const std::vector<Ray>& rays, std::vector<RayHit>* hits) const;
-  void Occluded(const std::vector<Ray>& rays, std::vector<uint8_t>* occluded) const;
+  // They run on the calling thread; callers parallelise over frames or batches.
+  void Intersect(const std::vector<Ray>& rays, std::vector<RayHit>* hits,
+                 RayBatchKernel kernel = RayBatchKernel::kDefault) const;
+  void Occluded(const std::vector<Ray>& rays, std::vector<uint8_t>* occluded,
+                RayBatchKernel kernel = RayBatchKernel::kDefault) const;
 
   const TriangleMesh& mesh() const;
+  // Wall-clock time that building the acceleration structure took, s.
+  double build_seconds() const;
 
  private:
   struct Impl;
   explicit EmbreeScene(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
 };
+
+// "low", "medium", "high".
+const char* ToString(EmbreeSceneOptions::Quality quality);
 
 }  // namespace millimap
