@@ -1,0 +1,125 @@
+#include "mapping/metrics.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <vector>
+
+#include "mapping/map_alignment.h"
+#include "sim/core/error.h"
+
+namespace millimap::mapping {
+namespace {
+
+constexpr uint8_t kFree = static_cast<uint8_t>(CellState::kFree);
+constexpr uint8_t kOccupied = static_cast<uint8_t>(CellState::kOccupied);
+constexpr uint8_t kUnknown = static_cast<uint8_t>(CellState::kUnknown);
+
+double Iou(int64_t intersection, int64_t union_count) {
+  return union_count == 0 ? 1.0 : static_cast<double>(intersection) / union_count;
+}
+
+// Distances (pixels) from every pixel to the nearest pixel where `mask` is non-zero: an exact
+// Euclidean distance transform (OpenCV's DIST_MASK_PRECISE, Felzenszwalb & Huttenlocher 2004).
+cv::Mat DistanceToMask(const cv::Mat& mask) {
+  cv::Mat background = mask == 0;  // distanceTransform measures to the nearest zero pixel
+  cv::Mat distance;
+  cv::distanceTransform(background, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+  return distance;
+}
+
+// Distances (pixels) from the pixels of `from` to the nearest pixel of `to`.
+std::vector<double> NearestDistances(const cv::Mat& from, const cv::Mat& to) {
+  const cv::Mat distance = DistanceToMask(to);
+  std::vector<double> out;
+  for (int r = 0; r < from.rows; ++r) {
+    const uint8_t* f = from.ptr<uint8_t>(r);
+    const float* d = distance.ptr<float>(r);
+    for (int c = 0; c < from.cols; ++c) {
+      if (f[c] != 0) out.push_back(d[c]);
+    }
+  }
+  return out;
+}
+
+double Mean(const std::vector<double>& v) {
+  double sum = 0;
+  for (const double x : v) sum += x;
+  return sum / static_cast<double>(v.size());
+}
+
+// The median (the mean of the two middle values for an even count).
+double Median(std::vector<double> v) {
+  const size_t mid = v.size() / 2;
+  std::nth_element(v.begin(), v.begin() + mid, v.end());
+  const double upper = v[mid];
+  if (v.size() % 2 == 1) return upper;
+  return 0.5 * (upper + *std::max_element(v.begin(), v.begin() + mid));
+}
+
+}  // namespace
+
+std::string MapMetrics::ToString() const {
+  std::ostringstream s;
+  s << "MapMetrics{iou_occupied " << iou_occupied << ", iou_free " << iou_free << ", miou "
+    << miou << ", l1 " << l1 << ", chamfer " << chamfer_m << " m, mod_hausdorff "
+    << mod_hausdorff_m << " m, " << cells_compared << " cells, occupied predicted "
+    << predicted_occupied << " / true " << truth_occupied << "}";
+  return s.str();
+}
+
+MapMetrics CompareStates(const cv::Mat& predicted, const cv::Mat& truth, double resolution) {
+  RequireInput(predicted.size() == truth.size() && predicted.type() == CV_8UC1 &&
+                   truth.type() == CV_8UC1,
+               "CompareStates", "expected two CV_8UC1 state rasters of one size");
+  MapMetrics m;
+  int64_t occupied_and = 0, occupied_or = 0, free_and = 0, free_or = 0;
+  double l1_sum = 0;
+  cv::Mat a(truth.size(), CV_8UC1, cv::Scalar(0));  // predicted occupied, truth known
+  cv::Mat b(truth.size(), CV_8UC1, cv::Scalar(0));  // truth occupied
+  for (int r = 0; r < truth.rows; ++r) {
+    const uint8_t* p = predicted.ptr<uint8_t>(r);
+    const uint8_t* t = truth.ptr<uint8_t>(r);
+    for (int c = 0; c < truth.cols; ++c) {
+      if (t[c] == kUnknown) continue;
+      ++m.cells_compared;
+      const bool p_occ = p[c] == kOccupied, t_occ = t[c] == kOccupied;
+      const bool p_free = p[c] == kFree, t_free = t[c] == kFree;
+      occupied_and += p_occ && t_occ;
+      occupied_or += p_occ || t_occ;
+      free_and += p_free && t_free;
+      free_or += p_free || t_free;
+      const double p_value = p_occ ? 1.0 : p_free ? 0.0 : 0.5;
+      l1_sum += std::abs(p_value - (t_occ ? 1.0 : 0.0));
+      if (p_occ) a.at<uint8_t>(r, c) = 1;
+      if (t_occ) b.at<uint8_t>(r, c) = 1;
+    }
+  }
+  m.iou_occupied = Iou(occupied_and, occupied_or);
+  m.iou_free = Iou(free_and, free_or);
+  m.miou = 0.5 * (m.iou_occupied + m.iou_free);
+  m.l1 = m.cells_compared > 0 ? l1_sum / m.cells_compared : 0.0;
+  m.predicted_occupied = cv::countNonZero(a);
+  m.truth_occupied = cv::countNonZero(b);
+  if (m.predicted_occupied == 0 || m.truth_occupied == 0) {
+    const bool both_empty = m.predicted_occupied == 0 && m.truth_occupied == 0;
+    m.chamfer_m = m.mod_hausdorff_m = both_empty ? 0.0 : std::numeric_limits<double>::infinity();
+    return m;
+  }
+  const std::vector<double> a_to_b = NearestDistances(a, b);
+  const std::vector<double> b_to_a = NearestDistances(b, a);
+  m.chamfer_m = (0.5 * Mean(a_to_b) + 0.5 * Mean(b_to_a)) * resolution;
+  m.mod_hausdorff_m = std::max(Median(a_to_b), Median(b_to_a)) * resolution;
+  return m;
+}
+
+MapMetrics CompareMaps(const RosMap& predicted, const RosMap& truth) {
+  const cv::Mat truth_states = StatesOf(truth, "truth map");
+  const cv::Mat aligned = AlignStates(predicted, truth, "predicted map");
+  return CompareStates(aligned, truth_states, truth.resolution);
+}
+
+}  // namespace millimap::mapping
