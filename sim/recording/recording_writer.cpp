@@ -1,0 +1,144 @@
+#include "sim/recording/recording_writer.h"
+
+#include <stdexcept>
+
+#include "sim/core/atomic_file.h"
+#include "sim/core/error.h"
+#include "sim/recording/pose_file.h"
+#include "sim/recording/record_codec.h"
+#include "sim/recording/recording_header.h"
+
+namespace millimap {
+namespace {
+
+std::string Join(const std::string& dir, const std::string& name) { return dir + "/" + name; }
+
+void PrepareStream(StreamInfo& s, const std::vector<FieldSpec>& default_fields) {
+  s.frames = 0;
+  if (s.fields.empty()) s.fields = default_fields;
+  if (s.fields != default_fields &&
+      !(default_fields.size() == 1 && s.fields.size() == 1 && s.fields[0].type == "float32")) {
+    // Frames are always encoded in the default layout; only the profile unit may be renamed.
+    throw std::invalid_argument("RecordingWriter writes the default field layout only");
+  }
+}
+
+}  // namespace
+
+bool RecordingWriterOptions::IsValid(std::string* error) const {
+  if (!(checkpoint_interval_s >= 0)) {
+    if (error) *error = "key 'checkpoint_interval_s': expected a number >= 0 (s)";
+    return false;
+  }
+  return true;
+}
+
+RecordingWriter::RecordingWriter(std::string dir, RecordingHeader header,
+                                 RecordingWriterOptions options)
+    : dir_(std::move(dir)), header_(std::move(header)), options_(options) {
+  std::string error;
+  if (!options_.IsValid(&error)) throw std::invalid_argument("RecordingWriterOptions: " + error);
+  header_.complete = false;
+  header_.poses_truth = header_.poses_odom = 0;
+  CreateDirectories(dir_);
+  if (header_.radar.present) {
+    PrepareStream(header_.radar, RadarFields());
+    CreateDirectories(Join(dir_, kRadarDir));
+  }
+  if (header_.lidar.present) {
+    PrepareStream(header_.lidar, LidarFields());
+    CreateDirectories(Join(dir_, kLidarDir));
+  }
+  if (header_.profiles.present) {
+    PrepareStream(header_.profiles, ProfileFields());
+    if (!header_.profiles.unit.empty()) header_.profiles.fields[0].unit = header_.profiles.unit;
+    CreateDirectories(Join(dir_, kProfilesDir));
+  }
+  WriteCheckpoint(false);
+}
+
+void RecordingWriter::WriteFrameFile(StreamInfo& stream, std::vector<IndexEntry>& index,
+                                     const char* subdir, const IndexEntry& entry,
+                                     const std::string& bytes) {
+  if (finished_) throw std::logic_error("RecordingWriter: write after Finish()");
+  if (!stream.present) {
+    throw std::logic_error(std::string("RecordingWriter: stream '") + subdir +
+                           "' is not in the header");
+  }
+  if (!index.empty() && entry.time < index.back().time) {
+    throw std::invalid_argument(std::string("RecordingWriter: ") + subdir +
+                                " frame time goes back");
+  }
+  WriteFileAtomic(Join(Join(dir_, subdir), FrameFileName(index.size())), bytes);
+  index.push_back(entry);
+  stream.frames = index.size();
+  MaybeCheckpoint();
+}
+
+void RecordingWriter::WriteRadar(const RadarFrame& frame) {
+  WriteFrameFile(header_.radar, radar_index_, kRadarDir,
+                 IndexEntry{frame.time, frame.points.size(), SemanticClass::kOther},
+                 EncodeRadarPoints(frame.points));
+}
+
+void RecordingWriter::WriteLidar(const LidarScan& scan) {
+  WriteFrameFile(header_.lidar, lidar_index_, kLidarDir,
+                 IndexEntry{scan.time, scan.points.size(), SemanticClass::kOther},
+                 EncodeLidarPoints(scan.points));
+}
+
+void RecordingWriter::WriteProfile(const RangeProfile& profile) {
+  WriteFrameFile(header_.profiles, profile_index_, kProfilesDir,
+                 IndexEntry{profile.time, profile.bins.size(), profile.label},
+                 EncodeFloats(profile.bins));
+}
+
+void RecordingWriter::AddTruthPose(const PoseStamped& pose) {
+  if (finished_) throw std::logic_error("RecordingWriter: pose after Finish()");
+  truth_.push_back(pose);
+}
+
+void RecordingWriter::AddOdomPose(const PoseStamped& pose) {
+  if (finished_) throw std::logic_error("RecordingWriter: pose after Finish()");
+  odom_.push_back(pose);
+}
+
+void RecordingWriter::Checkpoint() {
+  if (finished_) throw std::logic_error("RecordingWriter: checkpoint after Finish()");
+  WriteCheckpoint(false);
+}
+
+void RecordingWriter::Finish() {
+  if (finished_) return;
+  WriteCheckpoint(true);
+  finished_ = true;
+}
+
+void RecordingWriter::MaybeCheckpoint() {
+  const double elapsed =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - last_checkpoint_).count();
+  if (elapsed >= options_.checkpoint_interval_s) WriteCheckpoint(false);
+}
+
+void RecordingWriter::WriteCheckpoint(bool complete) {
+  // Data files first, the header last: a header never counts more than the files hold.
+  if (header_.radar.present) {
+    WriteFileAtomic(Join(Join(dir_, kRadarDir), kIndexFile), FormatIndex(radar_index_, false));
+  }
+  if (header_.lidar.present) {
+    WriteFileAtomic(Join(Join(dir_, kLidarDir), kIndexFile), FormatIndex(lidar_index_, false));
+  }
+  if (header_.profiles.present) {
+    WriteFileAtomic(Join(Join(dir_, kProfilesDir), kIndexFile),
+                    FormatIndex(profile_index_, true));
+  }
+  WriteFileAtomic(Join(dir_, kPosesTruthFile), FormatPoses(truth_));
+  WriteFileAtomic(Join(dir_, kPosesOdomFile), FormatPoses(odom_));
+  header_.poses_truth = truth_.size();
+  header_.poses_odom = odom_.size();
+  header_.complete = complete;
+  WriteFileAtomic(Join(dir_, kRecordingHeaderFile), HeaderToYaml(header_));
+  last_checkpoint_ = std::chrono::steady_clock::now();
+}
+
+}  // namespace millimap

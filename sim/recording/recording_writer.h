@@ -1,0 +1,65 @@
+#pragma once
+// Writes a Recording directory (layout in recording.h) as a run produces it. Every file is
+// written atomically (WriteFileAtomic): each frame file once, and at every checkpoint the
+// index files, the pose files and last recording.yaml with `complete: false` and the counts
+// written so far. An interrupted run therefore leaves whole frame files and a header that says
+// where it stopped; Finish() writes `complete: true`.
+
+#include <chrono>
+#include <string>
+#include <vector>
+
+#include "sim/recording/recording.h"
+#include "sim/recording/stream_index.h"
+
+namespace millimap {
+
+struct RecordingWriterOptions {
+  // Wall-clock seconds between checkpoints (index, poses, header rewritten); 0 = after every
+  // frame. Checkpoints cost O(frames so far), so long runs want a few seconds.
+  double checkpoint_interval_s = 2.0;
+
+  bool IsValid(std::string* error) const;
+};
+
+class RecordingWriter {
+ public:
+  // Creates `dir` and writes an empty, incomplete header. The streams recorded are those with
+  // `present` set in `header`; empty field lists get the default layouts (RadarFields(), ...).
+  // Counts and `complete` in `header` are ignored. Throws InputError if `dir` is not writable.
+  RecordingWriter(std::string dir, RecordingHeader header, RecordingWriterOptions options = {});
+  RecordingWriter(const RecordingWriter&) = delete;
+  RecordingWriter& operator=(const RecordingWriter&) = delete;
+
+  // Frames of one stream must come in non-decreasing time; a frame for a stream not present
+  // in the header is a std::logic_error.
+  void WriteRadar(const RadarFrame& frame);
+  void WriteLidar(const LidarScan& scan);
+  void WriteProfile(const RangeProfile& profile);
+  void AddTruthPose(const PoseStamped& pose);
+  void AddOdomPose(const PoseStamped& pose);
+
+  // Rewrites index files, pose files and the header (still incomplete).
+  void Checkpoint();
+  // Final checkpoint with `complete: true`. Nothing may be written after it.
+  void Finish();
+
+  const RecordingHeader& header() const { return header_; }
+  const std::string& directory() const { return dir_; }
+
+ private:
+  void WriteFrameFile(StreamInfo& stream, std::vector<IndexEntry>& index, const char* subdir,
+                      const IndexEntry& entry, const std::string& bytes);
+  void MaybeCheckpoint();
+  void WriteCheckpoint(bool complete);
+
+  std::string dir_;
+  RecordingHeader header_;
+  RecordingWriterOptions options_;
+  std::vector<IndexEntry> radar_index_, lidar_index_, profile_index_;
+  std::vector<PoseStamped> truth_, odom_;
+  std::chrono::steady_clock::time_point last_checkpoint_;
+  bool finished_ = false;
+};
+
+}  // namespace millimap
