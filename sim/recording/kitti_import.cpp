@@ -30,7 +30,8 @@ std::vector<std::pair<int, std::string_view>> Lines(const std::string& text) {
 
 std::vector<double> ParseTimes(const std::string& path) {
   std::vector<double> times;
-  for (const auto& [number, line] : Lines(ReadWholeFile(path))) {
+  const std::string text = ReadWholeFile(path);  // must outlive the string_views of Lines()
+  for (const auto& [number, line] : Lines(text)) {
     const auto tokens = SplitWhitespace(line);
     const std::string where = path + ":" + std::to_string(number);
     RequireInput(tokens.size() == 1, where, "expected one time in seconds");
