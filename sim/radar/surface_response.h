@@ -1,0 +1,37 @@
+#pragma once
+// Radar reflection and transmission of every construction of a scene at the carrier frequency,
+// tabulated against the cosine of the incidence angle for both polarisations (transfer-matrix
+// method, sim/materials), so the path tracer looks them up instead of recomputing per hit.
+
+#include <complex>
+#include <string>
+#include <vector>
+
+#include "sim/scene/construction.h"
+
+namespace millimap {
+
+struct SurfaceCoefficients {
+  std::complex<double> r_te, r_tm;  // amplitude reflection, TE (s) and TM (p)
+  std::complex<double> t_te, t_tm;  // amplitude transmission
+};
+
+class SurfaceResponseTable {
+ public:
+  // One row per name of `construction_names` (a TriangleMesh's), at `frequency_hz`; `samples`
+  // points in cos(theta_i) over [0, 1]. Unknown names are an InputError.
+  SurfaceResponseTable(const std::vector<std::string>& construction_names,
+                       const ConstructionLibrary& library, double frequency_hz, int samples = 91);
+
+  // Coefficients of construction `index` at |cos theta_i| (linear interpolation).
+  SurfaceCoefficients At(uint16_t index, double cos_incidence) const;
+  // The construction itself (roughness, lobe), by the same index.
+  const Construction& construction(uint16_t index) const { return *constructions_.at(index); }
+
+ private:
+  int samples_;
+  std::vector<const Construction*> constructions_;
+  std::vector<SurfaceCoefficients> table_;  // [construction][sample]
+};
+
+}  // namespace millimap
