@@ -4,6 +4,7 @@
 #include <map>
 
 #include "sim/core/error.h"
+#include "sim/materials/construction_response.h"
 #include "sim/radar/directive_scattering.h"
 
 namespace millimap {
@@ -25,6 +26,10 @@ struct Branch {
   uint32_t element = 0;         // last reflecting element
   SemanticClass semantic_class = SemanticClass::kOther;
   uint64_t surfaces = 0;        // hash of the sequence of surfaces met (dedupes captures)
+  // Element whose solid the ray is crossing after a transmission: the transfer matrix already
+  // covers the whole construction, so its far face is passed without a second interaction.
+  // The slab's thickness is travelled at c (its extra group delay is neglected).
+  int64_t inside_element = -1;
 };
 
 uint64_t MixSurface(uint64_t seed, uint32_t element, const Eigen::Vector3d& normal,
@@ -63,6 +68,7 @@ RadarPathTracer::RadarPathTracer(const EmbreeScene& scene, const ConstructionLib
                                  double frequency_hz, PathTracerOptions options)
     : scene_(scene),
       options_(std::move(options)),
+      frequency_hz_(frequency_hz),
       wavelength_(kSpeedOfLight / frequency_hz),
       surfaces_(scene.mesh().construction_names, library, frequency_hz),
       beam_(MakeBeamGrid(options_.beam)) {
@@ -83,9 +89,10 @@ std::vector<RadarPath> RadarPathTracer::Trace(const Eigen::Isometry3d& sensor_to
 
   std::vector<RadarPath> paths;
   std::map<uint64_t, Capture> captures;  // ordered: same bytes every run
-  auto finish_path = [&](RadarPath& path, const Branch& b, const Eigen::Vector3d& last_point) {
+  // `toward_source`: unit vector, world frame, from the receiver back along the last leg.
+  auto finish_path = [&](RadarPath& path, const Branch& b, const Eigen::Vector3d& toward_source) {
     path.departure = beam_[b.launch].direction;
-    path.arrival = rotation.transpose() * (last_point - rx).normalized();
+    path.arrival = rotation.transpose() * toward_source;
     // f_D = -(1/lambda) dL/dt; both ends of the path move with the sensor.
     path.doppler_hz = velocity.dot(path.departure + path.arrival) / wavelength_;
   };
@@ -139,13 +146,22 @@ std::vector<RadarPath> RadarPathTracer::Trace(const Eigen::Isometry3d& sensor_to
             c.path.bounces = b.reflections;
             c.path.last_element = b.element;
             c.path.last_class = b.semantic_class;
-            finish_path(c.path, b, b.origin);
+            finish_path(c.path, b, -b.direction);
             auto [it, inserted] = captures.emplace(b.surfaces, c);
             if (!inserted && miss < it->second.miss) it->second = c;
           }
         }
       }
-      if (!hit.hit || b.interactions >= options_.max_interactions) continue;
+      if (!hit.hit) continue;
+      if (static_cast<int64_t>(hit.element) == b.inside_element) {
+        Branch through = b;
+        through.origin = b.origin + (hit.distance + kSurfaceOffset) * b.direction;
+        through.length = b.length + hit.distance + kSurfaceOffset;
+        through.inside_element = -1;
+        next.push_back(through);
+        continue;
+      }
+      if (b.interactions >= options_.max_interactions) continue;
 
       const Eigen::Vector3d x = b.origin + hit.distance * b.direction;
       const Eigen::Vector3d n = hit.normal.cast<double>();
@@ -158,7 +174,7 @@ std::vector<RadarPath> RadarPathTracer::Trace(const Eigen::Isometry3d& sensor_to
       const std::complex<double> r = te * k.r_te + (1 - te) * k.r_tm;
       const std::complex<double> tr = te * k.t_te + (1 - te) * k.t_tm;
       const Construction& construction = surfaces_.construction(hit.construction);
-      const double rho = RayleighRoughnessFactor(construction.roughness_rms_m, cos_i, wavelength_);
+      const double rho = RoughnessSpecularFactor(construction.roughness_rms_m, frequency_hz_, std::acos(cos_i));
       const double length = b.length + hit.distance;
       const Eigen::Vector3d reflected = b.direction - 2 * b.direction.dot(n) * n;
 
@@ -178,7 +194,7 @@ std::vector<RadarPath> RadarPathTracer::Trace(const Eigen::Isometry3d& sensor_to
             p.bounces = b.reflections + 1;
             p.last_element = hit.element;
             p.last_class = hit.semantic_class;
-            finish_path(p, b, x);
+            finish_path(p, b, -u_hat);
             diffuse.push_back(p);
             Ray shadow;
             shadow.origin = (x + kSurfaceOffset * n).cast<float>();
@@ -198,6 +214,7 @@ std::vector<RadarPath> RadarPathTracer::Trace(const Eigen::Isometry3d& sensor_to
           child.interactions = b.interactions + 1;
           child.element = hit.element;
           child.semantic_class = hit.semantic_class;
+          child.inside_element = -1;
           child.surfaces = MixSurface(b.surfaces, hit.element, n, x, false);
           next.push_back(child);
         }
@@ -210,6 +227,7 @@ std::vector<RadarPath> RadarPathTracer::Trace(const Eigen::Isometry3d& sensor_to
           child.origin = x - kSurfaceOffset * n;
           child.length = length;
           child.interactions = b.interactions + 1;
+          child.inside_element = hit.element;
           child.surfaces = MixSurface(b.surfaces, hit.element, n, x, true);
           next.push_back(child);
         }

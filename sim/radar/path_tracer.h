@@ -69,6 +69,7 @@ class RadarPathTracer {
  private:
   const EmbreeScene& scene_;
   PathTracerOptions options_;
+  double frequency_hz_;
   double wavelength_;
   SurfaceResponseTable surfaces_;
   std::vector<BeamRay> beam_;

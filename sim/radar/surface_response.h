@@ -1,7 +1,9 @@
 #pragma once
 // Radar reflection and transmission of every construction of a scene at the carrier frequency,
-// tabulated against the cosine of the incidence angle for both polarisations (transfer-matrix
-// method, sim/materials), so the path tracer looks them up instead of recomputing per hit.
+// tabulated against the incidence angle for both polarisations (transfer-matrix method,
+// sim/materials), so the path tracer looks them up instead of recomputing per hit. The table is
+// fine (0.09 degree steps by default): multi-layer walls with air gaps of many wavelengths
+// (a 75 mm stud cavity is 20 lambda) make the coefficients swing within a few degrees.
 
 #include <complex>
 #include <string>
@@ -19,9 +21,9 @@ struct SurfaceCoefficients {
 class SurfaceResponseTable {
  public:
   // One row per name of `construction_names` (a TriangleMesh's), at `frequency_hz`; `samples`
-  // points in cos(theta_i) over [0, 1]. Unknown names are an InputError.
+  // incidence angles evenly over [0, 90] degrees. Unknown names are an InputError.
   SurfaceResponseTable(const std::vector<std::string>& construction_names,
-                       const ConstructionLibrary& library, double frequency_hz, int samples = 91);
+                       const ConstructionLibrary& library, double frequency_hz, int samples = 1024);
 
   // Coefficients of construction `index` at |cos theta_i| (linear interpolation).
   SurfaceCoefficients At(uint16_t index, double cos_incidence) const;

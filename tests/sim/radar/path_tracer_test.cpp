@@ -1,0 +1,204 @@
+#include "sim/radar/path_tracer.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sim/materials/construction_response.h"
+#include "tests/sim/scene/embree/box_mesh.h"
+
+namespace millimap {
+namespace {
+
+constexpr double kFrequency = 79e9;
+constexpr double kLambda = 299792458.0 / kFrequency;
+
+ConstructionLibrary TestLibrary() {
+  ConstructionLibrary library;
+  Construction plate{"smooth_metal", SemanticClass::kOther, {{"metal", 0.002}}, {}, 0.0};
+  Construction rough{"rough_concrete", SemanticClass::kWall, {{"concrete", 0.2}}, {}, 0.001};
+  Construction smooth{"smooth_concrete", SemanticClass::kWall, {{"concrete", 0.2}}, {}, 0.0};
+  Construction stud{"stud_wall", SemanticClass::kWall,
+                    {{"plasterboard", 0.0125}, {"air", 0.075}, {"plasterboard", 0.0125}}, {}, 0.0};
+  for (const Construction& c : {plate, rough, smooth, stud}) library.Add(c);
+  return library;
+}
+
+PathTracerOptions Options() {
+  PathTracerOptions options;
+  options.beam.spacing_deg = 1.0;
+  return options;
+}
+
+// The strongest path with `bounces` reflections, or nullptr.
+const RadarPath* Strongest(const std::vector<RadarPath>& paths, int bounces) {
+  const RadarPath* best = nullptr;
+  for (const RadarPath& p : paths) {
+    if (p.bounces == bounces && (best == nullptr || std::abs(p.gain) > std::abs(best->gain))) best = &p;
+  }
+  return best;
+}
+
+TEST(RadarPathTracer, FlatPlateAtNormalIncidenceFollowsTheImageMethod) {
+  // A smooth metal plate 3 m ahead, 4 m x 4 m: the coherent echo has length 2R = 6 m and, by
+  // the image method (Friis over 2R), |gain| = |Gamma| lambda / (4 pi 2R).
+  TriangleMesh mesh;
+  testing::AddBox({3, -2, -2}, {3.002f, 2, 2}, "smooth_metal", "plate", SemanticClass::kOther, &mesh);
+  const auto scene = EmbreeScene::Create(mesh);
+  const ConstructionLibrary library = TestLibrary();
+  PathTracerOptions options = Options();
+  options.diffuse = false;
+  const RadarPathTracer tracer(*scene, library, kFrequency, options);
+  const auto paths = tracer.Trace(Eigen::Isometry3d::Identity(), Eigen::Vector3d::Zero());
+  const RadarPath* echo = Strongest(paths, 1);
+  ASSERT_NE(echo, nullptr);
+  const double gamma = std::abs(ConstructionCoefficients(*library.Find("smooth_metal"), kFrequency,
+                                                         0.0, Polarization::kTE).reflection);
+  EXPECT_NEAR(echo->length_m, 6.0, 0.005);
+  EXPECT_NEAR(std::abs(echo->gain), gamma * kLambda / (4 * M_PI * 6.0), 1e-3 * kLambda / (4 * M_PI * 6.0));
+  EXPECT_NEAR(echo->arrival.x(), 1.0, 1e-3);
+  // Exactly one coherent single-bounce path survives the reception-sphere de-duplication.
+  int single = 0;
+  for (const RadarPath& p : paths) single += p.bounces == 1;
+  EXPECT_EQ(single, 1);
+}
+
+TEST(RadarPathTracer, DopplerOfApproachingSensorIsTwoVOverLambda) {
+  TriangleMesh mesh;
+  testing::AddBox({3, -2, -2}, {3.002f, 2, 2}, "smooth_metal", "plate", SemanticClass::kOther, &mesh);
+  const auto scene = EmbreeScene::Create(mesh);
+  const ConstructionLibrary library = TestLibrary();
+  const RadarPathTracer tracer(*scene, library, kFrequency, Options());
+  const auto paths = tracer.Trace(Eigen::Isometry3d::Identity(), Eigen::Vector3d(0.5, 0, 0));
+  const RadarPath* echo = Strongest(paths, 1);
+  ASSERT_NE(echo, nullptr);
+  EXPECT_NEAR(echo->doppler_hz, 2 * 0.5 / kLambda, 0.01 * 2 * 0.5 / kLambda);
+}
+
+TEST(RadarPathTracer, SmoothSurfacesScatterNoDiffusePowerRoughOnesDo) {
+  // rho = 1 for zero roughness: every diffuse path has zero weight and is dropped.
+  for (const char* name : {"smooth_concrete", "rough_concrete"}) {
+    TriangleMesh mesh;
+    testing::AddBox({3, -2, -2}, {3.2f, 2, 2}, name, "wall", SemanticClass::kWall, &mesh);
+    const auto scene = EmbreeScene::Create(mesh);
+    const ConstructionLibrary library = TestLibrary();
+    PathTracerOptions options = Options();
+    options.specular = false;
+    const RadarPathTracer tracer(*scene, library, kFrequency, options);
+    const auto paths = tracer.Trace(Eigen::Isometry3d::Identity(), Eigen::Vector3d::Zero());
+    if (std::string(name) == "smooth_concrete") {
+      EXPECT_TRUE(paths.empty());
+    } else {
+      EXPECT_GT(paths.size(), 100u);
+    }
+  }
+}
+
+TEST(RadarPathTracer, DiffusePowerMatchesTheLobeIntegral) {
+  // For a large rough wall at distance R the diffuse paths sum, in power, to
+  //   sum_rays lambda^2 |R|^2 (1 - rho^2) p(psi) dOmega / (4 pi d)^2.
+  // With d ~ R/cos(delta) and psi = 2 delta for a ray at angle delta off the normal, the lobe
+  // sampled over the wall integrates to int p(2 delta) cos^2(delta) dOmega: checked against a
+  // direct numerical integral over the hemisphere (the wall spans +-80 degrees).
+  const double R = 2.0;
+  TriangleMesh mesh;
+  testing::AddBox({R, -12, -12}, {R + 0.2, 12, 12}, "rough_concrete", "wall", SemanticClass::kWall, &mesh);
+  const auto scene = EmbreeScene::Create(mesh);
+  const ConstructionLibrary library = TestLibrary();
+  PathTracerOptions options = Options();
+  options.specular = false;
+  options.transmission = false;
+  options.max_bounces = 1;
+  options.beam.azimuth_span_deg = 160;
+  options.beam.elevation_span_deg = 160;
+  const RadarPathTracer tracer(*scene, library, kFrequency, options);
+  const auto paths = tracer.Trace(Eigen::Isometry3d::Identity(), Eigen::Vector3d::Zero());
+  double total = 0;
+  for (const RadarPath& p : paths) total += std::norm(p.gain);
+  // Numerical integral with the same coefficients (normal incidence is not assumed: the
+  // incidence angle and its |R|, rho vary with delta).
+  const Construction& c = *library.Find("rough_concrete");
+  double expected = 0;
+  const int n = 400;
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      const double az = (-80 + 160 * (i + 0.5) / n) * M_PI / 180;
+      const double el = (-80 + 160 * (j + 0.5) / n) * M_PI / 180;
+      const double d_el = 160.0 / n * M_PI / 180;
+      const double d_omega = d_el * d_el * std::cos(el);
+      const Eigen::Vector3d dir(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+      const double cos_i = dir.x();
+      const double d = R / cos_i;
+      const double theta = std::acos(cos_i);
+      const auto te = ConstructionCoefficients(c, kFrequency, theta, Polarization::kTE).reflection;
+      const auto tm = ConstructionCoefficients(c, kFrequency, theta, Polarization::kTM).reflection;
+      const Eigen::Vector3d s = dir.cross(Eigen::Vector3d(-1, 0, 0));
+      const double share = s.norm() < 1e-9 ? 1.0 : std::pow(Eigen::Vector3d(0, 0, 1).dot(s.normalized()), 2);
+      const double r2 = std::norm(share * te + (1 - share) * tm);
+      const double rho = RoughnessSpecularFactor(c.roughness_rms_m, kFrequency, theta);
+      const double cos_psi = 2 * cos_i * cos_i - 1;  // psi = 2 delta
+      const double lobe = (4 + 1) / (4 * M_PI) * std::pow(0.5 * (1 + cos_psi), 4);
+      expected += kLambda * kLambda * r2 * (1 - rho * rho) * lobe * d_omega / std::pow(4 * M_PI * d, 2);
+    }
+  }
+  EXPECT_NEAR(total / expected, 1.0, 0.03);
+}
+
+TEST(RadarPathTracer, CorridorGivesMultibounceGhostsBehindTheWalls) {
+  // A corridor 2 m wide along x, smooth walls at y = +-1, an end wall 8 m ahead, radar at the
+  // centre looking 30 degrees toward the left wall. Paths with two or more reflections land, at
+  // half their length along their arrival direction, beyond the surface they arrive from.
+  TriangleMesh mesh;
+  testing::AddBox({-1, 1, -1}, {9, 1.2f, 2}, "smooth_concrete", "left", SemanticClass::kWall, &mesh);
+  testing::AddBox({-1, -1.2f, -1}, {9, -1, 2}, "smooth_concrete", "right", SemanticClass::kWall, &mesh);
+  testing::AddBox({8, -1.2f, -1}, {8.2f, 1.2f, 2}, "smooth_concrete", "end", SemanticClass::kWall, &mesh);
+  const auto scene = EmbreeScene::Create(mesh);
+  const ConstructionLibrary library = TestLibrary();
+  const RadarPathTracer tracer(*scene, library, kFrequency, Options());
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear() = Eigen::AngleAxisd(30 * M_PI / 180, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const auto paths = tracer.Trace(pose, Eigen::Vector3d::Zero());
+  int ghosts_behind = 0;
+  for (const RadarPath& p : paths) {
+    if (p.bounces < 2) continue;
+    const Eigen::Vector3d apparent = pose * (0.5 * p.length_m * p.arrival);
+    RayHit first = scene->Intersect({Eigen::Vector3f::Zero(), (pose.linear() * p.arrival).cast<float>()});
+    ASSERT_TRUE(first.hit);
+    EXPECT_GT(apparent.norm(), first.distance - 1e-3) << p.ToString();
+    ghosts_behind += apparent.norm() > first.distance + 0.3;
+  }
+  EXPECT_GT(ghosts_behind, 0);
+}
+
+TEST(RadarPathTracer, TransmissionThroughStudWallReachesThePlateBehind) {
+  // Stud wall at 2 m, metal plate at 4 m: the coherent echo of the plate crosses the stud wall
+  // twice, so |gain| = |T|^2 |Gamma_metal| lambda / (4 pi L) with L ~ 8 m, T and Gamma at the
+  // captured ray's incidence angle (within a degree of normal; the stud wall's resonant air gap
+  // makes T vary by about 1 % per degree there).
+  TriangleMesh mesh;
+  testing::AddBox({2, -3, -3}, {2.1f, 3, 3}, "stud_wall", "stud", SemanticClass::kWall, &mesh);
+  testing::AddBox({4, -3, -3}, {4.002f, 3, 3}, "smooth_metal", "plate", SemanticClass::kOther, &mesh);
+  const auto scene = EmbreeScene::Create(mesh);
+  const ConstructionLibrary library = TestLibrary();
+  PathTracerOptions options = Options();
+  options.diffuse = false;
+  const RadarPathTracer tracer(*scene, library, kFrequency, options);
+  const auto paths = tracer.Trace(Eigen::Isometry3d::Identity(), Eigen::Vector3d::Zero());
+  int found = 0;
+  for (const RadarPath& p : paths) {
+    if (p.bounces != 1 || std::abs(p.length_m - 8.0) > 0.01) continue;
+    ++found;
+    const double theta = std::acos(p.arrival.x());
+    EXPECT_LT(theta, 1.0 * M_PI / 180);
+    const double t = std::abs(ConstructionCoefficients(*library.Find("stud_wall"), kFrequency, theta,
+                                                       Polarization::kTE).transmission);
+    const double g = std::abs(ConstructionCoefficients(*library.Find("smooth_metal"), kFrequency,
+                                                       theta, Polarization::kTE).reflection);
+    EXPECT_NEAR(std::abs(p.gain) / (t * t * g * kLambda / (4 * M_PI * p.length_m)), 1.0, 2e-3);
+    EXPECT_EQ(p.last_class, SemanticClass::kOther);
+  }
+  EXPECT_EQ(found, 1);
+}
+
+}  // namespace
+}  // namespace millimap
