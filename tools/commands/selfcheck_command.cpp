@@ -3,6 +3,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <functional>
@@ -10,6 +11,10 @@
 #include <vector>
 
 #include "models/map_prior.h"
+#include "sim/scene/embree_scene.h"
+#include "sim/scene/extrude.h"
+#include "sim/scene/floor_plan_io.h"
+#include "tools/config/construction_config.h"
 #include "sim/core/config_node.h"
 #include "sim/core/error.h"
 #include "tools/commands/commands.h"
@@ -33,6 +38,27 @@ std::string CheckBundledConfigs() {
     ++count;
   }
   return count > 0 ? "" : "no YAML files in " + dir;
+}
+
+std::string CheckEmbreeOnBundledScene() {
+  // scenes/corridor.yaml: the corridor's centre line is y = 1 m and its west end wall (the outer
+  // shell, 0.3 m thick, centred on x = 0) has its inner face at x = 0.15 m. A ray from
+  // (5, 1, 1.2) toward -x therefore hits at exactly 4.85 m.
+  const ConstructionLibrary library = config::LoadBundledConstructionLibrary();
+  const FloorPlan plan = LoadValidFloorPlan(config::DataDir() + "/scenes/corridor.yaml", library);
+  const auto scene = EmbreeScene::Create(ExtrudeFloorPlan(plan, library));
+  Ray ray;
+  ray.origin = Eigen::Vector3f(5, 1, 1.2f);
+  ray.direction = Eigen::Vector3f(-1, 0, 0);
+  const RayHit hit = scene->Intersect(ray);
+  if (!hit.hit) return "the ray missed the corridor's end wall";
+  if (std::abs(hit.distance - 4.85f) > 1e-4f) {
+    return "hit at " + std::to_string(hit.distance) + " m, expected 4.85 m";
+  }
+  if (scene->mesh().construction_names[hit.construction] != "concrete_block_plaster") {
+    return "hit construction " + scene->mesh().construction_names[hit.construction];
+  }
+  return "";
 }
 
 std::string CheckOpenCvPng() {
@@ -61,6 +87,7 @@ int RunSelfcheck() {
   const std::vector<Check> checks = {
       {"bundled configs parse", CheckBundledConfigs},
       {"OpenCV PNG round trip", CheckOpenCvPng},
+      {"Embree ray on scenes/corridor.yaml", CheckEmbreeOnBundledScene},
       {"libtorch " + models::TorchVersion() + " map-prior loss", CheckTorchMapPrior},
   };
   int failures = 0;
