@@ -11,6 +11,8 @@
 #include <cstdint>
 #include <string>
 
+#include <Eigen/Geometry>
+
 namespace millimap {
 
 enum class CellState : uint8_t { kFree = 0, kOccupied = 1, kUnknown = 2 };
@@ -40,6 +42,19 @@ struct RosMap {
   Eigen::Vector3d origin{0, 0, 0};      // x, y, yaw of the lower-left pixel's corner
   MapThresholds thresholds;
   std::string mode = "trinary";         // trinary, scale or raw
+
+  int width() const { return image.cols; }
+  int height() const { return image.rows; }
+  // World (x, y) of the centre of pixel (col, row); row 0 is the top (largest y); the origin's
+  // yaw rotates the image about the origin, as map_server's origin does.
+  Eigen::Vector2d PixelCenter(int col, int row) const;
+  // The pixel (col, row) that contains world point p; it may lie outside the image.
+  Eigen::Vector2i WorldToPixel(const Eigen::Vector2d& p) const;
+  bool Contains(const Eigen::Vector2i& pixel) const;
+  // map_server's reading of pixel (col, row) with this map's thresholds.
+  CellState Cell(int col, int row) const;
+  // "RosMap 540 x 587 px, 0.1 m/px, origin (0, 0, 0)".
+  std::string ToString() const;
 };
 
 }  // namespace millimap
