@@ -3,18 +3,17 @@
 // configs/mesh_materials.yaml):
 //   default: stud_wall            # optional
 //   rules:
-//     - {pattern: "*glass*", construction: glass_pane}
+//     - {pattern: "*glass*", construction: glass_6mm}
+// The parser itself is ParseMeshMaterialTable in sim/scene/mesh_scene_io.h, because mesh-scene
+// files (a scene format, read inside sim/) may embed a table.
 
 #include <string>
 
-#include "sim/core/config_node.h"
 #include "sim/scene/mesh_import.h"
 
 namespace millimap::config {
 
 // Reads the table at `path`; an InputError naming the file, line and key for a bad one.
 MeshMaterialTable LoadMeshMaterialTable(const std::string& path);
-// The same from a parsed node (for files that embed a table).
-MeshMaterialTable ParseMeshMaterialTable(const ConfigNode& node);
 
 }  // namespace millimap::config

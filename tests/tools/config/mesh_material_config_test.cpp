@@ -5,6 +5,7 @@
 #include <string>
 
 #include "sim/core/error.h"
+#include "sim/scene/mesh_scene_io.h"
 
 namespace millimap::config {
 namespace {

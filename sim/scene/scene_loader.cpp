@@ -1,0 +1,24 @@
+#include "sim/scene/scene_loader.h"
+
+#include "sim/core/config_node.h"
+#include "sim/scene/extrude.h"
+#include "sim/scene/floor_plan_io.h"
+#include "sim/scene/mesh_import.h"
+#include "sim/scene/mesh_scene_io.h"
+
+namespace millimap {
+
+TriangleMesh LoadSceneMesh(const std::string& path, const ConstructionLibrary& library) {
+  const ConfigNode root = ConfigNode::LoadFile(path);
+  if (IsMeshScene(root)) {
+    const MeshSceneFile scene = ParseMeshScene(root);
+    TriangleMesh mesh = LoadMesh(scene.mesh_path, scene.table, scene.options);
+    // Name the file whose table chose the construction when the library lacks one.
+    AssignSemanticClasses(library, scene.materials_path.empty() ? path : scene.materials_path,
+                          &mesh);
+    return mesh;
+  }
+  return ExtrudeFloorPlan(LoadValidFloorPlan(path, library), library);
+}
+
+}  // namespace millimap
