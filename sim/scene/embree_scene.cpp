@@ -15,10 +15,19 @@ namespace {
 using embree::SharedDevice;
 using embree::ThrowIfEmbreeError;
 
-// The batched kernel used for RayBatchKernel::kDefault. Measured on the 2-core AMD EPYC
-// (AVX-512) build machine, one thread, 300k-triangle scene of random boxes, random rays: see
-// the report in the commit history; 16-wide packets were the fastest there.
-constexpr RayBatchKernel kFastestKernel = RayBatchKernel::kPacket16;
+// The batched kernels used for RayBatchKernel::kDefault. Measured with one query thread on the
+// shared 2-core AMD EPYC build machine (AVX-512; Embree 3.13.5), 300k triangles of random boxes,
+// 100k rays, robust scene, thread CPU time, best of 15 rounds (Mrays/s, medium / high quality):
+//                      single      packet 8    packet 16   stream 1M
+//   Intersect random   1.03/0.91   1.19/1.05   1.19/1.02   1.17/1.07
+//   Intersect scan     4.67/4.84   5.60/5.65   5.55/5.71   5.39/5.61
+//   Occluded  random   1.99/1.82   2.10/1.80   2.06/1.85   2.11/1.93
+//   Occluded  scan     7.14/7.16   9.37/9.48   9.44/9.55   11.64/12.43
+// ("scan": a lidar-like sweep from one origin, in azimuth order.) Batches gain 10-20 % for
+// closest hits, where packets of 8 and 16 and the stream tie; for shadow rays the stream
+// interface is clearly fastest on coherent rays and never slower.
+constexpr RayBatchKernel kFastestIntersectKernel = RayBatchKernel::kPacket16;
+constexpr RayBatchKernel kFastestOccludedKernel = RayBatchKernel::kStream;
 
 // Rays per call of the stream interface rtcIntersect1M; a small block keeps it in cache.
 constexpr int kStreamBlock = 256;
@@ -308,7 +317,7 @@ bool EmbreeScene::Occluded(const Ray& ray) const {
 void EmbreeScene::Intersect(const std::vector<Ray>& rays, std::vector<RayHit>* hits,
                             RayBatchKernel kernel) const {
   hits->resize(rays.size());
-  if (kernel == RayBatchKernel::kDefault) kernel = kFastestKernel;
+  if (kernel == RayBatchKernel::kDefault) kernel = kFastestIntersectKernel;
   switch (kernel) {
     case RayBatchKernel::kPacket8: impl_->IntersectPackets<8>(rays, hits); break;
     case RayBatchKernel::kStream: impl_->IntersectStream(rays, hits); break;
@@ -319,7 +328,7 @@ void EmbreeScene::Intersect(const std::vector<Ray>& rays, std::vector<RayHit>* h
 void EmbreeScene::Occluded(const std::vector<Ray>& rays, std::vector<uint8_t>* occluded,
                            RayBatchKernel kernel) const {
   occluded->resize(rays.size());
-  if (kernel == RayBatchKernel::kDefault) kernel = kFastestKernel;
+  if (kernel == RayBatchKernel::kDefault) kernel = kFastestOccludedKernel;
   switch (kernel) {
     case RayBatchKernel::kPacket8: impl_->OccludedPackets<8>(rays, occluded); break;
     case RayBatchKernel::kStream: impl_->OccludedStream(rays, occluded); break;

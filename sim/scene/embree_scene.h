@@ -37,10 +37,11 @@ struct RayHit {
 
 // How the acceleration structure is built.
 struct EmbreeSceneOptions {
-  // Higher quality builds more slowly and traces faster. "low", "medium" or "high" in configs;
-  // see the build figures in embree_scene.cpp.
+  // Embree's BVH build quality. Low builds fastest and traces slowest; with `robust` set, high
+  // traced no faster than medium in our measurements (embree_scene.cpp), and without it, high
+  // (spatial splits) built 4-8x slower than medium, so medium is the default.
   enum class Quality { kLow, kMedium, kHigh };
-  Quality quality = Quality::kHigh;
+  Quality quality = Quality::kMedium;
   // Watertight intersection (RTC_SCENE_FLAG_ROBUST): rays through shared edges and vertices of
   // a closed mesh cannot slip between two triangles. A radar or lidar ray leaking through a
   // wall corner would be a false path, so this is on by default.
@@ -49,8 +50,8 @@ struct EmbreeSceneOptions {
 
 // How the batched queries trace: Embree ray packets of 8 or 16 (SOA), or its ray-stream
 // interface rtcIntersect1M over arrays of single rays. All give the same hits as the single-ray
-// queries; they differ only in speed (kDefault is the fastest we measured on a CPU with
-// AVX-512, see embree_scene.cpp).
+// queries; they differ only in speed. kDefault is the fastest we measured on a CPU with AVX-512
+// (embree_scene.cpp): 16-wide packets for Intersect, the stream for Occluded.
 enum class RayBatchKernel { kDefault, kPacket8, kPacket16, kStream };
 
 class EmbreeScene {

@@ -279,16 +279,19 @@ TEST(EmbreeSceneTest, ConcurrentQueriesGiveTheSerialResults) {
   }
 }
 
-TEST(EmbreeSceneTest, EveryBuildQualityGivesTheSameHits) {
+TEST(EmbreeSceneTest, EveryBuildQualityAndRobustnessGivesTheSameHits) {
   const RandomScene random = MakeRandomScene(100, 1000, 17);
   const auto reference = EmbreeScene::Create(random.mesh);
-  for (auto quality : {EmbreeSceneOptions::Quality::kLow, EmbreeSceneOptions::Quality::kMedium}) {
+  for (auto quality : {EmbreeSceneOptions::Quality::kLow, EmbreeSceneOptions::Quality::kHigh}) {
     EmbreeSceneOptions options;
     options.quality = quality;
-    const auto scene = EmbreeScene::Create(random.mesh, options);
-    EXPECT_GE(scene->build_seconds(), 0.0);
-    for (size_t i = 0; i < random.rays.size(); ++i) {
-      ExpectSameHit(reference->Intersect(random.rays[i]), scene->Intersect(random.rays[i]), i);
+    for (bool robust : {true, false}) {
+      options.robust = robust;
+      const auto scene = EmbreeScene::Create(random.mesh, options);
+      EXPECT_GE(scene->build_seconds(), 0.0);
+      for (size_t i = 0; i < random.rays.size(); ++i) {
+        ExpectSameHit(reference->Intersect(random.rays[i]), scene->Intersect(random.rays[i]), i);
+      }
     }
   }
 }
