@@ -18,9 +18,10 @@ std::string Resolve(const std::string& file, const std::string& path) {
   return (fs::path(file).parent_path() / p).lexically_normal().string();
 }
 
-// `target` relative to the folder `base_dir` (both relative to the working directory or
-// absolute).
+// How a scene file in `base_dir` names `target`: an absolute path stays absolute; a relative
+// one (to the working directory) becomes relative to `base_dir`.
 std::string RelativeTo(const std::string& target, const fs::path& base_dir) {
+  if (fs::path(target).is_absolute()) return fs::path(target).lexically_normal().string();
   const fs::path absolute_target = fs::absolute(target).lexically_normal();
   const fs::path absolute_base = fs::absolute(base_dir).lexically_normal();
   const fs::path relative = absolute_target.lexically_relative(absolute_base);
@@ -101,7 +102,7 @@ void SaveMeshScene(const std::string& path, const std::string& mesh_path,
                                                             : fs::path(path).parent_path();
   std::ostringstream yaml;
   yaml.precision(17);
-  yaml << "# Mesh scene (schema: sim/scene/mesh_scene_io.h); paths are relative to this file.\n"
+  yaml << "# Mesh scene (schema: sim/scene/mesh_scene_io.h); relative paths start at this file's folder.\n"
        << "mesh: " << Quoted(RelativeTo(mesh_path, dir)) << "           # the mesh file\n"
        << "materials: " << Quoted(RelativeTo(materials_path, dir))
        << "      # mesh material table: part names -> constructions\n"

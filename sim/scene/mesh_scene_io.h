@@ -33,8 +33,9 @@ MeshSceneFile ParseMeshScene(const ConfigNode& root);
 // The material table from its YAML node (the top of a table file, or an inline `materials`).
 MeshMaterialTable ParseMeshMaterialTable(const ConfigNode& node);
 
-// Writes a mesh scene at `path` (atomically) referring to `mesh_path` and `materials_path`
-// (as given, relative to the working directory) by paths relative to `path`'s folder.
+// Writes a mesh scene at `path` (atomically) referring to `mesh_path` and `materials_path`:
+// absolute ones as they are, relative ones (to the working directory) rewritten relative to
+// `path`'s folder.
 void SaveMeshScene(const std::string& path, const std::string& mesh_path,
                    const std::string& materials_path, const MeshImportOptions& options);
 

@@ -6,6 +6,7 @@
 
 #include "sim/core/error.h"
 #include "sim/scene/mesh_scene_io.h"
+#include "tools/config/construction_config.h"
 
 namespace millimap::config {
 namespace {
@@ -60,6 +61,12 @@ TEST(MeshMaterialConfigTest, BundledExampleLoads) {
   EXPECT_EQ(table.ConstructionFor("", "LiftDoor_2", ""), "steel_lift_door");
   EXPECT_EQ(table.ConstructionFor("", "", "door.001"), "hollow_wood_door");
   EXPECT_EQ(table.ConstructionFor("Material.002", "Cube", "Cube"), "stud_wall");
+  // Every construction the example names is in the bundled library.
+  const ConstructionLibrary library = LoadBundledConstructionLibrary();
+  EXPECT_NO_THROW(library.Require(table.default_construction, "mesh_materials.yaml"));
+  for (const MeshMaterialRule& rule : table.rules) {
+    EXPECT_NO_THROW(library.Require(rule.construction, "mesh_materials.yaml")) << rule.pattern;
+  }
 }
 
 }  // namespace

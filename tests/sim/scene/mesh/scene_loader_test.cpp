@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <string>
 
 #include "sim/core/error.h"
@@ -31,9 +32,14 @@ TEST(SceneLoaderTest, MeshSceneLoadsWithTableFileAndClasses) {
   WriteText(dir + "/pane.obj", kPaneObj);
   WriteText(dir + "/table.yaml", "default: stud_wall\nrules:\n"
                                  "  - {pattern: \"Glass\", construction: glass_6mm}\n");
-  // Save from another working-directory-relative spelling, load back through the loader.
+  // Save with the mesh named relative to the working directory and the table absolute, into a
+  // subfolder; the scene must find both from there.
   MeshImportOptions options;
-  SaveMeshScene(dir + "/sub/scene.yaml", dir + "/pane.obj", dir + "/table.yaml", options);
+  const std::string relative_mesh = std::filesystem::relative(dir + "/pane.obj").string();
+  SaveMeshScene(dir + "/sub/scene.yaml", relative_mesh, dir + "/table.yaml", options);
+  const MeshSceneFile saved = ParseMeshScene(ConfigNode::LoadFile(dir + "/sub/scene.yaml"));
+  EXPECT_TRUE(std::filesystem::equivalent(saved.mesh_path, dir + "/pane.obj"));
+  EXPECT_EQ(saved.materials_path, dir + "/table.yaml");
   const TriangleMesh mesh = LoadSceneMesh(dir + "/sub/scene.yaml", testing::TestLibrary());
   ASSERT_EQ(mesh.num_triangles(), 2u);
   for (const TriangleTag& tag : mesh.tags) {
