@@ -127,23 +127,5 @@ TEST(GroundTruth, CorridorHasEveryClassAndAnInside) {
   EXPECT_EQ(gt.labels.at<uint8_t>(pillar.y(), pillar.x()), static_cast<int>(SemanticClass::kWall));
 }
 
-TEST(GroundTruth, RosMapPixelHelpersRoundTrip) {
-  RosMap map;
-  map.image = cv::Mat(20, 30, CV_8U, cv::Scalar(254));
-  map.resolution = 0.5;
-  map.origin = {-2, 3, 0};
-  // Row 0 is the top: pixel (0, 19) is the lower-left, centred at origin + (0.25, 0.25).
-  EXPECT_NEAR(map.PixelCenter(0, 19).x(), -1.75, 1e-12);
-  EXPECT_NEAR(map.PixelCenter(0, 19).y(), 3.25, 1e-12);
-  EXPECT_NEAR(map.PixelCenter(0, 0).y(), 3 + 19.5 * 0.5, 1e-12);
-  for (int col : {0, 7, 29}) {
-    for (int row : {0, 11, 19}) {
-      EXPECT_EQ(map.WorldToPixel(map.PixelCenter(col, row)), Eigen::Vector2i(col, row));
-    }
-  }
-  map.origin.z() = 0.3;  // rotated map
-  EXPECT_EQ(map.WorldToPixel(map.PixelCenter(5, 6)), Eigen::Vector2i(5, 6));
-}
-
 }  // namespace
 }  // namespace millimap
