@@ -234,14 +234,16 @@ GroundTruth RasteriseGroundTruth(const TriangleMesh& mesh, const GroundTruthOpti
     for (double level : levels) {
       const std::vector<Segment> segments = SliceSegments(mesh, c, level, grid);
       FillInterior(segments, grid, &mask);
-      MarkOutline(segments, grid, &mask);
+      if (options.mark_outlines) MarkOutline(segments, grid, &mask);
     }
     truth.labels.setTo(static_cast<uint8_t>(c), mask & (truth.labels == kNoLabel));
     occupied |= mask;
   }
   cv::Mat barrier = occupied.clone();
-  const int k = static_cast<int>(std::ceil(options.seal_gap / grid.resolution)) + 1;
-  if (options.seal_gap > 0 && k > 1) {
+  // An odd (centred) square of side >= gap + 1 cells closes gaps up to `seal_gap`.
+  const int gap = static_cast<int>(std::ceil(options.seal_gap / grid.resolution));
+  const int k = 2 * ((gap + 1) / 2) + 1;
+  if (options.seal_gap > 0 && gap > 0) {
     cv::morphologyEx(occupied, barrier, cv::MORPH_CLOSE,
                      cv::getStructuringElement(cv::MORPH_RECT, cv::Size(k, k)));
   }

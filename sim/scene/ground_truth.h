@@ -29,6 +29,8 @@ struct GroundTruthOptions {
   double seal_gap = 1.0;     // m; gaps up to about this wide (open doorways) are closed for the
                              // outside flood fill only, so an open exterior door does not make
                              // the building "outside"; 0 turns sealing off
+  bool mark_outlines = true;  // true: a cell is occupied when a cross-section overlaps any of it
+                              // (thin panes show); false: only when it covers the cell's centre
   // A fixed grid (e.g. another map's, to compare cells): used when grid_width and grid_height
   // are > 0; otherwise the grid spans the mesh's bounds plus `margin`.
   int grid_width = 0;                 // cells

@@ -20,6 +20,7 @@ bool RosMapImportOptions::IsValid(std::string* error) const {
   if (construction.empty()) return fail("construction: must name a construction");
   if (!(wall_height > 0)) return fail("wall_height: must be > 0 m");
   if (!(min_blob_area >= 0)) return fail("min_blob_area: must be >= 0 m^2");
+  if (!(bridge_gap >= 0)) return fail("bridge_gap: must be >= 0 m");
   if (!(simplify_tolerance >= 0)) return fail("simplify_tolerance: must be >= 0 pixels");
   if (!(min_thickness >= 0)) return fail("min_thickness: must be >= 0 m");
   return true;
@@ -60,8 +61,16 @@ FloorPlan ImportRosMap(const RosMap& map, const RosMapImportOptions& options,
   RosMapImportStats* st = stats != nullptr ? stats : &local;
   *st = RosMapImportStats{};
   const double res = map.resolution;
-  const int min_pixels = static_cast<int>(std::ceil(options.min_blob_area / (res * res)));
-  const cv::Mat occupied = OccupiedWithoutSpeckle(map, std::max(1, min_pixels), st);
+  const int min_pixels = static_cast<int>(std::ceil(options.min_blob_area / (res * res) - 1e-9));
+  cv::Mat occupied = OccupiedWithoutSpeckle(map, std::max(1, min_pixels), st);
+  const int bridge = static_cast<int>(std::round(options.bridge_gap / res));
+  if (bridge > 0) {
+    // Closing with a square of odd side 2 ceil(g / 2) + 1 (odd, so it is centred and shifts
+    // nothing) joins cells up to g empty pixels apart.
+    const int side = 2 * ((bridge + 1) / 2) + 1;
+    cv::morphologyEx(occupied, occupied, cv::MORPH_CLOSE,
+                     cv::getStructuringElement(cv::MORPH_RECT, cv::Size(side, side)));
+  }
 
   // Distance of each occupied pixel's centre to the nearest free pixel's centre, in pixels:
   // a wall k pixels wide has about (k + 1) / 2 at its centre line, so width = 2 d - 1.

@@ -17,8 +17,13 @@ struct RosMapImportOptions {
   std::string name = "imported";                     // the plan's name
   std::string construction = "concrete_block_plaster";  // of every wall and object
   double wall_height = 2.5;       // m, also the ceiling height
-  double min_blob_area = 0.05;    // m^2; occupied 8-connected blobs smaller than this are dropped
-  double simplify_tolerance = 1.0;  // pixels; Douglas-Peucker tolerance of the centre lines
+  double min_blob_area = 0.01;    // m^2; occupied 8-connected blobs smaller than this are dropped
+                                  // (0.01: single pixels of a 0.1 m map are kept, since SLAM maps
+                                  // such as willow-full draw many walls as dotted scan points)
+  double bridge_gap = 0.0;        // m; gaps up to this wide between occupied cells are closed
+                                  // (morphological closing) before vectorising, so dotted walls
+                                  // become continuous; 0 keeps the map's cells as they are
+  double simplify_tolerance = 0.5;  // pixels; Douglas-Peucker tolerance of the centre lines
   double min_thickness = 0.0;     // m; walls are at least this thick (0: one pixel)
 
   bool IsValid(std::string* error) const;

@@ -17,7 +17,8 @@ namespace {
 
 // Imports `map`, checks the plan is valid, and returns the IoU of the occupied cells of its
 // ground-truth raster (on the map's own grid) with the map's.
-double ImportIoU(const RosMap& map, const std::string& name, FloorPlan* plan_out = nullptr) {
+double ImportIoU(const RosMap& map, const std::string& name, FloorPlan* plan_out = nullptr,
+                 bool mark_outlines = true) {
   const auto t0 = std::chrono::steady_clock::now();
   RosMapImportStats stats;
   const FloorPlan plan = ImportRosMap(map, {}, &stats);
@@ -25,15 +26,18 @@ double ImportIoU(const RosMap& map, const std::string& name, FloorPlan* plan_out
   ValidateFloorPlan(plan, lib, name);
   const auto t1 = std::chrono::steady_clock::now();
   const TriangleMesh mesh = ExtrudeFloorPlan(plan, lib);
-  const GroundTruth gt = RasteriseGroundTruth(mesh, OptionsOnGridOf(map));
+  GroundTruthOptions options = OptionsOnGridOf(map);
+  options.mark_outlines = mark_outlines;
+  const GroundTruth gt = RasteriseGroundTruth(mesh, options);
   const auto t2 = std::chrono::steady_clock::now();
   const double iou = OccupiedIoU(gt.occupancy, map);
   std::printf("%s: %d blobs kept, %d dropped, %d walls, %d objects, %d splits, %zu triangles; "
-              "import %.0f ms, extrude + raster %.0f ms; occupied IoU %.4f\n",
+              "import %.0f ms, extrude + raster %.0f ms; occupied IoU %.4f (%s)\n",
               name.c_str(), stats.blobs_kept, stats.blobs_dropped, stats.walls, stats.objects,
               stats.chains_split, mesh.num_triangles(),
               std::chrono::duration<double, std::milli>(t1 - t0).count(),
-              std::chrono::duration<double, std::milli>(t2 - t1).count(), iou);
+              std::chrono::duration<double, std::milli>(t2 - t1).count(), iou,
+              mark_outlines ? "cells touched" : "cell centres covered");
   if (plan_out != nullptr) *plan_out = plan;
   return iou;
 }
@@ -60,7 +64,9 @@ TEST(RosMapImport, SpeckleIsDropped) {
   map.image.at<uint8_t>(3, 3) = kOccupiedPixel;  // 0.01 m^2 < 0.05 m^2
   cv::line(map.image, {2, 10}, {17, 10}, cv::Scalar(kOccupiedPixel));
   RosMapImportStats stats;
-  const FloorPlan plan = ImportRosMap(map, {}, &stats);
+  RosMapImportOptions options;
+  options.min_blob_area = 0.05;
+  const FloorPlan plan = ImportRosMap(map, options, &stats);
   EXPECT_EQ(stats.blobs_dropped, 1);
   EXPECT_EQ(stats.blobs_kept, 1);
   ASSERT_EQ(plan.walls.size(), 1u);
@@ -74,12 +80,17 @@ TEST(RosMapImport, SpeckleIsDropped) {
 
 TEST(RosMapImport, WillowGarageImportsIntoAValidScene) {
   const RosMap map = LoadRosMap(std::string(MILLIMAP_SHARED_DIR) + "/floorplans/willow-full.yaml");
-  EXPECT_GT(ImportIoU(map, "willow-full"), 0.0);
+  // Measured 0.689 with cells touched by a wall counted, 0.717 with covered centres only; the
+  // loss is mostly walls 2 pixels wide, whose one-pixel centre line gets width 1 pixel.
+  EXPECT_GT(ImportIoU(map, "willow-full"), 0.65);
+  EXPECT_GT(ImportIoU(map, "willow-full", nullptr, false), 0.68);
 }
 
 TEST(RosMapImport, SmallHouseImportsIntoAValidScene) {
   const RosMap map = LoadRosMap(std::string(MILLIMAP_SHARED_DIR) + "/floorplans/small_house.yaml");
-  EXPECT_GT(ImportIoU(map, "small_house"), 0.0);
+  // Measured 0.917 (cells touched) and 0.926 (centres covered).
+  EXPECT_GT(ImportIoU(map, "small_house"), 0.88);
+  EXPECT_GT(ImportIoU(map, "small_house", nullptr, false), 0.9);
 }
 
 }  // namespace
