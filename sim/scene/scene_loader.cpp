@@ -1,10 +1,12 @@
 #include "sim/scene/scene_loader.h"
 
 #include "sim/core/config_node.h"
+#include "sim/core/ros_map_io.h"
 #include "sim/scene/extrude.h"
 #include "sim/scene/floor_plan_io.h"
 #include "sim/scene/mesh_import.h"
 #include "sim/scene/mesh_scene_io.h"
+#include "sim/scene/ros_map_import.h"
 
 namespace millimap {
 
@@ -17,6 +19,13 @@ TriangleMesh LoadSceneMesh(const std::string& path, const ConstructionLibrary& l
     AssignSemanticClasses(library, scene.materials_path.empty() ? path : scene.materials_path,
                           &mesh);
     return mesh;
+  }
+  if (root.IsMap() && root.Has("image") && root.Has("resolution")) {
+    // A ROS map_server map: vectorise its occupied cells into walls with the default options
+    // (every wall concrete_block_plaster, 2.5 m high), as `willow-full.yaml` needs.
+    const FloorPlan plan = ImportRosMap(LoadRosMap(path), RosMapImportOptions{});
+    ValidateFloorPlan(plan, library, path);
+    return ExtrudeFloorPlan(plan, library);
   }
   return ExtrudeFloorPlan(LoadValidFloorPlan(path, library), library);
 }

@@ -1,8 +1,10 @@
 #pragma once
 // One entry point for every scene file: a floor-plan YAML (schema: scenes/README.md), extruded
 // into walls, openings, objects and slabs; or a mesh-scene YAML (schema:
-// sim/scene/mesh_scene_io.h) naming a mesh file and its material table. A file with a
-// top-level `mesh` key is a mesh scene; anything else is read as a floor plan.
+// sim/scene/mesh_scene_io.h) naming a mesh file and its material table; or a ROS map_server map
+// YAML, vectorised into walls (ImportRosMap with default options) and extruded. A file with a
+// top-level `mesh` key is a mesh scene, one with `image` and `resolution` a ROS map; anything
+// else is read as a floor plan.
 
 #include <string>
 
