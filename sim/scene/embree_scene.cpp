@@ -26,6 +26,9 @@ using embree::ThrowIfEmbreeError;
 // ("scan": a lidar-like sweep from one origin, in azimuth order.) Batches gain 10-20 % for
 // closest hits, where packets of 8 and 16 and the stream tie; for shadow rays the stream
 // interface is clearly fastest on coherent rays and never slower.
+// Builds (process CPU time, robust, medium): 300k triangles 0.10-0.14 s, 504k 0.19 s; the
+// willow-full SLAM map (30,862 triangles once imported and extruded) 0.008 s CPU, 0.012 s wall.
+// Without robust, high quality took 0.49 s CPU for 300k (medium 0.09 s).
 constexpr RayBatchKernel kFastestIntersectKernel = RayBatchKernel::kPacket16;
 constexpr RayBatchKernel kFastestOccludedKernel = RayBatchKernel::kStream;
 

@@ -39,7 +39,7 @@ struct RayHit {
 struct EmbreeSceneOptions {
   // Embree's BVH build quality. Low builds fastest and traces slowest; with `robust` set, high
   // traced no faster than medium in our measurements (embree_scene.cpp), and without it, high
-  // (spatial splits) built 4-8x slower than medium, so medium is the default.
+  // (spatial splits) built 5-10x slower than medium (CPU time), so medium is the default.
   enum class Quality { kLow, kMedium, kHigh };
   Quality quality = Quality::kMedium;
   // Watertight intersection (RTC_SCENE_FLAG_ROBUST): rays through shared edges and vertices of
