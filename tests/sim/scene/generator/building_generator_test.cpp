@@ -9,7 +9,7 @@
 #include "sim/core/error.h"
 #include "sim/scene/floor_plan_io.h"
 #include "sim/scene/generator/shared_edges.h"
-#include "tests/sim/scene/generator/plan_grid.h"
+#include "tests/sim/scene/generator/reachability.h"
 #include "tests/sim/scene/test_library.h"
 
 namespace millimap {
@@ -39,9 +39,10 @@ double GrossAreaM2(const FloorPlan& plan) {
   return (hx - lx + outer.thickness) * (hy - ly + outer.thickness);
 }
 
-// Every check of one floor; "" when it passes. Doors (open or closed) and lift doors count as
-// passable; a flood from the first room must reach every free cell of every room, corridor and
-// lift, and neither the fenced atrium nor the outside.
+// Every check of one floor; "" when it passes: the layout tiles the interior, the plan passes
+// ValidateFloorPlan, and on its ground-truth map (doors and lift doors, open or closed, counted
+// as passable) a flood from the first room reaches every free cell of every room, corridor and
+// lift but not the fenced atrium; the outside is not free.
 std::string CheckFloor(const GeneratedFloor& floor, const ConstructionLibrary& library) {
   const FloorLayout& layout = floor.layout;
   const std::string tiling = CheckTiling(layout);
@@ -51,25 +52,33 @@ std::string CheckFloor(const GeneratedFloor& floor, const ConstructionLibrary& l
   } catch (const InputError& e) {
     return e.what();
   }
-  testing::PlanGrid grid(floor.plan, layout.interior);
+  testing::Reachability reach(floor.plan, layout.interior, library);
   const auto first_room = std::find_if(layout.spaces.begin(), layout.spaces.end(),
                                        [](const Space& s) { return s.kind == SpaceKind::kRoom; });
   if (first_room == layout.spaces.end()) return floor.plan.name + ": no room";
   const CmRect& start = first_room->rect;
-  grid.FloodFrom(Metres(start.x0 + start.x1) / 2, Metres(start.y0 + start.y1) / 2);
+  if (!reach.FloodFrom({Metres(start.x0 + start.x1) / 2, Metres(start.y0 + start.y1) / 2})) {
+    return floor.plan.name + ": the first room's centre is not free";
+  }
   for (size_t i = 0; i < layout.spaces.size(); ++i) {
     const Space& s = layout.spaces[i];
     const std::string where = floor.plan.name + ": " + ToString(s.kind) + " " + std::to_string(i) +
                               " " + s.rect.ToString();
-    const double cx = Metres(s.rect.x0 + s.rect.x1) / 2, cy = Metres(s.rect.y0 + s.rect.y1) / 2;
+    const Eigen::Vector2d centre(Metres(s.rect.x0 + s.rect.x1) / 2, Metres(s.rect.y0 + s.rect.y1) / 2);
     if (s.kind == SpaceKind::kAtrium) {
-      if (grid.Reached(grid.Row(cy), grid.Col(cx))) return where + ": reached past the handrails";
+      if (reach.Reached(centre)) return where + ": reached past the handrails";
       continue;
     }
-    const int unreached = grid.UnreachedFreeCells(s.rect, 0.2);
+    int free_cells = 0;
+    const int unreached = reach.UnreachedFreeCells(s.rect, 0.2, &free_cells);
     if (unreached > 0) return where + ": " + std::to_string(unreached) + " free cells not reached";
+    // Walls and furniture never fill more than half of a space.
+    const int cells = static_cast<int>((s.rect.Width() - 40) * (s.rect.Height() - 40) / 25);
+    if (2 * free_cells < cells) return where + ": only " + std::to_string(free_cells) + " free cells";
   }
-  if (grid.Reached(0, 0)) return floor.plan.name + ": the flood leaked outside";
+  if (reach.Free({Metres(layout.interior.x0) - 0.5, Metres(layout.interior.y0) - 0.5})) {
+    return floor.plan.name + ": the outside is free";
+  }
   return "";
 }
 
@@ -131,14 +140,17 @@ struct StyleCase {
 class HundredSeeds : public ::testing::TestWithParam<StyleCase> {};
 
 // 100 buildings of 4 floors: valid plans, tiled layouts, every room reachable through doors,
-// gross floor areas in the style's range (office ~275 m^2, rooms ~200 m^2 a floor).
-TEST_P(HundredSeeds, ValidConnectedAndSized) {
-  const StyleCase c = GetParam();
+// gross floor areas in the style's range (office ~275 m^2, rooms ~200 m^2 a floor). Checks
+// floor seed % 4 of each building, or every floor.
+void CheckHundredBuildings(const StyleCase& c, bool every_floor) {
   const ConstructionLibrary library = testing::TestLibrary();
   double min_area = 1e9, max_area = 0, total = 0;
   int floors = 0;
   for (uint64_t seed = 0; seed < 100; ++seed) {
-    for (const GeneratedFloor& floor : GenerateBuildingFloors(Options(c.style, seed))) {
+    const std::vector<GeneratedFloor> building = GenerateBuildingFloors(Options(c.style, seed));
+    for (size_t level = 0; level < building.size(); ++level) {
+      if (!every_floor && level != seed % building.size()) continue;
+      const GeneratedFloor& floor = building[level];
       ASSERT_EQ(CheckFloor(floor, library), "") << "seed " << seed;
       const double area = GrossAreaM2(floor.plan);
       min_area = std::min(min_area, area), max_area = std::max(max_area, area);
@@ -150,6 +162,10 @@ TEST_P(HundredSeeds, ValidConnectedAndSized) {
   std::printf("%s: gross floor area %.1f to %.1f m^2, mean %.1f over %d floors\n",
               ToString(c.style), min_area, max_area, total / floors, floors);
 }
+
+TEST_P(HundredSeeds, OneFloorEachValidConnectedAndSized) { CheckHundredBuildings(GetParam(), false); }
+
+TEST_P(HundredSeeds, SlowEveryFloorValidConnectedAndSized) { CheckHundredBuildings(GetParam(), true); }
 
 INSTANTIATE_TEST_SUITE_P(Styles, HundredSeeds,
                          ::testing::Values(StyleCase{BuildingStyle::kOffice, 250, 300},
