@@ -102,6 +102,16 @@ TEST(BuildingGenerator, FloorsShareTheFootprintButNotTheInterior) {
   }
 }
 
+TEST(BuildingGenerator, StyleNamesRoundTrip) {
+  for (BuildingStyle style : {BuildingStyle::kOffice, BuildingStyle::kRooms}) {
+    BuildingStyle parsed = style == BuildingStyle::kOffice ? BuildingStyle::kRooms : BuildingStyle::kOffice;
+    EXPECT_TRUE(ParseBuildingStyle(ToString(style), &parsed));
+    EXPECT_EQ(parsed, style);
+  }
+  BuildingStyle parsed;
+  EXPECT_FALSE(ParseBuildingStyle("castle", &parsed));
+}
+
 TEST(BuildingGenerator, RejectsBadOptions) {
   GeneratorOptions options;
   options.floors = 0;
