@@ -29,6 +29,9 @@ int main(int argc, char** argv) {
 
   tools::CommandContext context;
   tools::AddSelfcheckCommand(app, context);
+  tools::AddSceneImportCommand(app, context);
+  tools::AddSceneRasterCommand(app, context);
+  tools::AddSceneShowCommand(app, context);
 
   try {
     app.parse(argc, argv);

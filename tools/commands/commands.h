@@ -19,5 +19,8 @@ CLI::App* CommandGroup(CLI::App& parent, const std::string& name, const std::str
 
 // One line per subcommand file; main.cpp calls each.
 void AddSelfcheckCommand(CLI::App& app, CommandContext& context);
+void AddSceneImportCommand(CLI::App& app, CommandContext& context);
+void AddSceneRasterCommand(CLI::App& app, CommandContext& context);
+void AddSceneShowCommand(CLI::App& app, CommandContext& context);
 
 }  // namespace millimap::tools
