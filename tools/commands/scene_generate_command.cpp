@@ -43,7 +43,7 @@ void RunSceneGenerate(const SceneGenerateFlags& flags) {
 }  // namespace
 
 void AddSceneGenerateCommand(CLI::App& app, CommandContext& context) {
-  CLI::App* scene = CommandGroup(app, "scene", "Scenes: floor plans, meshes, ground truth");
+  CLI::App* scene = CommandGroup(app, "scene", "Floor plans and scenes: import, raster, show");
   CLI::App* cmd = scene->add_subcommand(
       "generate", "Generate a building procedurally: one floor-plan YAML per floor");
   auto flags = std::make_shared<SceneGenerateFlags>();
