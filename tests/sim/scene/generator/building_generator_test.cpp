@@ -10,7 +10,7 @@
 #include "sim/scene/floor_plan_io.h"
 #include "sim/scene/generator/shared_edges.h"
 #include "tests/sim/scene/generator/reachability.h"
-#include "tests/sim/scene/test_library.h"
+#include "tools/config/construction_config.h"
 
 namespace millimap {
 namespace {
@@ -153,7 +153,7 @@ class HundredSeeds : public ::testing::TestWithParam<StyleCase> {};
 // gross floor areas in the style's range (office ~275 m^2, rooms ~200 m^2 a floor). Checks
 // floor seed % 4 of each building, or every floor.
 void CheckHundredBuildings(const StyleCase& c, bool every_floor) {
-  const ConstructionLibrary library = testing::TestLibrary();
+  const ConstructionLibrary library = config::LoadBundledConstructionLibrary();
   double min_area = 1e9, max_area = 0, total = 0;
   int floors = 0;
   for (uint64_t seed = 0; seed < 100; ++seed) {
