@@ -47,8 +47,9 @@ void AddSceneGenerateCommand(CLI::App& app, CommandContext& context) {
   CLI::App* cmd = scene->add_subcommand(
       "generate", "Generate a building procedurally: one floor-plan YAML per floor");
   auto flags = std::make_shared<SceneGenerateFlags>();
-  cmd->add_option("--style", flags->style, "Building style: office (~275 m^2 a floor, atrium, "
-                                           "lifts) or rooms (~200 m^2 a floor, rooms and suites)")
+  cmd->add_option("--style", flags->style,
+                  "Building style: office (~275 m^2 a floor, atrium, "
+                  "lifts) or rooms (~200 m^2 a floor, rooms and suites)")
       ->capture_default_str();
   cmd->add_option("--floors", flags->floors, "Number of floors (1 to 100)")->capture_default_str();
   cmd->add_option("--seed", flags->seed, "Seed of every random draw")->capture_default_str();

@@ -28,7 +28,9 @@ std::vector<GeneratedFloor> GenerateBuildingFloors(const GeneratorOptions& optio
 
 std::vector<FloorPlan> GenerateBuilding(const GeneratorOptions& options) {
   std::vector<FloorPlan> plans;
-  for (GeneratedFloor& floor : GenerateBuildingFloors(options)) plans.push_back(std::move(floor.plan));
+  for (GeneratedFloor& floor : GenerateBuildingFloors(options)) {
+    plans.push_back(std::move(floor.plan));
+  }
   return plans;
 }
 

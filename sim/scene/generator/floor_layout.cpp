@@ -9,10 +9,14 @@ std::string CmRect::ToString() const {
 
 const char* ToString(SpaceKind kind) {
   switch (kind) {
-    case SpaceKind::kCorridor: return "corridor";
-    case SpaceKind::kRoom: return "room";
-    case SpaceKind::kAtrium: return "atrium";
-    case SpaceKind::kLift: break;
+    case SpaceKind::kCorridor:
+      return "corridor";
+    case SpaceKind::kRoom:
+      return "room";
+    case SpaceKind::kAtrium:
+      return "atrium";
+    case SpaceKind::kLift:
+      break;
   }
   return "lift";
 }

@@ -35,7 +35,7 @@ struct Space {
 };
 
 struct FloorLayout {
-  CmRect interior;            // the outer wall's centre line; the spaces tile it
+  CmRect interior;  // the outer wall's centre line; the spaces tile it
   std::vector<Space> spaces;
 
   // Adds a space and returns its index.

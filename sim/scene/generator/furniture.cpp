@@ -48,8 +48,10 @@ std::vector<CmRect> ObjectBounds(const FloorPlan& plan) {
 FloorObject Box(const CmRect& r, int height_cm, const std::string& construction) {
   FloorObject box;
   box.kind = ObjectKind::kBox;
-  box.footprint = {{Metres(r.x0), Metres(r.y0)}, {Metres(r.x1), Metres(r.y0)},
-                   {Metres(r.x1), Metres(r.y1)}, {Metres(r.x0), Metres(r.y1)}};
+  box.footprint = {{Metres(r.x0), Metres(r.y0)},
+                   {Metres(r.x1), Metres(r.y0)},
+                   {Metres(r.x1), Metres(r.y1)},
+                   {Metres(r.x0), Metres(r.y1)}};
   box.base = 0;
   box.height = Metres(height_cm);
   box.construction = construction;
@@ -64,7 +66,9 @@ void PlaceFurniture(PlanBuilder& builder, int room, const FurnitureStyle& style,
   const int inset = (builder.MaxWallThicknessAround(room) + 1) / 2 + 2;
   const CmRect inner = Grow(builder.layout().spaces[room].rect, -inset);
   std::vector<CmRect> blocked = DoorZones(builder, room, style.door_clearance_cm);
-  for (const CmRect& b : ObjectBounds(builder.plan())) blocked.push_back(Grow(b, style.clearance_cm));
+  for (const CmRect& b : ObjectBounds(builder.plan())) {
+    blocked.push_back(Grow(b, style.clearance_cm));
+  }
   const int items = rng.UniformInt(style.min_items, style.max_items);
   for (int item = 0; item < items; ++item) {
     const FurnitureKind& kind =

@@ -22,8 +22,8 @@ struct FurnitureStyle {
   int min_items = 1;  // per room; fewer when no free spot is left
   int max_items = 3;
   std::vector<FurnitureKind> kinds;  // drawn uniformly
-  int clearance_cm = 50;      // free floor kept between two items, and around pillars
-  int door_clearance_cm = 110;  // free floor kept in front of and behind each doorway
+  int clearance_cm = 50;             // free floor kept between two items, and around pillars
+  int door_clearance_cm = 110;       // free floor kept in front of and behind each doorway
 };
 
 // Puts boxes into room `room` of the builder's layout (some or none when it is too full).

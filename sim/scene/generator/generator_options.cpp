@@ -4,8 +4,10 @@ namespace millimap {
 
 const char* ToString(BuildingStyle style) {
   switch (style) {
-    case BuildingStyle::kOffice: return "office";
-    case BuildingStyle::kRooms: break;
+    case BuildingStyle::kOffice:
+      return "office";
+    case BuildingStyle::kRooms:
+      break;
   }
   return "rooms";
 }

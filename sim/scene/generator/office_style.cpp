@@ -21,8 +21,10 @@ int CoreWidth(const OfficeBuilding& b) { return b.lifts * b.lift_width_cm + b.se
 FloorObject Prism(ObjectKind kind, const CmRect& r, int height_cm, const char* construction) {
   FloorObject object;
   object.kind = kind;
-  object.footprint = {{Metres(r.x0), Metres(r.y0)}, {Metres(r.x1), Metres(r.y0)},
-                      {Metres(r.x1), Metres(r.y1)}, {Metres(r.x0), Metres(r.y1)}};
+  object.footprint = {{Metres(r.x0), Metres(r.y0)},
+                      {Metres(r.x1), Metres(r.y0)},
+                      {Metres(r.x1), Metres(r.y1)},
+                      {Metres(r.x0), Metres(r.y1)}};
   object.height = Metres(height_cm);
   object.construction = construction;
   return object;
@@ -35,12 +37,16 @@ void AddAtriumObjects(PlanBuilder& builder, const CmRect& a, const OfficeBuildin
   if (a.Width() > 900) xs.push_back((a.x0 + a.x1 - p) / 2);
   xs.push_back(a.x1 - p);
   for (int y : {a.y0, a.y1 - p}) {
-    for (int x : xs) builder.AddObject(Prism(ObjectKind::kPillar, {x, y, x + p, y + p}, b.ceiling_cm, "concrete_pillar"));
+    for (int x : xs) {
+      builder.AddObject(
+          Prism(ObjectKind::kPillar, {x, y, x + p, y + p}, b.ceiling_cm, "concrete_pillar"));
+    }
   }
   for (int y : {a.y0 + kRailInsetCm, a.y1 - kRailInsetCm - kRailThicknessCm}) {
     for (size_t i = 0; i + 1 < xs.size(); ++i) {
-      builder.AddObject(Prism(ObjectKind::kHandrail, {xs[i] + p, y, xs[i + 1], y + kRailThicknessCm},
-                              kRailHeightCm, "glass_handrail"));
+      builder.AddObject(Prism(ObjectKind::kHandrail,
+                              {xs[i] + p, y, xs[i + 1], y + kRailThicknessCm}, kRailHeightCm,
+                              "glass_handrail"));
     }
   }
   for (int x : {a.x0 + kRailInsetCm, a.x1 - kRailInsetCm - kRailThicknessCm}) {
@@ -84,7 +90,8 @@ OfficeBuilding DrawOfficeBuilding(uint64_t seed) {
   const int outer_depth = depth + b.outer_wall_cm;
   const int outer_width = static_cast<int>(std::lround(area_m2 * 1e4 / outer_depth));
   const int half = b.outer_wall_cm / 2;
-  b.interior = {half, half, outer_width - (b.outer_wall_cm - half), outer_depth - (b.outer_wall_cm - half)};
+  b.interior = {half, half, outer_width - (b.outer_wall_cm - half),
+                outer_depth - (b.outer_wall_cm - half)};
   const int width = b.interior.Width();
 
   b.lifts = rng.UniformInt(2, 3);
@@ -100,7 +107,7 @@ OfficeBuilding DrawOfficeBuilding(uint64_t seed) {
     } else if (b.lift_width_cm > 180) {
       b.lift_width_cm -= 10;
     } else {
-      b.corridor_cm -= 10;       // keep the depth: give the atrium what the corridors lose
+      b.corridor_cm -= 10;  // keep the depth: give the atrium what the corridors lose
       b.atrium_depth_cm += 20;
     }
   }
@@ -195,7 +202,8 @@ GeneratedFloor GenerateOfficeFloor(const OfficeBuilding& b, uint64_t seed, int l
     if (!(west ? b.west_column : b.east_column)) continue;
     const std::vector<int> ys = PartitionLength(rng, ys0, yn1, 300, 520);
     for (size_t i = 0; i + 1 < ys.size(); ++i) {
-      const CmRect r = west ? CmRect{in.x0, ys[i], x_w, ys[i + 1]} : CmRect{x_e, ys[i], in.x1, ys[i + 1]};
+      const CmRect r =
+          west ? CmRect{in.x0, ys[i], x_w, ys[i + 1]} : CmRect{x_e, ys[i], in.x1, ys[i + 1]};
       layout.Add(SpaceKind::kRoom, r);
     }
   }
@@ -206,7 +214,8 @@ GeneratedFloor GenerateOfficeFloor(const OfficeBuilding& b, uint64_t seed, int l
   for (bool is_south : {true, false}) {
     const std::vector<int> xs = BandBreaks(b, x_w, x_e, min_w, max_w, p_merge, rng);
     for (size_t i = 0; i + 1 < xs.size(); ++i) {
-      const CmRect r = is_south ? CmRect{xs[i], in.y0, xs[i + 1], ys0} : CmRect{xs[i], yn1, xs[i + 1], in.y1};
+      const CmRect r =
+          is_south ? CmRect{xs[i], in.y0, xs[i + 1], ys0} : CmRect{xs[i], yn1, xs[i + 1], in.y1};
       layout.Add(SpaceKind::kRoom, r, is_south ? south : north);
     }
   }
@@ -224,16 +233,21 @@ GeneratedFloor GenerateOfficeFloor(const OfficeBuilding& b, uint64_t seed, int l
   const bool block_partitions = rng.Bernoulli(0.3);
   const auto rule = [&](int i, int j) -> std::optional<WallSpec> {
     const SpaceKind a = layout.spaces[i].kind, k = layout.spaces[j].kind;
-    const auto open = [](SpaceKind s) { return s == SpaceKind::kCorridor || s == SpaceKind::kAtrium; };
+    const auto open = [](SpaceKind s) {
+      return s == SpaceKind::kCorridor || s == SpaceKind::kAtrium;
+    };
     if (open(a) && open(k)) return std::nullopt;
     if (core[i] || core[j]) return WallSpec{"concrete_wall", 20};
     if (a == SpaceKind::kRoom && k == SpaceKind::kRoom) {
       return block_partitions ? WallSpec{"concrete_block_plaster", 15} : WallSpec{"stud_wall", 10};
     }
     switch (front[a == SpaceKind::kRoom ? i : j]) {
-      case Front::kGlassWall: return WallSpec{"glass_6mm", 5};
-      case Front::kBlock: return WallSpec{"concrete_block_plaster", 15};
-      default: return WallSpec{"stud_wall", 10};
+      case Front::kGlassWall:
+        return WallSpec{"glass_6mm", 5};
+      case Front::kBlock:
+        return WallSpec{"concrete_block_plaster", 15};
+      default:
+        return WallSpec{"stud_wall", 10};
     }
   };
 
@@ -262,11 +276,12 @@ GeneratedFloor GenerateOfficeFloor(const OfficeBuilding& b, uint64_t seed, int l
   FurnitureStyle furniture;
   furniture.min_items = 1;
   furniture.max_items = 3;
-  furniture.kinds = {{120, 160, 60, 80, 72, 76, "chipboard_furniture"},   // desk
-                     {80, 100, 40, 50, 100, 200, "metal_cabinet"},        // filing cabinet
+  furniture.kinds = {{120, 160, 60, 80, 72, 76, "chipboard_furniture"},    // desk
+                     {80, 100, 40, 50, 100, 200, "metal_cabinet"},         // filing cabinet
                      {80, 120, 30, 40, 180, 200, "chipboard_furniture"}};  // bookcase
   for (int i = 0; i < static_cast<int>(layout.spaces.size()); ++i) {
-    if (layout.spaces[i].kind == SpaceKind::kRoom && !core[i]) PlaceFurniture(builder, i, furniture, rng);
+    if (layout.spaces[i].kind == SpaceKind::kRoom && !core[i])
+      PlaceFurniture(builder, i, furniture, rng);
   }
 
   GeneratedFloor floor;

@@ -12,9 +12,12 @@ const char* OpeningPrefix(OpeningKind kind) { return ToString(kind); }
 
 const char* ObjectPrefix(ObjectKind kind) {
   switch (kind) {
-    case ObjectKind::kPillar: return "pillar";
-    case ObjectKind::kHandrail: return "rail";
-    case ObjectKind::kBox: break;
+    case ObjectKind::kPillar:
+      return "pillar";
+    case ObjectKind::kHandrail:
+      return "rail";
+    case ObjectKind::kBox:
+      break;
   }
   return "box";
 }
@@ -64,9 +67,10 @@ void PlanBuilder::AddInteriorWalls(const WallRule& rule) {
     if (!spec) continue;
     Wall wall;
     wall.id = "w" + std::to_string(plan_.walls.size());
-    wall.polyline = edge.vertical
-                        ? std::vector<Eigen::Vector2d>{PointCm(edge.at, edge.lo), PointCm(edge.at, edge.hi)}
-                        : std::vector<Eigen::Vector2d>{PointCm(edge.lo, edge.at), PointCm(edge.hi, edge.at)};
+    wall.polyline =
+        edge.vertical
+            ? std::vector<Eigen::Vector2d>{PointCm(edge.at, edge.lo), PointCm(edge.at, edge.hi)}
+            : std::vector<Eigen::Vector2d>{PointCm(edge.lo, edge.at), PointCm(edge.hi, edge.at)};
     wall.thickness = Metres(spec->thickness_cm);
     wall.height = wall_height_m_;
     wall.construction = spec->construction;
@@ -81,9 +85,8 @@ std::vector<int> PlanBuilder::SpansBetween(int a, int b) const {
     const SharedEdge& e = spans_[i].edge;
     if ((e.below == a && e.above == b) || (e.below == b && e.above == a)) found.push_back(i);
   }
-  std::stable_sort(found.begin(), found.end(), [&](int i, int j) {
-    return spans_[i].edge.Length() > spans_[j].edge.Length();
-  });
+  std::stable_sort(found.begin(), found.end(),
+                   [&](int i, int j) { return spans_[i].edge.Length() > spans_[j].edge.Length(); });
   return found;
 }
 
@@ -93,7 +96,8 @@ bool PlanBuilder::PlaceOpening(int span_index, Opening opening, Random& rng, int
   const int width = static_cast<int>(std::lround(opening.width * 100));
   // Free stretches of the span, then the ranges of centres that fit in each.
   std::vector<WallSpan::Used> used = span.used;
-  std::sort(used.begin(), used.end(), [](const auto& a, const auto& b) { return a.lo_cm < b.lo_cm; });
+  std::sort(used.begin(), used.end(),
+            [](const auto& a, const auto& b) { return a.lo_cm < b.lo_cm; });
   std::vector<std::pair<int, int>> centres;  // [first, last] centre, cm
   int cursor = end_margin_cm;
   const int end = span.edge.Length() - end_margin_cm;

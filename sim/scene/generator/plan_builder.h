@@ -4,7 +4,6 @@
 // Positions are kept in integer centimetres until they are written into the plan.
 
 #include <Eigen/Core>
-
 #include <functional>
 #include <optional>
 #include <string>
@@ -25,9 +24,9 @@ struct WallSpec {
 // The piece of one plan wall that runs along one shared edge.
 struct WallSpan {
   SharedEdge edge;
-  int wall = -1;       // index into FloorPlan::walls
-  int origin_cm = 0;   // position along the wall's polyline of the edge's `lo` end
-  int direction = 1;   // +1: the polyline runs from lo to hi along the edge; -1: backwards
+  int wall = -1;      // index into FloorPlan::walls
+  int origin_cm = 0;  // position along the wall's polyline of the edge's `lo` end
+  int direction = 1;  // +1: the polyline runs from lo to hi along the edge; -1: backwards
   struct Used {
     int lo_cm, hi_cm;  // along the edge from its `lo` end, including the gap
   };
@@ -37,7 +36,7 @@ struct WallSpan {
 // An opening as placed, in the edge's terms, for keeping furniture clear of doors.
 struct PlacedOpening {
   int span = -1;
-  int centre_cm = 0;   // along the edge from its `lo` end
+  int centre_cm = 0;  // along the edge from its `lo` end
   int width_cm = 0;
   OpeningKind kind = OpeningKind::kDoor;
 };

@@ -10,8 +10,8 @@
 namespace millimap {
 namespace {
 
-constexpr int kMinRoomCm = 240;   // narrowest room side
-constexpr int kMinPlotCm = 260;   // narrowest plot between corridors and walls
+constexpr int kMinRoomCm = 240;  // narrowest room side
+constexpr int kMinPlotCm = 260;  // narrowest plot between corridors and walls
 
 // A plot beside the spine: rooms fill it in strips across, each strip a chain of rooms from
 // the spine outwards.
@@ -28,7 +28,8 @@ struct FloorDraws {
 
 void FillPlot(const Plot& plot, const FloorDraws& draws, Random& rng, FloorLayout* layout) {
   const CmRect& p = plot.rect;
-  const std::vector<int> xs = PartitionLength(rng, p.x0, p.x1, draws.min_width_cm, draws.max_width_cm);
+  const std::vector<int> xs =
+      PartitionLength(rng, p.x0, p.x1, draws.min_width_cm, draws.max_width_cm);
   for (size_t i = 0; i + 1 < xs.size(); ++i) {
     int max_depth = draws.max_depth_cm;
     if (p.Height() >= 2 * kMinRoomCm && rng.Bernoulli(draws.p_extra_split)) {
@@ -55,7 +56,8 @@ RoomsBuilding DrawRoomsBuilding(uint64_t seed) {
   const double area_m2 = rng.Uniform(188, 212);  // gross, at the outer faces
   const int outer_depth = static_cast<int>(std::lround(area_m2 * 1e4 / outer_width));
   const int half = b.outer_wall_cm / 2;
-  b.interior = {half, half, outer_width - (b.outer_wall_cm - half), outer_depth - (b.outer_wall_cm - half)};
+  b.interior = {half, half, outer_width - (b.outer_wall_cm - half),
+                outer_depth - (b.outer_wall_cm - half)};
   b.corridor_cm = DrawCm(rng, 100, 140, 10);
   b.ceiling_cm = DrawCm(rng, 250, 270, 10);
   b.p_window = rng.Uniform(0.5, 0.9);

@@ -15,11 +15,11 @@ namespace millimap {
 
 // What all floors of one rooms building share, drawn from Random(seed, 0).
 struct RoomsBuilding {
-  int outer_wall_cm = 25;    // concrete_block_plaster
-  CmRect interior;           // the outer wall's centre line
-  int corridor_cm = 120;     // corridor width
+  int outer_wall_cm = 25;  // concrete_block_plaster
+  CmRect interior;         // the outer wall's centre line
+  int corridor_cm = 120;   // corridor width
   int ceiling_cm = 260;
-  double p_window = 0.7;     // probability that a room with an outer wall gets a window
+  double p_window = 0.7;  // probability that a room with an outer wall gets a window
   DoorStyle doors;
   GlazingStyle windows;
 };

@@ -8,9 +8,9 @@ namespace millimap {
 namespace {
 
 struct Side {
-  int lo, hi;   // extent along the line, cm
+  int lo, hi;  // extent along the line, cm
   int space;
-  bool below;   // the space lies on the low side of the line
+  bool below;  // the space lies on the low side of the line
 };
 
 // Edges along one family of lines (vertical: lines x = const).

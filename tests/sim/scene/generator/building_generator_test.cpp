@@ -34,7 +34,8 @@ double GrossAreaM2(const FloorPlan& plan) {
   const Wall& outer = plan.walls.front();
   double lx = 1e9, ly = 1e9, hx = -1e9, hy = -1e9;
   for (const Eigen::Vector2d& v : outer.polyline) {
-    lx = std::min(lx, v.x()), ly = std::min(ly, v.y()), hx = std::max(hx, v.x()), hy = std::max(hy, v.y());
+    lx = std::min(lx, v.x()), ly = std::min(ly, v.y()), hx = std::max(hx, v.x()),
+    hy = std::max(hy, v.y());
   }
   return (hx - lx + outer.thickness) * (hy - ly + outer.thickness);
 }
@@ -64,7 +65,8 @@ std::string CheckFloor(const GeneratedFloor& floor, const ConstructionLibrary& l
     const Space& s = layout.spaces[i];
     const std::string where = floor.plan.name + ": " + ToString(s.kind) + " " + std::to_string(i) +
                               " " + s.rect.ToString();
-    const Eigen::Vector2d centre(Metres(s.rect.x0 + s.rect.x1) / 2, Metres(s.rect.y0 + s.rect.y1) / 2);
+    const Eigen::Vector2d centre(Metres(s.rect.x0 + s.rect.x1) / 2,
+                                 Metres(s.rect.y0 + s.rect.y1) / 2);
     if (s.kind == SpaceKind::kAtrium) {
       if (reach.Reached(centre)) return where + ": reached past the handrails";
       continue;
@@ -74,7 +76,9 @@ std::string CheckFloor(const GeneratedFloor& floor, const ConstructionLibrary& l
     if (unreached > 0) return where + ": " + std::to_string(unreached) + " free cells not reached";
     // Walls and furniture never fill more than half of a space.
     const int cells = static_cast<int>((s.rect.Width() - 40) * (s.rect.Height() - 40) / 25);
-    if (2 * free_cells < cells) return where + ": only " + std::to_string(free_cells) + " free cells";
+    if (2 * free_cells < cells) {
+      return where + ": only " + std::to_string(free_cells) + " free cells";
+    }
   }
   if (reach.Free({Metres(layout.interior.x0) - 0.5, Metres(layout.interior.y0) - 0.5})) {
     return floor.plan.name + ": the outside is free";
@@ -104,7 +108,8 @@ TEST(BuildingGenerator, FloorsShareTheFootprintButNotTheInterior) {
 
 TEST(BuildingGenerator, StyleNamesRoundTrip) {
   for (BuildingStyle style : {BuildingStyle::kOffice, BuildingStyle::kRooms}) {
-    BuildingStyle parsed = style == BuildingStyle::kOffice ? BuildingStyle::kRooms : BuildingStyle::kOffice;
+    BuildingStyle parsed =
+        style == BuildingStyle::kOffice ? BuildingStyle::kRooms : BuildingStyle::kOffice;
     EXPECT_TRUE(ParseBuildingStyle(ToString(style), &parsed));
     EXPECT_EQ(parsed, style);
   }
@@ -173,9 +178,13 @@ void CheckHundredBuildings(const StyleCase& c, bool every_floor) {
               ToString(c.style), min_area, max_area, total / floors, floors);
 }
 
-TEST_P(HundredSeeds, OneFloorEachValidConnectedAndSized) { CheckHundredBuildings(GetParam(), false); }
+TEST_P(HundredSeeds, OneFloorEachValidConnectedAndSized) {
+  CheckHundredBuildings(GetParam(), false);
+}
 
-TEST_P(HundredSeeds, SlowEveryFloorValidConnectedAndSized) { CheckHundredBuildings(GetParam(), true); }
+TEST_P(HundredSeeds, SlowEveryFloorValidConnectedAndSized) {
+  CheckHundredBuildings(GetParam(), true);
+}
 
 INSTANTIATE_TEST_SUITE_P(Styles, HundredSeeds,
                          ::testing::Values(StyleCase{BuildingStyle::kOffice, 250, 300},

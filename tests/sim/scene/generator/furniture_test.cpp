@@ -40,7 +40,8 @@ TEST(Furniture, BoxesStayInsideTheRoomAndClearOfTheDoor) {
     for (const FloorObject& box : objects) {
       double lx = 1e9, ly = 1e9, hx = -1e9, hy = -1e9;
       for (const Eigen::Vector2d& v : box.footprint) {
-        lx = std::min(lx, v.x()), ly = std::min(ly, v.y()), hx = std::max(hx, v.x()), hy = std::max(hy, v.y());
+        lx = std::min(lx, v.x()), ly = std::min(ly, v.y()), hx = std::max(hx, v.x()),
+        hy = std::max(hy, v.y());
       }
       EXPECT_GE(lx, 0.17 - 1e-9);
       EXPECT_LE(hx, 4.0 - 0.17 + 1e-9);

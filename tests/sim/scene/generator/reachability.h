@@ -3,10 +3,9 @@
 // with every door and lift door counted as passable (opened before extrusion, whatever its
 // state in the plan). Windows, glass panes, handrails, pillars and furniture block.
 
-#include <opencv2/core.hpp>
-
 #include <algorithm>
 #include <cmath>
+#include <opencv2/core.hpp>
 #include <vector>
 
 #include "sim/scene/extrude.h"
@@ -30,8 +29,10 @@ class Reachability {
     GroundTruthOptions options;
     const double border = 2.0 + 0.0123;
     options.grid_origin = {Metres(interior.x0) - border, Metres(interior.y0) - border};
-    options.grid_width = static_cast<int>(std::ceil((Metres(interior.Width()) + 2 * border) / options.resolution));
-    options.grid_height = static_cast<int>(std::ceil((Metres(interior.Height()) + 2 * border) / options.resolution));
+    options.grid_width =
+        static_cast<int>(std::ceil((Metres(interior.Width()) + 2 * border) / options.resolution));
+    options.grid_height =
+        static_cast<int>(std::ceil((Metres(interior.Height()) + 2 * border) / options.resolution));
     map_ = RasteriseGroundTruth(ExtrudeFloorPlan(passable, library), options).occupancy;
     // 0: free, 1: occupied or unknown (outside); the flood paints 2.
     cells_ = cv::Mat(map_.image.size(), CV_8UC1);
@@ -51,7 +52,8 @@ class Reachability {
     while (!stack.empty()) {
       const cv::Point p = stack.back();
       stack.pop_back();
-      for (const cv::Point& d : {cv::Point(1, 0), cv::Point(-1, 0), cv::Point(0, 1), cv::Point(0, -1)}) {
+      for (const cv::Point& d :
+           {cv::Point(1, 0), cv::Point(-1, 0), cv::Point(0, 1), cv::Point(0, -1)}) {
         const cv::Point q = p + d;
         if (q.x < 0 || q.y < 0 || q.x >= cells_.cols || q.y >= cells_.rows) continue;
         if (cells_.at<uint8_t>(q.y, q.x) != 0) continue;
