@@ -217,9 +217,12 @@ GroundTruth RasteriseGroundTruth(const TriangleMesh& mesh, const GroundTruthOpti
         hi = hi.cwiseMax(v.head<2>().cast<double>());
       }
     }
-    grid.origin = lo.array() - options.margin;
-    grid.width = std::max(1, static_cast<int>(std::ceil((hi.x() - lo.x() + 2 * options.margin) / grid.resolution)));
-    grid.height = std::max(1, static_cast<int>(std::ceil((hi.y() - lo.y() + 2 * options.margin) / grid.resolution)));
+    // The origin on a multiple of the resolution, so grids of one scene line up.
+    const Eigen::Vector2d first = ((lo.array() - options.margin) / grid.resolution).floor();
+    const Eigen::Vector2d last = ((hi.array() + options.margin) / grid.resolution).ceil();
+    grid.origin = first * grid.resolution;
+    grid.width = std::max(1, static_cast<int>(last.x() - first.x()));
+    grid.height = std::max(1, static_cast<int>(last.y() - first.y()));
   }
   const std::vector<double> levels = SliceLevels(mesh, options.band_min_z, options.band_max_z);
   // Label priority: openings first, then walls, then everything else.
@@ -239,15 +242,17 @@ GroundTruth RasteriseGroundTruth(const TriangleMesh& mesh, const GroundTruthOpti
     truth.labels.setTo(static_cast<uint8_t>(c), mask & (truth.labels == kNoLabel));
     occupied |= mask;
   }
-  cv::Mat barrier = occupied.clone();
-  // An odd (centred) square of side >= gap + 1 cells closes gaps up to `seal_gap`.
-  const int gap = static_cast<int>(std::ceil(options.seal_gap / grid.resolution));
-  const int k = 2 * ((gap + 1) / 2) + 1;
-  if (options.seal_gap > 0 && gap > 0) {
-    cv::morphologyEx(occupied, barrier, cv::MORPH_CLOSE,
+  // Seal gaps for the flood fill on a copy padded with empty cells, so the closing neither
+  // seals the margin along the border nor shifts anything.
+  const int gap = options.seal_gap > 0 ? static_cast<int>(std::ceil(options.seal_gap / grid.resolution)) : 0;
+  const int k = 2 * ((gap + 1) / 2) + 1;  // odd (centred) square of side >= gap + 1 cells
+  cv::Mat barrier;
+  cv::copyMakeBorder(occupied, barrier, k, k, k, k, cv::BORDER_CONSTANT, 0);
+  if (gap > 0) {
+    cv::morphologyEx(barrier, barrier, cv::MORPH_CLOSE,
                      cv::getStructuringElement(cv::MORPH_RECT, cv::Size(k, k)));
   }
-  const cv::Mat outside = FloodFromBorder(barrier);
+  const cv::Mat outside = FloodFromBorder(barrier)(cv::Rect(k, k, grid.width, grid.height));
   RosMap& map = truth.occupancy;
   map.resolution = grid.resolution;
   map.origin = Eigen::Vector3d(grid.origin.x(), grid.origin.y(), 0);

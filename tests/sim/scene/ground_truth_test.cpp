@@ -122,6 +122,12 @@ TEST(GroundTruth, CorridorHasEveryClassAndAnInside) {
   const Eigen::Vector2i corridor = gt.occupancy.WorldToPixel({8.0, 1.0});
   EXPECT_EQ(gt.occupancy.Cell(corridor.x(), corridor.y()), CellState::kFree);
   EXPECT_EQ(gt.occupancy.Cell(0, 0), CellState::kUnknown);
+  // The margin (0.5 m) is outside all round, although it is narrower than the 1 m gap sealing.
+  const Eigen::Vector2i below = gt.occupancy.WorldToPixel({12.0, -5.3});
+  EXPECT_EQ(gt.occupancy.Cell(below.x(), below.y()), CellState::kUnknown);
+  EXPECT_EQ(gt.occupancy.Cell(below.x(), gt.occupancy.height() - 1), CellState::kUnknown);
+  // The grid's origin is a multiple of the resolution.
+  EXPECT_NEAR(gt.occupancy.origin.x() / 0.05, std::round(gt.occupancy.origin.x() / 0.05), 1e-9);
   // The pillar at (17, 1) is "wall" (concrete_pillar), the desk "other".
   const Eigen::Vector2i pillar = gt.occupancy.WorldToPixel({17.0, 1.0});
   EXPECT_EQ(gt.labels.at<uint8_t>(pillar.y(), pillar.x()), static_cast<int>(SemanticClass::kWall));
