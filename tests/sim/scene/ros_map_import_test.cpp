@@ -5,6 +5,7 @@
 
 #include <chrono>
 
+#include "sim/core/error.h"
 #include "sim/core/log.h"
 #include "sim/core/ros_map_io.h"
 #include "sim/scene/extrude.h"
@@ -76,6 +77,25 @@ TEST(RosMapImport, SpeckleIsDropped) {
   EXPECT_NEAR(plan.walls[0].polyline[0].y(), 0.95, 1e-9);
   EXPECT_NEAR(plan.walls[0].thickness, 0.1, 1e-9);
   EXPECT_EQ(plan.walls[0].construction, "concrete_block_plaster");
+}
+
+TEST(RosMapImport, BridgingJoinsADottedWall) {
+  // A dotted wall: single pixels every 3rd column along row 10 (gaps of 2 pixels = 0.2 m).
+  RosMap map;
+  map.resolution = 0.1;
+  map.image = cv::Mat(20, 40, CV_8U, cv::Scalar(kFreePixel));
+  for (int c = 2; c <= 35; c += 3) map.image.at<uint8_t>(10, c) = kOccupiedPixel;
+  RosMapImportStats stats;
+  EXPECT_EQ(ImportRosMap(map, {}, &stats).objects.size(), 12u);  // one square per dot
+  RosMapImportOptions options;
+  options.bridge_gap = 0.2;
+  const FloorPlan plan = ImportRosMap(map, options, &stats);
+  ASSERT_EQ(plan.walls.size(), 1u);
+  EXPECT_TRUE(plan.objects.empty());
+  // From the first dot's centre (col 2) to the last one's (col 35): 3.3 m.
+  EXPECT_NEAR((plan.walls[0].polyline.back() - plan.walls[0].polyline.front()).norm(), 3.3, 1e-9);
+  options.bridge_gap = -1;
+  EXPECT_THROW(ImportRosMap(map, options), InputError);
 }
 
 TEST(RosMapImport, WillowGarageImportsIntoAValidScene) {
