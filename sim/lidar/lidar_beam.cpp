@@ -53,13 +53,14 @@ double BeamModel::SurfacePower(const BeamSurface& surface, double optical_depth,
          std::exp(-2.0 * optical_depth) * two_way_transmission / (r * r);
 }
 
-BeamReturn BeamModel::Evaluate(const std::vector<BeamSurface>& surfaces, const SmokeField& smoke,
+BeamReturn BeamModel::Evaluate(const BeamSurface* surfaces, int count, const SmokeField& smoke,
                                const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
                                double time_s) const {
   const bool clear = smoke.IsClear(time_s);
   double tau = 0, previous = 0, two_way = 1, best_hard = 0, end = config_.max_range_m;
   int best = -1, used = 0;
-  for (const BeamSurface& s : surfaces) {
+  for (int i = 0; i < count; ++i) {
+    const BeamSurface& s = surfaces[i];
     if (s.range_m > config_.max_range_m) break;
     // One-way optical depth to the surface, accumulated segment by segment.
     if (!clear) tau += smoke.OpticalDepth(origin + previous * direction,
@@ -106,7 +107,7 @@ BeamReturn BeamModel::Evaluate(const std::vector<BeamSurface>& surfaces, const S
   return result;
 }
 
-BeamModel::SoftPeak BeamModel::SmokeEcho(const std::vector<BeamSurface>& surfaces,
+BeamModel::SoftPeak BeamModel::SmokeEcho(const BeamSurface* surfaces,
                                          int surface_count, double end_m, const SmokeField& smoke,
                                          const Eigen::Vector3d& origin,
                                          const Eigen::Vector3d& direction, double time_s,

@@ -66,9 +66,15 @@ class BeamModel {
   // The return of a beam from `origin` along unit `direction` (scene frame) at `time_s` that
   // meets `surfaces` (sorted by range; the first opaque one, or the max_surface_layers-th, ends
   // the beam; surfaces beyond max_range_m are ignored). Thread-safe.
-  BeamReturn Evaluate(const std::vector<BeamSurface>& surfaces, const SmokeField& smoke,
+  BeamReturn Evaluate(const BeamSurface* surfaces, int count, const SmokeField& smoke,
                       const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
                       double time_s) const;
+  BeamReturn Evaluate(const std::vector<BeamSurface>& surfaces, const SmokeField& smoke,
+                      const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+                      double time_s) const {
+    return Evaluate(surfaces.data(), static_cast<int>(surfaces.size()), smoke, origin, direction,
+                    time_s);
+  }
 
   // Overlap (crossover) function xi(r): 0 before overlap_start_m, 1 after overlap_full_m.
   double Overlap(double range_m) const;
@@ -85,7 +91,7 @@ class BeamModel {
   };
   // Peak of q_soft over the beam up to `end_m`; stops early once no later echo can exceed
   // `needed` or the peak so far.
-  SoftPeak SmokeEcho(const std::vector<BeamSurface>& surfaces, int surface_count, double end_m,
+  SoftPeak SmokeEcho(const BeamSurface* surfaces, int surface_count, double end_m,
                      const SmokeField& smoke, const Eigen::Vector3d& origin,
                      const Eigen::Vector3d& direction, double time_s, double needed) const;
 

@@ -1,0 +1,160 @@
+#include "sim/lidar/lidar_bench.h"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "sim/lidar/lidar_scan.h"
+#include "sim/scene/embree_scene.h"
+#include "sim/smoke/smoke_fields.h"
+
+namespace millimap {
+
+void AddAxisAlignedBox(const Eigen::Vector3f& lo, const Eigen::Vector3f& hi,
+                       const std::string& construction, const std::string& element_id,
+                       SemanticClass semantic_class, TriangleMesh* mesh) {
+  TriangleTag tag;
+  tag.construction = mesh->ConstructionIndex(construction);
+  tag.element = mesh->AddElement(element_id);
+  tag.semantic_class = semantic_class;
+  for (int axis = 0; axis < 3; ++axis) {
+    const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+    for (int side = 0; side < 2; ++side) {
+      const int base = static_cast<int>(mesh->vertices.size());
+      // Corners in the (u, v) plane, counter-clockwise about +axis; reversed on the low side so
+      // the face turns outward.
+      const float uu[4] = {lo[u], hi[u], hi[u], lo[u]};
+      const float vv[4] = {lo[v], lo[v], hi[v], hi[v]};
+      for (int c = 0; c < 4; ++c) {
+        Eigen::Vector3f p;
+        p[axis] = side ? hi[axis] : lo[axis];
+        p[u] = uu[c];
+        p[v] = vv[c];
+        mesh->vertices.push_back(p);
+      }
+      if (side) {
+        mesh->triangles.emplace_back(base, base + 1, base + 2);
+        mesh->triangles.emplace_back(base, base + 2, base + 3);
+      } else {
+        mesh->triangles.emplace_back(base, base + 2, base + 1);
+        mesh->triangles.emplace_back(base, base + 3, base + 2);
+      }
+      mesh->tags.push_back(tag);
+      mesh->tags.push_back(tag);
+    }
+  }
+}
+
+TriangleMesh BenchRoomMesh() {
+  TriangleMesh m;
+  const auto wall = SemanticClass::kWall;
+  // Shell: floor, ceiling and four 0.2 m concrete walls around [0, 12] x [0, 8] x [0, 3].
+  AddAxisAlignedBox({-0.2f, -0.2f, -0.2f}, {12.2f, 8.2f, 0.0f}, "concrete", "floor",
+                    SemanticClass::kOther, &m);
+  AddAxisAlignedBox({-0.2f, -0.2f, 3.0f}, {12.2f, 8.2f, 3.2f}, "concrete", "ceiling",
+                    SemanticClass::kOther, &m);
+  AddAxisAlignedBox({-0.2f, -0.2f, 0.0f}, {0.0f, 8.2f, 3.0f}, "concrete", "w_west", wall, &m);
+  AddAxisAlignedBox({12.0f, -0.2f, 0.0f}, {12.2f, 8.2f, 3.0f}, "concrete", "w_east", wall, &m);
+  AddAxisAlignedBox({0.0f, -0.2f, 0.0f}, {12.0f, 0.0f, 3.0f}, "concrete", "w_south", wall, &m);
+  AddAxisAlignedBox({0.0f, 8.0f, 0.0f}, {12.0f, 8.2f, 3.0f}, "concrete", "w_north", wall, &m);
+  // Plasterboard partition at x = 8 with a 1 m doorway, and a glass wall closing a meeting room.
+  AddAxisAlignedBox({8.0f, 0.0f, 0.0f}, {8.1f, 3.0f, 3.0f}, "plasterboard", "partition_a", wall, &m);
+  AddAxisAlignedBox({8.0f, 4.0f, 0.0f}, {8.1f, 8.0f, 3.0f}, "plasterboard", "partition_b", wall, &m);
+  AddAxisAlignedBox({8.1f, 4.5f, 0.0f}, {12.0f, 4.51f, 3.0f}, "glass", "glass_wall",
+                    SemanticClass::kGlass, &m);
+  // Furniture and pillars.
+  for (int i = 0; i < 4; ++i) {
+    const float x = 1.0f + 1.8f * i;
+    AddAxisAlignedBox({x, 0.5f, 0.0f}, {x + 1.4f, 1.3f, 0.75f}, "wood", "desk" + std::to_string(i),
+                      SemanticClass::kOther, &m);
+  }
+  AddAxisAlignedBox({0.2f, 6.0f, 0.0f}, {0.7f, 7.8f, 2.0f}, "wood", "cabinet",
+                    SemanticClass::kOther, &m);
+  AddAxisAlignedBox({4.0f, 4.0f, 0.0f}, {4.4f, 4.4f, 3.0f}, "concrete", "pillar1", wall, &m);
+  AddAxisAlignedBox({6.0f, 6.5f, 0.0f}, {6.4f, 6.9f, 3.0f}, "concrete", "pillar2", wall, &m);
+  return m;
+}
+
+std::vector<LidarSurface> BenchRoomSurfaces(const TriangleMesh& mesh) {
+  std::vector<LidarSurface> surfaces;
+  for (const std::string& name : mesh.construction_names) {
+    LidarSurface s;
+    if (name == "concrete") s = {0.5, 0.0};
+    else if (name == "plasterboard") s = {0.7, 0.0};
+    else if (name == "wood") s = {0.4, 0.0};
+    else if (name == "glass") s = {0.02, 0.9};
+    else throw std::invalid_argument("BenchRoomSurfaces: unknown construction " + name);
+    surfaces.push_back(s);
+  }
+  return surfaces;
+}
+
+bool LidarBenchOptions::IsValid(std::string* error) const {
+  if (!lidar.IsValid(error)) return false;
+  if (scans < 1) {
+    if (error) *error = "key 'scans': expected at least 1";
+    return false;
+  }
+  if (!(smoke_visibility_m > 0)) {
+    if (error) *error = "key 'smoke_visibility_m': expected a visibility > 0 m";
+    return false;
+  }
+  return true;
+}
+
+std::string LidarBenchResult::ToString() const {
+  std::ostringstream s;
+  s << "lidar bench: " << beams_per_scan << " beams/scan, " << scans_per_s_one_core_clear
+    << " scans/s clear, " << scans_per_s_one_core_smoke << " scans/s in smoke (one core); "
+    << returns_per_scan_clear << " points/scan clear, " << smoke_returns_per_scan_smoke
+    << " smoke returns and " << dropouts_per_scan_smoke << " dropouts/scan in smoke";
+  return s.str();
+}
+
+LidarBenchResult BenchLidar(const LidarBenchOptions& options) {
+  std::string error;
+  if (!options.IsValid(&error)) throw std::invalid_argument("BenchLidar: " + error);
+  const TriangleMesh mesh = BenchRoomMesh();
+  const auto scene = EmbreeScene::Create(mesh);
+  const LidarSimulator lidar(options.lidar, *scene, BenchRoomSurfaces(mesh));
+  const UniformSmoke clear(0.0);
+  const UniformSmoke smoke(ExtinctionFromVisibility(options.smoke_visibility_m));
+
+  LidarBenchResult result;
+  result.beams_per_scan = options.lidar.BeamCount();
+  result.scene_build_s = scene->build_seconds();
+  // Poses on a loop through the open office, turning as they go.
+  auto pose = [&](int i) {
+    const double s = 2.0 * M_PI * i / options.scans;
+    Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
+    p.translation() = Eigen::Vector3d(4.0 + 2.5 * std::cos(s), 3.5 + 1.5 * std::sin(s), 0.6);
+    p.linear() = Eigen::AngleAxisd(s, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    return p;
+  };
+  auto time = [&](const SmokeField& field, double* points, double* false_returns,
+                  double* dropouts) {
+    size_t n_points = 0, n_smoke = 0, n_drop = 0;
+    const auto start = std::chrono::steady_clock::now();
+    for (int i = 0; i < options.scans; ++i) {
+      const LidarScan scan = lidar.Scan(pose(i), field, 0.1 * i, options.seed + i);
+      n_points += scan.points.size();
+      n_smoke += scan.smoke_returns;
+      n_drop += scan.dropouts;
+    }
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    *points = static_cast<double>(n_points) / options.scans;
+    *false_returns = static_cast<double>(n_smoke) / options.scans;
+    *dropouts = static_cast<double>(n_drop) / options.scans;
+    return options.scans / seconds;
+  };
+  double unused1 = 0, unused2 = 0, unused3 = 0;
+  result.scans_per_s_one_core_clear =
+      time(clear, &result.returns_per_scan_clear, &unused1, &unused2);
+  result.scans_per_s_one_core_smoke = time(smoke, &unused3, &result.smoke_returns_per_scan_smoke,
+                                           &result.dropouts_per_scan_smoke);
+  return result;
+}
+
+}  // namespace millimap
