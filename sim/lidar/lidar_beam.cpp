@@ -34,6 +34,15 @@ BeamModel::BeamModel(const LidarConfig& config) : config_(config) {
   step_ = pulse_length_ / window_bins_;
   phasors_.resize(window_bins_);
   for (int m = 0; m < window_bins_; ++m) phasors_[m] = std::polar(1.0, 2.0 * M_PI * m / window_bins_);
+  // Per-bin constants of the smoke-echo integral: xi(r_j) and 1 / r_j^2 at the bin centres.
+  const int max_bins = static_cast<int>(std::ceil(config.max_range_m / step_)) + 1;
+  overlap_.resize(max_bins);
+  inverse_r2_.resize(max_bins);
+  for (int j = 0; j < max_bins; ++j) {
+    const double r = config.overlap_start_m + (j + 0.5) * step_;
+    overlap_[j] = Overlap(r);
+    inverse_r2_[j] = 1.0 / (r * r);
+  }
 }
 
 double BeamModel::Overlap(double range_m) const {
@@ -127,17 +136,23 @@ BeamModel::SoftPeak BeamModel::SmokeEcho(const BeamSurface* surfaces,
   //   q_k = sum_{m=0}^{M-1} f_{k-m} sin^2(pi m / M)
   //       = 1/2 [ sum f_{k-m} - Re( e^{i 2 pi k/M} sum f_j e^{-i 2 pi j/M} ) ],
   // kept as two running sums over the last M bins (a sliding DFT), O(1) per bin.
+  // The loop stops generating bins once all later ones together can change no q by more than
+  // kTruncation of the level that matters (the threshold, the hard echo or the peak so far), and
+  // stops altogether once no later q can reach that level.
+  constexpr double kTruncation = 1e-3;
   thread_local std::vector<double> window, segment;
   window.assign(m_bins, 0.0);
   segment.resize(m_bins);
   double tau = smoke.OpticalDepth(origin, origin + r0 * direction, time_s);
+  double attenuation = std::exp(-2.0 * tau);  // exp(-2 tau) at the start of the bin
   double two_way = 1.0, sum = 0.0;
+  double last_seg = -1.0, half = 1.0, full = 1.0;  // exp(-seg), exp(-2 seg) of the last segment
   std::complex<double> z(0.0, 0.0);
-  int next_surface = 0, best_bin = -1;
-  for (int k = 0; k < bins + m_bins; ++k) {
+  int next_surface = 0, best_bin = -1, generated = bins;
+  for (int k = 0; k < generated + m_bins; ++k) {
     const int slot = k % m_bins;
     double f = 0.0, future_bound = 0.0;
-    if (k < bins) {
+    if (k < generated) {
       if (slot == 0) {
         smoke.SegmentOpticalDepths(origin, direction, r0 + k * dr, dr,
                                    std::min(m_bins, bins - k), time_s, segment.data());
@@ -148,11 +163,21 @@ BeamModel::SoftPeak BeamModel::SmokeEcho(const BeamSurface* surfaces,
         two_way *= t * t;
       }
       const double seg = segment[slot];
-      f = kBackscatterPerExtinction * seg * Overlap(r) * two_way *
-          std::exp(-2.0 * (tau + 0.5 * seg)) / (r * r);
-      tau += seg;
+      if (seg != last_seg) {  // uniform smoke repeats the same segment depth: reuse the exps
+        last_seg = seg;
+        half = std::exp(-seg);
+        full = half * half;
+      }
+      // exp(-2 tau) at the bin centre is the start value times exp(-seg).
+      f = kBackscatterPerExtinction * seg * overlap_[k] * two_way * attenuation * half *
+          inverse_r2_[k];
+      attenuation *= full;
       // No later bin can give more than max_bin_echo T^2 e^{-2 tau} / r^2.
-      future_bound = m_bins * max_bin_echo * two_way * std::exp(-2.0 * tau) / (r * r);
+      future_bound = m_bins * max_bin_echo * two_way * attenuation * inverse_r2_[k];
+      if (future_bound < kTruncation * std::max(needed, peak.power)) {
+        generated = k + 1;
+        future_bound = 0.0;
+      }
     }
     const double old = window[slot];  // f_{k-M}, 0 while k < M
     window[slot] = f;

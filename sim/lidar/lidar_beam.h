@@ -53,7 +53,8 @@ struct BeamReturn {
   double intensity = 0;     // apparent reflectance q pi R^2 (= rho cos(theta) in clear air)
   int surface = -1;         // index of the reporting surface (kSurface), else -1
   double hard_power = 0;    // strongest surface echo q_hard, 1/(m^2 sr)
-  double soft_power = 0;    // peak of the smoke echo q_soft (exact whenever it could win)
+  double soft_power = 0;    // peak of the smoke echo q_soft (exact, to 0.1 %, whenever it could
+                            // win; otherwise a lower bound)
   double soft_range_m = 0;  // reported range of that peak, m
   std::string ToString() const;
 };
@@ -101,6 +102,8 @@ class BeamModel {
   int window_bins_;      // M = L / dr, bins per pulse
   double step_;          // dr = L / M, m
   std::vector<std::complex<double>> phasors_;  // exp(i 2 pi m / M), m = 0..M-1
+  std::vector<double> overlap_;                // xi(r_j) at the bin centres
+  std::vector<double> inverse_r2_;             // 1 / r_j^2 at the bin centres
 };
 
 }  // namespace millimap

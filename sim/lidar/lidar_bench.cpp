@@ -1,5 +1,7 @@
 #include "sim/lidar/lidar_bench.h"
 
+#include <time.h>
+
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -106,7 +108,8 @@ bool LidarBenchOptions::IsValid(std::string* error) const {
 std::string LidarBenchResult::ToString() const {
   std::ostringstream s;
   s << "lidar bench: " << beams_per_scan << " beams/scan, " << scans_per_s_one_core_clear
-    << " scans/s clear, " << scans_per_s_one_core_smoke << " scans/s in smoke (one core); "
+    << " scans/s clear, " << scans_per_s_one_core_smoke << " scans/s in smoke (one core, per second of thread CPU time; per wall-clock second "
+    << wall_scans_per_s_clear << " and " << wall_scans_per_s_smoke << "); "
     << returns_per_scan_clear << " points/scan clear, " << smoke_returns_per_scan_smoke
     << " smoke returns and " << dropouts_per_scan_smoke << " dropouts/scan in smoke";
   return s.str();
@@ -132,28 +135,40 @@ LidarBenchResult BenchLidar(const LidarBenchOptions& options) {
     p.linear() = Eigen::AngleAxisd(s, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     return p;
   };
+  // CPU time of this thread (POSIX CLOCK_THREAD_CPUTIME_ID), s: the time the scans spent on a
+  // core, which time slicing on a shared machine does not inflate.
+  auto thread_seconds = [] {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return t.tv_sec + 1e-9 * t.tv_nsec;
+  };
   auto time = [&](const SmokeField& field, double* points, double* false_returns,
-                  double* dropouts) {
+                  double* dropouts, double* wall_rate) {
     size_t n_points = 0, n_smoke = 0, n_drop = 0;
     const auto start = std::chrono::steady_clock::now();
+    const double cpu_start = thread_seconds();
     for (int i = 0; i < options.scans; ++i) {
       const LidarScan scan = lidar.Scan(pose(i), field, 0.1 * i, options.seed + i);
       n_points += scan.points.size();
       n_smoke += scan.smoke_returns;
       n_drop += scan.dropouts;
     }
+    const double cpu = thread_seconds() - cpu_start;
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    *wall_rate = options.scans / seconds;
     *points = static_cast<double>(n_points) / options.scans;
     *false_returns = static_cast<double>(n_smoke) / options.scans;
     *dropouts = static_cast<double>(n_drop) / options.scans;
-    return options.scans / seconds;
+    return options.scans / cpu;
   };
-  double unused1 = 0, unused2 = 0, unused3 = 0;
-  result.scans_per_s_one_core_clear =
-      time(clear, &result.returns_per_scan_clear, &unused1, &unused2);
-  result.scans_per_s_one_core_smoke = time(smoke, &unused3, &result.smoke_returns_per_scan_smoke,
-                                           &result.dropouts_per_scan_smoke);
+  double clear_smoke_returns = 0, clear_dropouts = 0, smoke_points = 0;
+  result.scans_per_s_one_core_clear = time(clear, &result.returns_per_scan_clear,
+                                           &clear_smoke_returns, &clear_dropouts,
+                                           &result.wall_scans_per_s_clear);
+  result.scans_per_s_one_core_smoke =
+      time(smoke, &smoke_points, &result.smoke_returns_per_scan_smoke,
+           &result.dropouts_per_scan_smoke, &result.wall_scans_per_s_smoke);
   return result;
 }
 

@@ -35,8 +35,10 @@ struct LidarBenchOptions {
 
 struct LidarBenchResult {
   int beams_per_scan = 0;
-  double scans_per_s_one_core_clear = 0;
-  double scans_per_s_one_core_smoke = 0;
+  double scans_per_s_one_core_clear = 0;   // scans per second of thread CPU time, clear air
+  double scans_per_s_one_core_smoke = 0;   // the same in smoke
+  double wall_scans_per_s_clear = 0;       // scans per wall-clock second (includes time slicing)
+  double wall_scans_per_s_smoke = 0;
   double returns_per_scan_clear = 0;        // mean points per scan
   double smoke_returns_per_scan_smoke = 0;  // mean false returns per scan in smoke
   double dropouts_per_scan_smoke = 0;
