@@ -1,0 +1,49 @@
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "sim/core/error.h"
+#include "tools/config/lidar_config.h"
+
+namespace millimap::config {
+namespace {
+
+TEST(LidarConfigTest, Vlp16ConfigIsTheVlp16) {
+  const LidarConfig c =
+      LoadLidarConfig(std::string(MILLIMAP_SOURCE_DIR) + "/configs/lidar/vlp16.yaml");
+  EXPECT_EQ(c.ring_count, 16);
+  EXPECT_EQ(c.AzimuthCount(), 1800);
+  EXPECT_EQ(c.BeamCount(), 28800);
+  EXPECT_NEAR(c.ElevationRad(0) * 180 / M_PI, -15.0, 1e-12);
+  EXPECT_NEAR(c.ElevationRad(1) * 180 / M_PI, -13.0, 1e-12);
+  EXPECT_NEAR(c.ElevationRad(15) * 180 / M_PI, 15.0, 1e-12);
+  EXPECT_DOUBLE_EQ(c.max_range_m, 100.0);
+  EXPECT_DOUBLE_EQ(c.range_noise_sigma_m, 0.03);
+  EXPECT_DOUBLE_EQ(c.pulse_half_power_ns, 20.0);
+  EXPECT_NEAR(c.mount.translation().z(), 0.4, 1e-12);
+  // Pulse length in range c tau_H = 5.996 m.
+  EXPECT_NEAR(c.PulseRangeLength(), 5.99585, 1e-5);
+}
+
+TEST(LidarConfigTest, ErrorsNameFileLineAndKey) {
+  auto error_of = [](const std::string& yaml) {
+    try {
+      ParseLidarConfig(ConfigNode::FromString(yaml, "l.yaml"));
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  std::string e = error_of("ring_count: 16\nmax_range_m: -5\n");
+  EXPECT_NE(e.find("l.yaml:2"), std::string::npos) << e;
+  EXPECT_NE(e.find("max_range_m"), std::string::npos) << e;
+  e = error_of("azimuth_step: 0.2\n");
+  EXPECT_NE(e.find("azimuth_step"), std::string::npos) << e;
+  e = error_of("mount: {xyz_m: [1, 2]}\n");
+  EXPECT_NE(e.find("mount.xyz_m"), std::string::npos) << e;
+  e = error_of("overlap_start_m: 2\n");
+  EXPECT_NE(e.find("overlap_full_m"), std::string::npos) << e;
+}
+
+}  // namespace
+}  // namespace millimap::config

@@ -1,0 +1,78 @@
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "sim/core/error.h"
+#include "sim/smoke/smoke_field.h"
+#include "tools/config/smoke_config.h"
+
+namespace millimap::config {
+namespace {
+
+const std::string kConfigs = std::string(MILLIMAP_SOURCE_DIR) + "/configs/smoke/";
+
+std::string ErrorOf(const std::string& yaml) {
+  try {
+    ParseSmokeConfig(ConfigNode::FromString(yaml, "s.yaml"));
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(SmokeConfigTest, BundledConfigsLoadAndBuildFields) {
+  for (const char* name : {"clear", "light", "dense", "hot_layer", "boxes"}) {
+    const SmokeOptions options = LoadSmokeConfig(kConfigs + name + ".yaml");
+    std::string error;
+    EXPECT_TRUE(options.IsValid(&error)) << name << ": " << error;
+    EXPECT_NE(CreateSmokeField(options), nullptr);
+  }
+  // dense.yaml: alpha = 8.7 * 0.115 = 1.0005 /m.
+  EXPECT_NEAR(LoadSmokeConfig(kConfigs + "dense.yaml").uniform.Extinction(), 1.0005, 1e-9);
+  const SmokeOptions layer = LoadSmokeConfig(kConfigs + "hot_layer.yaml");
+  EXPECT_EQ(layer.kind, SmokeOptions::Kind::kHotLayer);
+  EXPECT_DOUBLE_EQ(layer.hot_layer.descent_rate_m_per_s, 0.01);
+  EXPECT_EQ(LoadSmokeConfig(kConfigs + "boxes.yaml").boxes.size(), 2u);
+}
+
+TEST(SmokeConfigTest, ErrorsNameFileLineAndKey) {
+  std::string e = ErrorOf("kind: uniform\ndensity:\n  visibility_m: 0\n");
+  EXPECT_NE(e.find("s.yaml:3"), std::string::npos) << e;
+  EXPECT_NE(e.find("density.visibility_m"), std::string::npos) << e;
+  e = ErrorOf("kind: boxes\nboxes:\n  - center: [0, 0, 0]\n    size: [1, -1, 1]\n"
+              "    density: {visibility_m: 3}\n");
+  EXPECT_NE(e.find("boxes[0].size"), std::string::npos) << e;
+  EXPECT_NE(e.find("s.yaml:4"), std::string::npos) << e;
+  e = ErrorOf("kind: fog\n");
+  EXPECT_NE(e.find("key 'kind'"), std::string::npos) << e;
+  e = ErrorOf("kind: uniform\ndensity: {visibility_m: 3, soot_density_g_m3: 0.1}\n");
+  EXPECT_NE(e.find("exactly one"), std::string::npos) << e;
+  e = ErrorOf("kind: uniform\ndensity: {visibilty_m: 3}\n");
+  EXPECT_NE(e.find("visibilty_m"), std::string::npos) << e;
+  EXPECT_THROW(LoadSmokeConfig(kConfigs + "missing.yaml"), InputError);
+}
+
+TEST(SmokeConfigTest, BareSpecForms) {
+  EXPECT_EQ(ParseSmokeSpec("clear").kind, SmokeOptions::Kind::kClear);
+  const SmokeOptions v = ParseSmokeSpec("visibility=2");
+  EXPECT_EQ(v.kind, SmokeOptions::Kind::kUniform);
+  EXPECT_DOUBLE_EQ(*v.uniform.visibility_m, 2.0);
+  const SmokeOptions s = ParseSmokeSpec("soot=0.1,mass_extinction=7.6");
+  EXPECT_NEAR(s.uniform.Extinction(), 0.76, 1e-12);
+  auto error_of = [](const std::string& spec) {
+    try {
+      ParseSmokeSpec(spec);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(error_of("visibility=0").find("key 'visibility'"), std::string::npos);
+  EXPECT_NE(error_of("visibility=abc").find("expected a number"), std::string::npos);
+  EXPECT_NE(error_of("vis=3").find("key 'vis'"), std::string::npos);
+  EXPECT_NE(error_of("visibility=2,soot=1").find("exactly one"), std::string::npos);
+  EXPECT_EQ(LoadSmokeSpecOrConfig(kConfigs + "light.yaml").kind, SmokeOptions::Kind::kUniform);
+}
+
+}  // namespace
+}  // namespace millimap::config
