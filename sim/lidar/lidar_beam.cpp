@@ -9,9 +9,12 @@ namespace millimap {
 
 const char* ToString(LidarReturnKind kind) {
   switch (kind) {
-    case LidarReturnKind::kNone: return "none";
-    case LidarReturnKind::kSurface: return "surface";
-    case LidarReturnKind::kSmoke: return "smoke";
+    case LidarReturnKind::kNone:
+      return "none";
+    case LidarReturnKind::kSurface:
+      return "surface";
+    case LidarReturnKind::kSmoke:
+      return "smoke";
   }
   return "unknown";
 }
@@ -33,7 +36,8 @@ BeamModel::BeamModel(const LidarConfig& config) : config_(config) {
   window_bins_ = std::max(2, static_cast<int>(std::lround(pulse_length_ / config.soft_step_m)));
   step_ = pulse_length_ / window_bins_;
   phasors_.resize(window_bins_);
-  for (int m = 0; m < window_bins_; ++m) phasors_[m] = std::polar(1.0, 2.0 * M_PI * m / window_bins_);
+  for (int m = 0; m < window_bins_; ++m)
+    phasors_[m] = std::polar(1.0, 2.0 * M_PI * m / window_bins_);
   // Per-bin constants of the smoke-echo integral: xi(r_j) and 1 / r_j^2 at the bin centres.
   const int max_bins = static_cast<int>(std::ceil(config.max_range_m / step_)) + 1;
   overlap_.resize(max_bins);
@@ -72,8 +76,9 @@ BeamReturn BeamModel::Evaluate(const BeamSurface* surfaces, int count, const Smo
     const BeamSurface& s = surfaces[i];
     if (s.range_m > config_.max_range_m) break;
     // One-way optical depth to the surface, accumulated segment by segment.
-    if (!clear) tau += smoke.OpticalDepth(origin + previous * direction,
-                                          origin + s.range_m * direction, time_s);
+    if (!clear)
+      tau +=
+          smoke.OpticalDepth(origin + previous * direction, origin + s.range_m * direction, time_s);
     previous = s.range_m;
     const double q = SurfacePower(s, tau, two_way);
     if (q > best_hard) {
@@ -116,8 +121,8 @@ BeamReturn BeamModel::Evaluate(const BeamSurface* surfaces, int count, const Smo
   return result;
 }
 
-BeamModel::SoftPeak BeamModel::SmokeEcho(const BeamSurface* surfaces,
-                                         int surface_count, double end_m, const SmokeField& smoke,
+BeamModel::SoftPeak BeamModel::SmokeEcho(const BeamSurface* surfaces, int surface_count,
+                                         double end_m, const SmokeField& smoke,
                                          const Eigen::Vector3d& origin,
                                          const Eigen::Vector3d& direction, double time_s,
                                          double needed) const {
@@ -154,8 +159,8 @@ BeamModel::SoftPeak BeamModel::SmokeEcho(const BeamSurface* surfaces,
     double f = 0.0, future_bound = 0.0;
     if (k < generated) {
       if (slot == 0) {
-        smoke.SegmentOpticalDepths(origin, direction, r0 + k * dr, dr,
-                                   std::min(m_bins, bins - k), time_s, segment.data());
+        smoke.SegmentOpticalDepths(origin, direction, r0 + k * dr, dr, std::min(m_bins, bins - k),
+                                   time_s, segment.data());
       }
       const double r = r0 + (k + 0.5) * dr;
       while (next_surface < surface_count && surfaces[next_surface].range_m < r) {

@@ -24,7 +24,6 @@
 // The threshold q_th = rho_th / (pi R_th^2) is the head-on clear-air echo of a reference target.
 
 #include <Eigen/Core>
-
 #include <complex>
 #include <cstdint>
 #include <string>
@@ -37,10 +36,10 @@ namespace millimap {
 
 // A surface on the beam, in order of range.
 struct BeamSurface {
-  double range_m = 0;         // m along the beam, > 0
-  double reflectance = 0.5;   // Lambertian reflectance at 905 nm, [0, 1]
-  double transmittance = 0;   // fraction passing through, [0, 1]; 0 stops the beam
-  double cos_incidence = 1;   // cosine of the angle between beam and surface normal, (0, 1]
+  double range_m = 0;        // m along the beam, > 0
+  double reflectance = 0.5;  // Lambertian reflectance at 905 nm, [0, 1]
+  double transmittance = 0;  // fraction passing through, [0, 1]; 0 stops the beam
+  double cos_incidence = 1;  // cosine of the angle between beam and surface normal, (0, 1]
 };
 
 enum class LidarReturnKind : uint8_t { kNone = 0, kSurface = 1, kSmoke = 2 };
@@ -97,10 +96,10 @@ class BeamModel {
                      const Eigen::Vector3d& direction, double time_s, double needed) const;
 
   LidarConfig config_;
-  double threshold_;     // q_th
-  double pulse_length_;  // L = c tau_H, m
-  int window_bins_;      // M = L / dr, bins per pulse
-  double step_;          // dr = L / M, m
+  double threshold_;                           // q_th
+  double pulse_length_;                        // L = c tau_H, m
+  int window_bins_;                            // M = L / dr, bins per pulse
+  double step_;                                // dr = L / M, m
   std::vector<std::complex<double>> phasors_;  // exp(i 2 pi m / M), m = 0..M-1
   std::vector<double> overlap_;                // xi(r_j) at the bin centres
   std::vector<double> inverse_r2_;             // 1 / r_j^2 at the bin centres

@@ -61,8 +61,10 @@ TriangleMesh BenchRoomMesh() {
   AddAxisAlignedBox({0.0f, -0.2f, 0.0f}, {12.0f, 0.0f, 3.0f}, "concrete", "w_south", wall, &m);
   AddAxisAlignedBox({0.0f, 8.0f, 0.0f}, {12.0f, 8.2f, 3.0f}, "concrete", "w_north", wall, &m);
   // Plasterboard partition at x = 8 with a 1 m doorway, and a glass wall closing a meeting room.
-  AddAxisAlignedBox({8.0f, 0.0f, 0.0f}, {8.1f, 3.0f, 3.0f}, "plasterboard", "partition_a", wall, &m);
-  AddAxisAlignedBox({8.0f, 4.0f, 0.0f}, {8.1f, 8.0f, 3.0f}, "plasterboard", "partition_b", wall, &m);
+  AddAxisAlignedBox({8.0f, 0.0f, 0.0f}, {8.1f, 3.0f, 3.0f}, "plasterboard", "partition_a", wall,
+                    &m);
+  AddAxisAlignedBox({8.0f, 4.0f, 0.0f}, {8.1f, 8.0f, 3.0f}, "plasterboard", "partition_b", wall,
+                    &m);
   AddAxisAlignedBox({8.1f, 4.5f, 0.0f}, {12.0f, 4.51f, 3.0f}, "glass", "glass_wall",
                     SemanticClass::kGlass, &m);
   // Furniture and pillars.
@@ -82,14 +84,26 @@ std::vector<LidarSurface> BenchRoomSurfaces(const TriangleMesh& mesh) {
   std::vector<LidarSurface> surfaces;
   for (const std::string& name : mesh.construction_names) {
     LidarSurface s;
-    if (name == "concrete") s = {0.5, 0.0};
-    else if (name == "plasterboard") s = {0.7, 0.0};
-    else if (name == "wood") s = {0.4, 0.0};
-    else if (name == "glass") s = {0.02, 0.9};
-    else throw std::invalid_argument("BenchRoomSurfaces: unknown construction " + name);
+    if (name == "concrete")
+      s = {0.5, 0.0};
+    else if (name == "plasterboard")
+      s = {0.7, 0.0};
+    else if (name == "wood")
+      s = {0.4, 0.0};
+    else if (name == "glass")
+      s = {0.02, 0.9};
+    else
+      throw std::invalid_argument("BenchRoomSurfaces: unknown construction " + name);
     surfaces.push_back(s);
   }
   return surfaces;
+}
+
+SmokeOptions DefaultBenchSmoke() {
+  SmokeOptions smoke;
+  smoke.kind = SmokeOptions::Kind::kUniform;
+  smoke.uniform.visibility_m = 10.0;
+  return smoke;
 }
 
 bool LidarBenchOptions::IsValid(std::string* error) const {
@@ -98,17 +112,14 @@ bool LidarBenchOptions::IsValid(std::string* error) const {
     if (error) *error = "key 'scans': expected at least 1";
     return false;
   }
-  if (!(smoke_visibility_m > 0)) {
-    if (error) *error = "key 'smoke_visibility_m': expected a visibility > 0 m";
-    return false;
-  }
-  return true;
+  return smoke.IsValid(error);
 }
 
 std::string LidarBenchResult::ToString() const {
   std::ostringstream s;
   s << "lidar bench: " << beams_per_scan << " beams/scan, " << scans_per_s_one_core_clear
-    << " scans/s clear, " << scans_per_s_one_core_smoke << " scans/s in smoke (one core, per second of thread CPU time; per wall-clock second "
+    << " scans/s clear, " << scans_per_s_one_core_smoke
+    << " scans/s in smoke (one core, per second of thread CPU time; per wall-clock second "
     << wall_scans_per_s_clear << " and " << wall_scans_per_s_smoke << "); "
     << returns_per_scan_clear << " points/scan clear, " << smoke_returns_per_scan_smoke
     << " smoke returns and " << dropouts_per_scan_smoke << " dropouts/scan in smoke";
@@ -122,7 +133,8 @@ LidarBenchResult BenchLidar(const LidarBenchOptions& options) {
   const auto scene = EmbreeScene::Create(mesh);
   const LidarSimulator lidar(options.lidar, *scene, BenchRoomSurfaces(mesh));
   const UniformSmoke clear(0.0);
-  const UniformSmoke smoke(ExtinctionFromVisibility(options.smoke_visibility_m));
+  const std::unique_ptr<SmokeField> smoke_field = CreateSmokeField(options.smoke);
+  const SmokeField& smoke = *smoke_field;
 
   LidarBenchResult result;
   result.beams_per_scan = options.lidar.BeamCount();
@@ -142,8 +154,8 @@ LidarBenchResult BenchLidar(const LidarBenchOptions& options) {
     clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
     return t.tv_sec + 1e-9 * t.tv_nsec;
   };
-  auto time = [&](const SmokeField& field, double* points, double* false_returns,
-                  double* dropouts, double* wall_rate) {
+  auto time = [&](const SmokeField& field, double* points, double* false_returns, double* dropouts,
+                  double* wall_rate) {
     size_t n_points = 0, n_smoke = 0, n_drop = 0;
     const auto start = std::chrono::steady_clock::now();
     const double cpu_start = thread_seconds();
@@ -163,9 +175,9 @@ LidarBenchResult BenchLidar(const LidarBenchOptions& options) {
     return options.scans / cpu;
   };
   double clear_smoke_returns = 0, clear_dropouts = 0, smoke_points = 0;
-  result.scans_per_s_one_core_clear = time(clear, &result.returns_per_scan_clear,
-                                           &clear_smoke_returns, &clear_dropouts,
-                                           &result.wall_scans_per_s_clear);
+  result.scans_per_s_one_core_clear =
+      time(clear, &result.returns_per_scan_clear, &clear_smoke_returns, &clear_dropouts,
+           &result.wall_scans_per_s_clear);
   result.scans_per_s_one_core_smoke =
       time(smoke, &smoke_points, &result.smoke_returns_per_scan_smoke,
            &result.dropouts_per_scan_smoke, &result.wall_scans_per_s_smoke);

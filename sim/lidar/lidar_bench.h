@@ -9,6 +9,7 @@
 #include "sim/lidar/lidar_config.h"
 #include "sim/scene/construction.h"
 #include "sim/scene/triangle_mesh.h"
+#include "sim/smoke/smoke_options.h"
 
 namespace millimap {
 
@@ -25,19 +26,23 @@ TriangleMesh BenchRoomMesh();
 // plasterboard 0.7, wood 0.4 reflectance, opaque; glass 0.02 reflectance, 0.9 transmittance.
 std::vector<LidarSurface> BenchRoomSurfaces(const TriangleMesh& mesh);
 
+// Uniform smoke of 10 m visibility.
+SmokeOptions DefaultBenchSmoke();
+
 struct LidarBenchOptions {
-  LidarConfig lidar;                 // sensor (default VLP-16, 16 x 1800 beams)
-  int scans = 40;                    // scans timed per condition, >= 1
-  double smoke_visibility_m = 10.0;  // m, uniform smoke for the smoke timing, > 0
-  uint64_t seed = 1;                 // range-noise seed
+  LidarConfig lidar;  // sensor (default VLP-16, 16 x 1800 beams)
+  int scans = 40;     // scans timed per condition, >= 1
+  SmokeOptions smoke =
+      DefaultBenchSmoke();  // smoke for the smoke timing (default: uniform, V 10 m)
+  uint64_t seed = 1;        // range-noise seed
   bool IsValid(std::string* error) const;
 };
 
 struct LidarBenchResult {
   int beams_per_scan = 0;
-  double scans_per_s_one_core_clear = 0;   // scans per second of thread CPU time, clear air
-  double scans_per_s_one_core_smoke = 0;   // the same in smoke
-  double wall_scans_per_s_clear = 0;       // scans per wall-clock second (includes time slicing)
+  double scans_per_s_one_core_clear = 0;  // scans per second of thread CPU time, clear air
+  double scans_per_s_one_core_smoke = 0;  // the same in smoke
+  double wall_scans_per_s_clear = 0;      // scans per wall-clock second (includes time slicing)
   double wall_scans_per_s_smoke = 0;
   double returns_per_scan_clear = 0;        // mean points per scan
   double smoke_returns_per_scan_smoke = 0;  // mean false returns per scan in smoke

@@ -70,9 +70,7 @@ double LidarConfig::ElevationRad(int ring) const {
   return (elevation_min_deg + ring * step) * M_PI / 180.0;
 }
 
-double LidarConfig::AzimuthRad(int column) const {
-  return 2.0 * M_PI * column / AzimuthCount();
-}
+double LidarConfig::AzimuthRad(int column) const { return 2.0 * M_PI * column / AzimuthCount(); }
 
 Eigen::Vector3d LidarConfig::BeamDirection(int ring, int column) const {
   const double el = ElevationRad(ring);
@@ -80,9 +78,7 @@ Eigen::Vector3d LidarConfig::BeamDirection(int ring, int column) const {
   return {std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el)};
 }
 
-double LidarConfig::PulseRangeLength() const {
-  return kSpeedOfLight * pulse_half_power_ns * 1e-9;
-}
+double LidarConfig::PulseRangeLength() const { return kSpeedOfLight * pulse_half_power_ns * 1e-9; }
 
 double LidarConfig::ReceiverThreshold() const {
   return threshold_reflectance / (M_PI * threshold_range_m * threshold_range_m);

@@ -4,39 +4,38 @@
 // VLP-16 at 10 Hz; configs/lidar/vlp16.yaml holds the same values with their sources.
 
 #include <Eigen/Geometry>
-
 #include <string>
 
 namespace millimap {
 
 struct LidarConfig {
-  int ring_count = 16;                  // number of channels (rings), >= 1
-  double elevation_min_deg = -15.0;     // deg, elevation of the lowest ring
-  double elevation_max_deg = 15.0;      // deg, elevation of the highest ring (2 deg steps)
-  double azimuth_step_deg = 0.2;        // deg between firings of one ring (0.2 deg at 10 Hz)
-  double rotation_hz = 10.0;            // Hz, revolutions per second (scan period 1 / rate)
-  double max_range_m = 100.0;           // m, beams are traced this far
-  double range_noise_sigma_m = 0.03;    // m, Gaussian range noise sigma (about 3 cm accuracy)
-  double wavelength_nm = 905.0;         // nm, laser wavelength (surface data are for 905 nm)
-  double pulse_half_power_ns = 20.0;    // ns, tau_H of the sin^2 pulse (Hahner et al.: 20 ns)
+  int ring_count = 16;                // number of channels (rings), >= 1
+  double elevation_min_deg = -15.0;   // deg, elevation of the lowest ring
+  double elevation_max_deg = 15.0;    // deg, elevation of the highest ring (2 deg steps)
+  double azimuth_step_deg = 0.2;      // deg between firings of one ring (0.2 deg at 10 Hz)
+  double rotation_hz = 10.0;          // Hz, revolutions per second (scan period 1 / rate)
+  double max_range_m = 100.0;         // m, beams are traced this far
+  double range_noise_sigma_m = 0.03;  // m, Gaussian range noise sigma (about 3 cm accuracy)
+  double wavelength_nm = 905.0;       // nm, laser wavelength (surface data are for 905 nm)
+  double pulse_half_power_ns = 20.0;  // ns, tau_H of the sin^2 pulse (Hahner et al.: 20 ns)
   // Receiver threshold, expressed as the target that just reaches it: a Lambertian target of
   // this reflectance at this range, seen head-on in clear air (threshold = rho / (pi R^2)).
-  double threshold_reflectance = 0.1;   // in (0, 1]
-  double threshold_range_m = 100.0;     // m, > 0
+  double threshold_reflectance = 0.1;  // in (0, 1]
+  double threshold_range_m = 100.0;    // m, > 0
   // Transmitter/receiver overlap (the crossover function xi(r) of Hahner et al.): no signal
   // closer than overlap_start_m, full overlap beyond overlap_full_m, linear between. Our
   // assumption for a VLP-16-sized biaxial head.
-  double overlap_start_m = 0.9;         // m, >= 0
-  double overlap_full_m = 1.0;          // m, > overlap_start_m
-  double soft_step_m = 0.05;            // m, range step of the smoke-echo integral
-  int max_surface_layers = 4;           // surfaces a beam may pass through (glass) before it stops
+  double overlap_start_m = 0.9;  // m, >= 0
+  double overlap_full_m = 1.0;   // m, > overlap_start_m
+  double soft_step_m = 0.05;     // m, range step of the smoke-echo integral
+  int max_surface_layers = 4;    // surfaces a beam may pass through (glass) before it stops
   // Pose of the sensor in the robot base frame (REP-103: x forward, y left, z up).
   Eigen::Isometry3d mount = Eigen::Isometry3d::Identity();
 
   bool IsValid(std::string* error) const;
   std::string ToString() const;
 
-  int AzimuthCount() const;          // firings per ring per revolution (1800 at 0.2 deg)
+  int AzimuthCount() const;  // firings per ring per revolution (1800 at 0.2 deg)
   int BeamCount() const { return ring_count * AzimuthCount(); }
   double ElevationRad(int ring) const;
   double AzimuthRad(int column) const;

@@ -104,8 +104,8 @@ LidarScan LidarSimulator::Scan(const Eigen::Isometry3d& world_T_sensor, const Sm
   scan.points.reserve(beams);
   for (int b = 0; b < beams; ++b) {
     const Eigen::Vector3d direction = rotation * directions_[b];
-    const BeamReturn r = model_.Evaluate(&met[static_cast<size_t>(b) * layers], met_count[b],
-                                         smoke, origin, direction, time_s);
+    const BeamReturn r = model_.Evaluate(&met[static_cast<size_t>(b) * layers], met_count[b], smoke,
+                                         origin, direction, time_s);
     if (r.kind == LidarReturnKind::kNone) {
       ++scan.dropouts;
       continue;

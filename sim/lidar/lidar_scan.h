@@ -4,7 +4,6 @@
 // and returns what BeamModel (lidar_beam.h) says, with Gaussian range noise.
 
 #include <Eigen/Geometry>
-
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -28,8 +27,8 @@ struct LidarScan {
   std::vector<LidarPoint> points;  // in firing order (azimuth column, then ring); no dropouts
   int beams = 0;                   // beams fired
   int surface_returns = 0;
-  int smoke_returns = 0;           // false returns from the smoke's own echo
-  int dropouts = 0;                // beams that returned nothing
+  int smoke_returns = 0;  // false returns from the smoke's own echo
+  int dropouts = 0;       // beams that returned nothing
   std::string ToString() const;
 };
 

@@ -5,7 +5,6 @@
 // integrates the smoke's own echo from beta (Hahner et al., ICCV 2021).
 
 #include <Eigen/Core>
-
 #include <memory>
 #include <string>
 
@@ -35,9 +34,9 @@ class SmokeField {
   // origin + s * direction (direction unit), starting at s = `start`:
   //   out[i] = tau(origin + (start + i step) d, origin + (start + (i + 1) step) d).
   // The default calls OpticalDepth per segment; kinds override it where they can do better.
-  virtual void SegmentOpticalDepths(const Eigen::Vector3d& origin,
-                                    const Eigen::Vector3d& direction, double start, double step,
-                                    int count, double time_s, double* out) const;
+  virtual void SegmentOpticalDepths(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+                                    double start, double step, int count, double time_s,
+                                    double* out) const;
 
   virtual std::string ToString() const = 0;
 };

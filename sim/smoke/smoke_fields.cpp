@@ -9,8 +9,8 @@
 namespace millimap {
 
 void SmokeField::SegmentOpticalDepths(const Eigen::Vector3d& origin,
-                                      const Eigen::Vector3d& direction, double start,
-                                      double step, int count, double time_s, double* out) const {
+                                      const Eigen::Vector3d& direction, double start, double step,
+                                      int count, double time_s, double* out) const {
   Eigen::Vector3d a = origin + start * direction;
   for (int i = 0; i < count; ++i) {
     const Eigen::Vector3d b = origin + (start + (i + 1) * step) * direction;

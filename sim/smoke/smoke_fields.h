@@ -14,8 +14,7 @@ class UniformSmoke final : public SmokeField {
   explicit UniformSmoke(double extinction_per_m) : alpha_(extinction_per_m) {}
   double Extinction(const Eigen::Vector3d&, double) const override { return alpha_; }
   // tau = alpha |b - a|.
-  double OpticalDepth(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                      double) const override {
+  double OpticalDepth(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double) const override {
     return alpha_ * (b - a).norm();
   }
   double MaxExtinction(double) const override { return alpha_; }

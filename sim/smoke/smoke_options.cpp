@@ -9,8 +9,7 @@ namespace millimap {
 double ExtinctionFromVisibility(double visibility_m) { return kLn20 / visibility_m; }
 
 double VisibilityFromExtinction(double extinction_per_m) {
-  return extinction_per_m > 0 ? kLn20 / extinction_per_m
-                              : std::numeric_limits<double>::infinity();
+  return extinction_per_m > 0 ? kLn20 / extinction_per_m : std::numeric_limits<double>::infinity();
 }
 
 double SmokeDensity::Extinction() const {
@@ -26,8 +25,7 @@ static bool Fail(std::string* error, const std::string& text) {
 
 bool SmokeDensity::IsValid(std::string* error, const std::string& key) const {
   if (visibility_m.has_value() == soot_density_g_m3.has_value()) {
-    return Fail(error, "key '" + key +
-                           "': give exactly one of visibility_m or soot_density_g_m3");
+    return Fail(error, "key '" + key + "': give exactly one of visibility_m or soot_density_g_m3");
   }
   if (visibility_m && !(*visibility_m > 0 && std::isfinite(*visibility_m))) {
     return Fail(error, "key '" + key + ".visibility_m': expected a visibility > 0 m");
@@ -99,10 +97,14 @@ bool SmokeOptions::IsValid(std::string* error) const {
 
 const char* ToString(SmokeOptions::Kind kind) {
   switch (kind) {
-    case SmokeOptions::Kind::kClear: return "clear";
-    case SmokeOptions::Kind::kUniform: return "uniform";
-    case SmokeOptions::Kind::kBoxes: return "boxes";
-    case SmokeOptions::Kind::kHotLayer: return "hot_layer";
+    case SmokeOptions::Kind::kClear:
+      return "clear";
+    case SmokeOptions::Kind::kUniform:
+      return "uniform";
+    case SmokeOptions::Kind::kBoxes:
+      return "boxes";
+    case SmokeOptions::Kind::kHotLayer:
+      return "hot_layer";
   }
   return "unknown";
 }
@@ -114,8 +116,8 @@ std::string SmokeOptions::ToString() const {
   if (kind == Kind::kBoxes) s << ": " << boxes.size() << " boxes";
   if (kind == Kind::kHotLayer) {
     s << ": " << hot_layer.density.ToString() << " above " << hot_layer.initial_height_m
-      << " m descending " << hot_layer.descent_rate_m_per_s << " m/s to "
-      << hot_layer.min_height_m << " m";
+      << " m descending " << hot_layer.descent_rate_m_per_s << " m/s to " << hot_layer.min_height_m
+      << " m";
   }
   return s.str();
 }

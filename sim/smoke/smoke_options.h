@@ -4,7 +4,6 @@
 // by tools/config/smoke_config; turned into a SmokeField by CreateSmokeField (smoke_field.h).
 
 #include <Eigen/Core>
-
 #include <optional>
 #include <string>
 #include <vector>
@@ -28,8 +27,8 @@ double VisibilityFromExtinction(double extinction_per_m);
 
 // How thick the smoke is. Give exactly one of visibility_m or soot_density_g_m3.
 struct SmokeDensity {
-  std::optional<double> visibility_m;       // m, meteorological optical range, > 0
-  std::optional<double> soot_density_g_m3;  // g/m^3, soot mass concentration, >= 0
+  std::optional<double> visibility_m;                        // m, meteorological optical range, > 0
+  std::optional<double> soot_density_g_m3;                   // g/m^3, soot mass concentration, >= 0
   double mass_extinction_m2_per_g = kDefaultMassExtinction;  // m^2/g, K_m, > 0
 
   // Extinction alpha, 1/m: ln(20)/V, or K_m * rho_soot (alpha = K_m rho, NIST FDS).
@@ -51,20 +50,20 @@ struct SmokeBoxOptions {
 // with a smooth transition. The interface descends as the fire fills the room:
 //   z_i(t) = max(min_height, initial_height - descent_rate * t).
 struct HotLayerOptions {
-  SmokeDensity density;              // density well above the interface
-  double initial_height_m = 2.0;     // m, interface height z at t = 0
-  double descent_rate_m_per_s = 0.0; // m/s, >= 0
-  double min_height_m = 0.0;         // m, the interface stops here, <= initial_height_m
-  double transition_m = 0.2;         // m, 10 % to 90 % thickness of the transition, > 0
+  SmokeDensity density;               // density well above the interface
+  double initial_height_m = 2.0;      // m, interface height z at t = 0
+  double descent_rate_m_per_s = 0.0;  // m/s, >= 0
+  double min_height_m = 0.0;          // m, the interface stops here, <= initial_height_m
+  double transition_m = 0.2;          // m, 10 % to 90 % thickness of the transition, > 0
   bool IsValid(std::string* error, const std::string& key = "hot_layer") const;
 };
 
 struct SmokeOptions {
   enum class Kind { kClear, kUniform, kBoxes, kHotLayer };
   Kind kind = Kind::kClear;
-  SmokeDensity uniform;               // for kUniform
-  std::vector<SmokeBoxOptions> boxes; // for kBoxes; overlapping boxes add
-  HotLayerOptions hot_layer;          // for kHotLayer
+  SmokeDensity uniform;                // for kUniform
+  std::vector<SmokeBoxOptions> boxes;  // for kBoxes; overlapping boxes add
+  HotLayerOptions hot_layer;           // for kHotLayer
 
   bool IsValid(std::string* error) const;
   std::string ToString() const;

@@ -1,7 +1,6 @@
 #include "tools/config/lidar_config.h"
 
 #include <Eigen/Geometry>
-
 #include <cmath>
 #include <vector>
 
@@ -33,10 +32,10 @@ Eigen::Isometry3d ParseMount(const ConfigNode& node) {
 LidarConfig ParseLidarConfig(const ConfigNode& root) {
   root.RequireMap();
   root.RejectUnknownKeys({"ring_count", "elevation_min_deg", "elevation_max_deg",
-                          "azimuth_step_deg", "rotation_hz", "max_range_m",
-                          "range_noise_sigma_m", "wavelength_nm", "pulse_half_power_ns",
-                          "threshold_reflectance", "threshold_range_m", "overlap_start_m",
-                          "overlap_full_m", "soft_step_m", "max_surface_layers", "mount"});
+                          "azimuth_step_deg", "rotation_hz", "max_range_m", "range_noise_sigma_m",
+                          "wavelength_nm", "pulse_half_power_ns", "threshold_reflectance",
+                          "threshold_range_m", "overlap_start_m", "overlap_full_m", "soft_step_m",
+                          "max_surface_layers", "mount"});
   LidarConfig c;
   c.ring_count = root.Get("ring_count", c.ring_count);
   c.elevation_min_deg = root.Get("elevation_min_deg", c.elevation_min_deg);
@@ -58,9 +57,9 @@ LidarConfig ParseLidarConfig(const ConfigNode& root) {
   if (!c.IsValid(&error)) {
     // IsValid says "key 'k': what"; point at that key's line when the file has it.
     const size_t open = error.find('\''), close = error.find('\'', open + 1);
-    const std::string key =
-        (open != std::string::npos && close != std::string::npos)
-            ? error.substr(open + 1, close - open - 1) : "";
+    const std::string key = (open != std::string::npos && close != std::string::npos)
+                                ? error.substr(open + 1, close - open - 1)
+                                : "";
     const size_t colon = error.find(": ");
     if (!key.empty() && root.Has(key) && colon != std::string::npos) {
       root[key].Fail(error.substr(colon + 2));

@@ -80,8 +80,8 @@ SmokeOptions ParseSmokeConfig(const ConfigNode& root) {
     root.RequireKey("hot_layer");
     const ConfigNode h = root["hot_layer"];
     h.RequireMap();
-    h.RejectUnknownKeys({"density", "initial_height_m", "descent_rate_m_per_s", "min_height_m",
-                         "transition_m"});
+    h.RejectUnknownKeys(
+        {"density", "initial_height_m", "descent_rate_m_per_s", "min_height_m", "transition_m"});
     HotLayerOptions& o = options.hot_layer;
     h.RequireKey("density");
     o.density = ParseDensity(h["density"]);
@@ -116,8 +116,10 @@ SmokeOptions ParseSmokeSpec(const std::string& spec) {
     const size_t eq = item.find('=');
     const std::string key = item.substr(0, eq);
     if (eq == std::string::npos) {
-      ThrowInputError(where, "expected key=value items (visibility=<m>, soot=<g/m^3>, "
-                             "mass_extinction=<m^2/g>) or 'clear', got '" + item + "'");
+      ThrowInputError(where,
+                      "expected key=value items (visibility=<m>, soot=<g/m^3>, "
+                      "mass_extinction=<m^2/g>) or 'clear', got '" +
+                          item + "'");
     }
     const std::string text = item.substr(eq + 1);
     double value = 0;
@@ -131,7 +133,8 @@ SmokeOptions ParseSmokeSpec(const std::string& spec) {
       ThrowInputError(where + ": key '" + key + "'", "expected a number, got '" + text + "'");
     }
     if (key == "visibility") {
-      if (!(value > 0)) ThrowInputError(where + ": key 'visibility'", "expected a visibility > 0 m");
+      if (!(value > 0))
+        ThrowInputError(where + ": key 'visibility'", "expected a visibility > 0 m");
       options.uniform.visibility_m = value;
     } else if (key == "soot") {
       if (!(value >= 0)) ThrowInputError(where + ": key 'soot'", "expected a density >= 0 g/m^3");

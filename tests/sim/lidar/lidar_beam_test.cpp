@@ -1,8 +1,9 @@
+#include "sim/lidar/lidar_beam.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "sim/lidar/lidar_beam.h"
 #include "sim/smoke/smoke_fields.h"
 
 namespace millimap {

@@ -1,10 +1,11 @@
+#include "sim/lidar/lidar_scan.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstring>
 
 #include "sim/lidar/lidar_bench.h"
-#include "sim/lidar/lidar_scan.h"
 #include "sim/smoke/smoke_fields.h"
 
 namespace millimap {
@@ -21,7 +22,8 @@ struct Room {
 Room MakeRoom(bool glass) {
   Room room;
   const auto wall = SemanticClass::kWall;
-  AddAxisAlignedBox({-10.2f, -10.2f, -1.2f}, {-10, 10.2f, 4.2f}, "concrete", "back", wall, &room.mesh);
+  AddAxisAlignedBox({-10.2f, -10.2f, -1.2f}, {-10, 10.2f, 4.2f}, "concrete", "back", wall,
+                    &room.mesh);
   AddAxisAlignedBox({5, -10.2f, -1.2f}, {5.2f, 10.2f, 4.2f}, "concrete", "front", wall, &room.mesh);
   AddAxisAlignedBox({-10, -10.2f, -1.2f}, {5, -10, 4.2f}, "concrete", "right", wall, &room.mesh);
   AddAxisAlignedBox({-10, 10, -1.2f}, {5, 10.2f, 4.2f}, "concrete", "left", wall, &room.mesh);
@@ -83,8 +85,7 @@ TEST(LidarScanTest, SameSeedSameBytesDifferentSeedDifferentNoise) {
   const LidarScan b = lidar.Scan(Eigen::Isometry3d::Identity(), smoke, 0, 11);
   const LidarScan c = lidar.Scan(Eigen::Isometry3d::Identity(), smoke, 0, 12);
   ASSERT_EQ(a.points.size(), b.points.size());
-  EXPECT_EQ(0, std::memcmp(a.points.data(), b.points.data(),
-                           a.points.size() * sizeof(LidarPoint)));
+  EXPECT_EQ(0, std::memcmp(a.points.data(), b.points.data(), a.points.size() * sizeof(LidarPoint)));
   ASSERT_EQ(a.points.size(), c.points.size());
   EXPECT_NE(a.points[0].x, c.points[0].x);
 }

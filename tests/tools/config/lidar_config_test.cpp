@@ -1,9 +1,10 @@
+#include "tools/config/lidar_config.h"
+
 #include <gtest/gtest.h>
 
 #include <string>
 
 #include "sim/core/error.h"
-#include "tools/config/lidar_config.h"
 
 namespace millimap::config {
 namespace {

@@ -1,10 +1,11 @@
+#include "tools/config/smoke_config.h"
+
 #include <gtest/gtest.h>
 
 #include <string>
 
 #include "sim/core/error.h"
 #include "sim/smoke/smoke_field.h"
-#include "tools/config/smoke_config.h"
 
 namespace millimap::config {
 namespace {
@@ -39,8 +40,9 @@ TEST(SmokeConfigTest, ErrorsNameFileLineAndKey) {
   std::string e = ErrorOf("kind: uniform\ndensity:\n  visibility_m: 0\n");
   EXPECT_NE(e.find("s.yaml:3"), std::string::npos) << e;
   EXPECT_NE(e.find("density.visibility_m"), std::string::npos) << e;
-  e = ErrorOf("kind: boxes\nboxes:\n  - center: [0, 0, 0]\n    size: [1, -1, 1]\n"
-              "    density: {visibility_m: 3}\n");
+  e = ErrorOf(
+      "kind: boxes\nboxes:\n  - center: [0, 0, 0]\n    size: [1, -1, 1]\n"
+      "    density: {visibility_m: 3}\n");
   EXPECT_NE(e.find("boxes[0].size"), std::string::npos) << e;
   EXPECT_NE(e.find("s.yaml:4"), std::string::npos) << e;
   e = ErrorOf("kind: fog\n");
