@@ -77,6 +77,43 @@ TEST(LidarScanTest, ClearAirWallPointsLieAtTheWallRangeWithinTheNoise) {
   EXPECT_NEAR(sigma, config.range_noise_sigma_m, 0.1 * config.range_noise_sigma_m);
 }
 
+TEST(LidarScanTest, WallReturnsInUniformSmokeAreThoseTheAttenuatedLidarEquationPredicts) {
+  // Uniform smoke of 30 m visibility. A beam with unit direction d meets the wall x = 5 at
+  // R = 5 / d.x with incidence cos = d.x, so its echo is q = 0.5 d.x exp(-2 alpha R) / (pi R^2);
+  // it returns iff q >= q_th. q_th (0.5 at 9 m: 1.96e-3) exceeds the largest possible smoke echo
+  // beta / r_overlap (1.70e-3), so the count of wall points is set by exp(-2 alpha R) alone:
+  // about a third of the wall's beams, the ones closest to normal incidence.
+  const Room room = MakeRoom(false);
+  LidarConfig config;
+  config.threshold_reflectance = 0.5;
+  config.threshold_range_m = 9.0;
+  const LidarSimulator lidar(config, *room.scene, room.surfaces);
+  const double alpha = ExtinctionFromVisibility(30.0);
+  ASSERT_LT(kBackscatterPerExtinction * alpha / config.overlap_start_m, config.ReceiverThreshold());
+  int predicted = 0, on_wall = 0;
+  for (int c = 0; c < config.AzimuthCount(); ++c) {
+    for (int r = 0; r < config.ring_count; ++r) {
+      const Eigen::Vector3d d = config.BeamDirection(r, c);
+      if (d.x() <= 0) continue;
+      const double range = 5.0 / d.x();
+      const Eigen::Vector3d p = range * d;
+      // The front wall's face is |y| <= 10, -1 <= z <= 4 (floor and ceiling in front).
+      if (std::abs(p.y()) > 10 || p.z() < -1 || p.z() > 4) continue;
+      ++on_wall;
+      const double q = 0.5 * d.x() * std::exp(-2 * alpha * range) / (M_PI * range * range);
+      if (q >= config.ReceiverThreshold()) ++predicted;
+    }
+  }
+  const LidarScan scan = lidar.Scan(Eigen::Isometry3d::Identity(), UniformSmoke(alpha), 0, 9);
+  EXPECT_EQ(scan.smoke_returns, 0);
+  int measured = 0;
+  for (const LidarPoint& p : scan.points) measured += p.x > 4.8;
+  ASSERT_GT(predicted, on_wall / 10);
+  ASSERT_LT(predicted, on_wall / 2);
+  // Float rays and edges of the wall may flip a beam or two at the threshold.
+  EXPECT_NEAR(measured, predicted, 2) << on_wall << " beams meet the wall";
+}
+
 TEST(LidarScanTest, SameSeedSameBytesDifferentSeedDifferentNoise) {
   const Room room = MakeRoom(true);
   const LidarSimulator lidar(LidarConfig{}, *room.scene, room.surfaces);
