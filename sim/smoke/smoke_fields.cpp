@@ -138,6 +138,29 @@ double HotLayerSmoke::OpticalDepth(const Eigen::Vector3d& a, const Eigen::Vector
   return alpha0_ * length * (Softplus(ub) - Softplus(ua)) / (ub - ua);
 }
 
+void HotLayerSmoke::SegmentOpticalDepths(const Eigen::Vector3d& origin,
+                                         const Eigen::Vector3d& direction, double start,
+                                         double step, int count, double time_s,
+                                         double* out) const {
+  const double zi = InterfaceHeight(time_s);
+  // u changes by du = step d.z / w per segment; a level ray falls back to the midpoint rule
+  // exactly as OpticalDepth does.
+  const double du = step * direction.z() / width_;
+  double u = (origin.z() + start * direction.z() - zi) / width_;
+  if (std::abs(du) < 1e-4) {
+    for (int i = 0; i < count; ++i, u += du) out[i] = alpha0_ * step * Logistic(u + 0.5 * du);
+    return;
+  }
+  double sp = Softplus(u);
+  for (int i = 0; i < count; ++i) {
+    const double u_next = (origin.z() + (start + (i + 1) * step) * direction.z() - zi) / width_;
+    const double sp_next = Softplus(u_next);
+    out[i] = alpha0_ * step * (sp_next - sp) / (u_next - u);
+    u = u_next;
+    sp = sp_next;
+  }
+}
+
 std::string HotLayerSmoke::ToString() const {
   std::ostringstream s;
   s << "HotLayerSmoke(alpha " << alpha0_ << " /m above " << options_.initial_height_m

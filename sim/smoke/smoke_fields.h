@@ -63,6 +63,10 @@ class HotLayerSmoke final : public SmokeField {
   double OpticalDepth(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                       double time_s) const override;
   double MaxExtinction(double) const override { return alpha0_; }
+  // The same closed form with the softplus at each shared segment end computed once.
+  void SegmentOpticalDepths(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+                            double start, double step, int count, double time_s,
+                            double* out) const override;
   std::string ToString() const override;
 
   // The interface height z_i(t), m.

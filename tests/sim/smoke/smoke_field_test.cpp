@@ -119,6 +119,18 @@ TEST(HotLayerSmokeTest, ClosedFormOpticalDepthMatchesQuadrature) {
   EXPECT_NEAR(field.OpticalDepth({0, 0, 0}, {0, 0, 6}, 0), alpha0 * (6 - 2.5), 1e-6);
   // A level segment inside the layer: alpha0 * length.
   EXPECT_NEAR(field.OpticalDepth({0, 0, 2.9}, {3, 0, 2.9}, 100), 3 * alpha0 * 0.99999, 1e-4);
+  // Segment depths agree with OpticalDepth per segment, for a rising and a level ray.
+  for (const Eigen::Vector3d& dir : {Eigen::Vector3d(0.8, 0, 0.6), Eigen::Vector3d(1, 0, 0)}) {
+    const Eigen::Vector3d o(0, 0, 2.4);
+    double seg[40];
+    field.SegmentOpticalDepths(o, dir, 0.3, 0.05, 40, 10.0, seg);
+    for (int i = 0; i < 40; ++i) {
+      EXPECT_NEAR(seg[i],
+                  field.OpticalDepth(o + (0.3 + i * 0.05) * dir, o + (0.3 + (i + 1) * 0.05) * dir,
+                                     10.0),
+                  1e-12);
+    }
+  }
   // Descending layer: more smoke on a level path at 2 m later.
   EXPECT_GT(field.OpticalDepth({0, 0, 2}, {5, 0, 2}, 100),
             10 * field.OpticalDepth({0, 0, 2}, {5, 0, 2}, 0));
