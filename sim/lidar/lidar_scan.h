@@ -21,7 +21,9 @@ struct LidarPoint {
   float intensity = 0;        // apparent reflectance (rho cos(theta) for a clear-air surface)
   uint16_t ring = 0;          // 0 = lowest elevation
   LidarReturnKind kind = LidarReturnKind::kSurface;  // surface or smoke (a false return)
+  uint8_t reserved = 0;  // explicit, so a point has no indeterminate padding bytes
 };
+static_assert(sizeof(LidarPoint) == 20, "LidarPoint must be 20 bytes without padding");
 
 struct LidarScan {
   std::vector<LidarPoint> points;  // in firing order (azimuth column, then ring); no dropouts

@@ -69,25 +69,55 @@ double BoxSmoke::Extinction(const Eigen::Vector3d& x, double) const {
   return alpha;
 }
 
-double BoxSmoke::ChordLength(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                             const Eigen::Vector3d& min, const Eigen::Vector3d& max) {
+bool BoxSmoke::ClipSegment(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                           const Eigen::Vector3d& min, const Eigen::Vector3d& max, double* s0,
+                           double* s1) {
   // Slab method (Kay & Kajiya 1986): intersect the parameter intervals s in [0, 1] where the
   // segment a + s (b - a) lies between each pair of planes.
   const Eigen::Vector3d d = b - a;
-  double s0 = 0, s1 = 1;
+  *s0 = 0;
+  *s1 = 1;
   for (int i = 0; i < 3; ++i) {
     if (d[i] == 0) {
-      if (a[i] < min[i] || a[i] > max[i]) return 0;
+      if (a[i] < min[i] || a[i] > max[i]) return false;
       continue;
     }
     double t0 = (min[i] - a[i]) / d[i];
     double t1 = (max[i] - a[i]) / d[i];
     if (t0 > t1) std::swap(t0, t1);
-    s0 = std::max(s0, t0);
-    s1 = std::min(s1, t1);
-    if (s1 <= s0) return 0;
+    *s0 = std::max(*s0, t0);
+    *s1 = std::min(*s1, t1);
+    if (*s1 <= *s0) return false;
   }
-  return (s1 - s0) * d.norm();
+  return true;
+}
+
+double BoxSmoke::ChordLength(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                             const Eigen::Vector3d& min, const Eigen::Vector3d& max) {
+  double s0 = 0, s1 = 0;
+  return ClipSegment(a, b, min, max, &s0, &s1) ? (s1 - s0) * (b - a).norm() : 0.0;
+}
+
+void BoxSmoke::SegmentOpticalDepths(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+                                    double start, double step, int count, double,
+                                    double* out) const {
+  std::fill(out, out + count, 0.0);
+  const double length = count * step;
+  const Eigen::Vector3d a = origin + start * direction;
+  const Eigen::Vector3d b = origin + (start + length) * direction;
+  for (const Box& box : boxes_) {
+    double s0 = 0, s1 = 0;
+    if (!ClipSegment(a, b, box.min, box.max, &s0, &s1)) continue;
+    // Inside the box for ray distances [start + s0 L, start + s1 L]: each segment gets alpha
+    // times its overlap with that interval.
+    const double in = s0 * length, out_of = s1 * length;  // relative to start
+    const int first = std::max(0, static_cast<int>(std::floor(in / step)));
+    const int last = std::min(count - 1, static_cast<int>(std::floor(out_of / step)));
+    for (int i = first; i <= last; ++i) {
+      const double overlap = std::min(out_of, (i + 1) * step) - std::max(in, i * step);
+      if (overlap > 0) out[i] += box.alpha * overlap;
+    }
+  }
 }
 
 double BoxSmoke::OpticalDepth(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double) const {
@@ -140,8 +170,7 @@ double HotLayerSmoke::OpticalDepth(const Eigen::Vector3d& a, const Eigen::Vector
 
 void HotLayerSmoke::SegmentOpticalDepths(const Eigen::Vector3d& origin,
                                          const Eigen::Vector3d& direction, double start,
-                                         double step, int count, double time_s,
-                                         double* out) const {
+                                         double step, int count, double time_s, double* out) const {
   const double zi = InterfaceHeight(time_s);
   // u changes by du = step d.z / w per segment; a level ray falls back to the midpoint rule
   // exactly as OpticalDepth does.

@@ -40,8 +40,16 @@ class BoxSmoke final : public SmokeField {
   double OpticalDepth(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                       double time_s) const override;
   double MaxExtinction(double time_s) const override;
+  // Clips the ray against each box once, then overlaps the interval with every segment.
+  void SegmentOpticalDepths(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+                            double start, double step, int count, double time_s,
+                            double* out) const override;
   std::string ToString() const override;
 
+  // Parameter interval [s0, s1] (s in [0, 1]) of segment a-b inside the box; false when empty.
+  static bool ClipSegment(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                          const Eigen::Vector3d& min, const Eigen::Vector3d& max, double* s0,
+                          double* s1);
   // Length of the part of segment a-b inside the box [min, max] (slab clipping), m.
   static double ChordLength(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                             const Eigen::Vector3d& min, const Eigen::Vector3d& max);

@@ -1,6 +1,7 @@
 #include "sim/lidar/lidar_scan.h"
 
 #include <gtest/gtest.h>
+#include <tbb/parallel_for.h>
 
 #include <cmath>
 #include <cstring>
@@ -125,6 +126,27 @@ TEST(LidarScanTest, SameSeedSameBytesDifferentSeedDifferentNoise) {
   EXPECT_EQ(0, std::memcmp(a.points.data(), b.points.data(), a.points.size() * sizeof(LidarPoint)));
   ASSERT_EQ(a.points.size(), c.points.size());
   EXPECT_NE(a.points[0].x, c.points[0].x);
+}
+
+TEST(LidarScanTest, ScansInParallelThreadsGiveTheSameBytesAsInSequence) {
+  const Room room = MakeRoom(true);
+  const LidarSimulator lidar(LidarConfig{}, *room.scene, room.surfaces);
+  BoxSmoke smoke({{{1, -3, -1}, {3, 3, 2}, 0.8}});
+  auto pose = [](int i) {
+    Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
+    p.translation() = Eigen::Vector3d(-2.0 + 0.5 * i, 0.3 * i, 0.5);
+    return p;
+  };
+  const int n = 3;
+  std::vector<LidarScan> sequential(n), parallel(n);
+  for (int i = 0; i < n; ++i) sequential[i] = lidar.Scan(pose(i), smoke, 0.1 * i, 100 + i);
+  tbb::parallel_for(0, n,
+                    [&](int i) { parallel[i] = lidar.Scan(pose(i), smoke, 0.1 * i, 100 + i); });
+  for (int i = 0; i < n; ++i) {
+    ASSERT_EQ(sequential[i].points.size(), parallel[i].points.size());
+    EXPECT_EQ(0, std::memcmp(sequential[i].points.data(), parallel[i].points.data(),
+                             sequential[i].points.size() * sizeof(LidarPoint)));
+  }
 }
 
 TEST(LidarScanTest, GlassWallIsMostlyInvisible) {

@@ -64,12 +64,19 @@ TEST(BoxSmokeTest, OpticalDepthIsAlphaTimesChord) {
   EXPECT_NEAR(field.OpticalDepth({0.5, 1, 1}, {4, 1, 1}, 0), 2.25, 1e-12);
   // Passing beside the box: nothing.
   EXPECT_EQ(field.OpticalDepth({-1, 3, 1}, {5, 3, 1}, 0), 0.0);
-  // Per-segment depths sum to the whole (the default SegmentOpticalDepths).
-  double seg[12];
-  field.SegmentOpticalDepths({-1, 1, 1}, {1, 0, 0}, 0.0, 0.5, 12, 0, seg);
+  // Per-segment depths agree with OpticalDepth per segment and sum to the whole.
+  double seg[13];
+  const Eigen::Vector3d o(-1, 1, 1), d = Eigen::Vector3d(1, 0.1, 0.05).normalized();
+  field.SegmentOpticalDepths(o, d, 0.2, 0.37, 13, 0, seg);
   double sum = 0;
-  for (double s : seg) sum += s;
-  EXPECT_NEAR(sum, 3.0, 1e-12);
+  for (int i = 0; i < 13; ++i) {
+    EXPECT_NEAR(seg[i],
+                field.OpticalDepth(o + (0.2 + 0.37 * i) * d, o + (0.2 + 0.37 * (i + 1)) * d, 0),
+                1e-12);
+    sum += seg[i];
+  }
+  EXPECT_NEAR(sum, field.OpticalDepth(o + 0.2 * d, o + (0.2 + 0.37 * 13) * d, 0), 1e-12);
+  EXPECT_GT(sum, 2.0);
   EXPECT_EQ(field.Extinction({1, 1, 1}, 0), 1.5);
   EXPECT_EQ(field.Extinction({3, 1, 1}, 0), 0.0);
 }
@@ -125,10 +132,10 @@ TEST(HotLayerSmokeTest, ClosedFormOpticalDepthMatchesQuadrature) {
     double seg[40];
     field.SegmentOpticalDepths(o, dir, 0.3, 0.05, 40, 10.0, seg);
     for (int i = 0; i < 40; ++i) {
-      EXPECT_NEAR(seg[i],
-                  field.OpticalDepth(o + (0.3 + i * 0.05) * dir, o + (0.3 + (i + 1) * 0.05) * dir,
-                                     10.0),
-                  1e-12);
+      EXPECT_NEAR(
+          seg[i],
+          field.OpticalDepth(o + (0.3 + i * 0.05) * dir, o + (0.3 + (i + 1) * 0.05) * dir, 10.0),
+          1e-12);
     }
   }
   // Descending layer: more smoke on a level path at 2 m later.
