@@ -132,8 +132,9 @@ BeamModel::SoftPeak BeamModel::SmokeEcho(const BeamSurface* surfaces, int surfac
   if (bins <= 0) return peak;
   const int m_bins = window_bins_;
   const double dr = step_;
-  // Bound on one bin's echo beta dr <= (0.046/ln20) alpha_max dr, for stopping early.
-  const double max_bin_echo = kBackscatterPerExtinction * smoke.MaxExtinction(time_s) * dr;
+  // Bound on one later bin's echo beta dr <= (0.046/ln20) alpha_max dr, for stopping early;
+  // alpha_max over the rest of the beam, renewed at every chunk of M bins.
+  double max_bin_echo = 0.0;
 
   // Discretised soft-target integral (Hahner et al.): bin j, centre r_j = r0 + (j + 1/2) dr, holds
   //   f_j = beta_j dr xi(r_j) T^2(r_j) exp(-2 tau(r_j)) / r_j^2, with beta_j dr = k tau_bin_j,
@@ -161,6 +162,8 @@ BeamModel::SoftPeak BeamModel::SmokeEcho(const BeamSurface* surfaces, int surfac
       if (slot == 0) {
         smoke.SegmentOpticalDepths(origin, direction, r0 + k * dr, dr, std::min(m_bins, bins - k),
                                    time_s, segment.data());
+        max_bin_echo = kBackscatterPerExtinction * dr *
+                       smoke.MaxExtinctionAlong(origin, direction, r0 + k * dr, end_m, time_s);
       }
       const double r = r0 + (k + 0.5) * dr;
       while (next_surface < surface_count && surfaces[next_surface].range_m < r) {

@@ -29,6 +29,13 @@ class SmokeField {
   // An upper bound on alpha anywhere at `time_s`, 1/m; 0 means clear air.
   virtual double MaxExtinction(double time_s) const = 0;
   bool IsClear(double time_s) const { return MaxExtinction(time_s) <= 0; }
+  // An upper bound on alpha along origin + s direction for s in [s_from, s_to], 1/m. The
+  // default is MaxExtinction; kinds override it with something tighter.
+  virtual double MaxExtinctionAlong(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+                                    double s_from, double s_to, double time_s) const {
+    (void)origin, (void)direction, (void)s_from, (void)s_to;
+    return MaxExtinction(time_s);
+  }
 
   // Optical depths of `count` consecutive segments of length `step` (m) along the ray
   // origin + s * direction (direction unit), starting at s = `start`:

@@ -128,6 +128,17 @@ double BoxSmoke::OpticalDepth(const Eigen::Vector3d& a, const Eigen::Vector3d& b
 
 double BoxSmoke::MaxExtinction(double) const { return max_alpha_; }
 
+double BoxSmoke::MaxExtinctionAlong(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+                                    double s_from, double s_to, double) const {
+  const Eigen::Vector3d a = origin + s_from * direction, b = origin + s_to * direction;
+  double alpha = 0;
+  for (const Box& box : boxes_) {
+    double s0 = 0, s1 = 0;
+    if (ClipSegment(a, b, box.min, box.max, &s0, &s1)) alpha += box.alpha;
+  }
+  return alpha;
+}
+
 std::string BoxSmoke::ToString() const {
   std::ostringstream s;
   s << "BoxSmoke(" << boxes_.size() << " boxes, max alpha " << max_alpha_ << " /m)";
@@ -166,6 +177,13 @@ double HotLayerSmoke::OpticalDepth(const Eigen::Vector3d& a, const Eigen::Vector
   // exact to O((ub - ua)^2) relative.
   if (std::abs(ub - ua) < 1e-4) return alpha0_ * length * Logistic(0.5 * (ua + ub));
   return alpha0_ * length * (Softplus(ub) - Softplus(ua)) / (ub - ua);
+}
+
+double HotLayerSmoke::MaxExtinctionAlong(const Eigen::Vector3d& origin,
+                                         const Eigen::Vector3d& direction, double s_from,
+                                         double s_to, double time_s) const {
+  const double z = std::max(origin.z() + s_from * direction.z(), origin.z() + s_to * direction.z());
+  return alpha0_ * Logistic((z - InterfaceHeight(time_s)) / width_);
 }
 
 void HotLayerSmoke::SegmentOpticalDepths(const Eigen::Vector3d& origin,

@@ -40,6 +40,9 @@ class BoxSmoke final : public SmokeField {
   double OpticalDepth(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                       double time_s) const override;
   double MaxExtinction(double time_s) const override;
+  // Sum of alpha over the boxes the part of the ray meets.
+  double MaxExtinctionAlong(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+                            double s_from, double s_to, double time_s) const override;
   // Clips the ray against each box once, then overlaps the interval with every segment.
   void SegmentOpticalDepths(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
                             double start, double step, int count, double time_s,
@@ -71,6 +74,9 @@ class HotLayerSmoke final : public SmokeField {
   double OpticalDepth(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                       double time_s) const override;
   double MaxExtinction(double) const override { return alpha0_; }
+  // alpha0 S(u) at the highest point of that part of the ray (S rises with z).
+  double MaxExtinctionAlong(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+                            double s_from, double s_to, double time_s) const override;
   // The same closed form with the softplus at each shared segment end computed once.
   void SegmentOpticalDepths(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
                             double start, double step, int count, double time_s,

@@ -86,6 +86,9 @@ TEST(BoxSmokeTest, OverlappingBoxesAdd) {
   // Along x at y = z = 1 from -1 to 4: 2 m of alpha 1 plus 2 m of alpha 0.5.
   EXPECT_NEAR(field.OpticalDepth({-1, 1, 1}, {4, 1, 1}, 0), 3.0, 1e-12);
   EXPECT_EQ(field.MaxExtinction(0), 1.5);
+  // Along a ray that meets only the second box beyond x = 2.5.
+  EXPECT_EQ(field.MaxExtinctionAlong({0, 1, 1}, {1, 0, 0}, 2.5, 10, 0), 0.5);
+  EXPECT_EQ(field.MaxExtinctionAlong({0, 5, 1}, {1, 0, 0}, 0, 10, 0), 0.0);
 }
 
 HotLayerOptions Layer() {
@@ -138,6 +141,11 @@ TEST(HotLayerSmokeTest, ClosedFormOpticalDepthMatchesQuadrature) {
           1e-12);
     }
   }
+  // Bound along a ray: the highest point decides, and it bounds every sample.
+  const Eigen::Vector3d o(0, 0, 1.0), up = Eigen::Vector3d(0.6, 0, 0.8);
+  const double bound = field.MaxExtinctionAlong(o, up, 0.0, 2.0, 30.0);
+  for (double s = 0; s <= 2.0; s += 0.1) EXPECT_LE(field.Extinction(o + s * up, 30.0), bound);
+  EXPECT_NEAR(bound, field.Extinction(o + 2.0 * up, 30.0), 1e-15);
   // Descending layer: more smoke on a level path at 2 m later.
   EXPECT_GT(field.OpticalDepth({0, 0, 2}, {5, 0, 2}, 100),
             10 * field.OpticalDepth({0, 0, 2}, {5, 0, 2}, 0));
