@@ -33,6 +33,7 @@ int main(int argc, char** argv) {
   tools::AddSceneRasterCommand(app, context);
   tools::AddSceneShowCommand(app, context);
   tools::AddSceneGenerateCommand(app, context);
+  tools::AddBenchLidarCommand(app, context);
 
   try {
     app.parse(argc, argv);

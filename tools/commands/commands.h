@@ -23,5 +23,6 @@ void AddSceneImportCommand(CLI::App& app, CommandContext& context);
 void AddSceneRasterCommand(CLI::App& app, CommandContext& context);
 void AddSceneShowCommand(CLI::App& app, CommandContext& context);
 void AddSceneGenerateCommand(CLI::App& app, CommandContext& context);
+void AddBenchLidarCommand(CLI::App& app, CommandContext& context);
 
 }  // namespace millimap::tools
