@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
 
   tools::CommandContext context;
   tools::AddSelfcheckCommand(app, context);
+  tools::AddRadarImportCfgCommand(app, context);
 
   try {
     app.parse(argc, argv);

@@ -1,0 +1,54 @@
+# AWR1443 radar, TI "best range resolution" profile (FACTS.md section 2, from a public TI ROS
+# driver .cfg: profileCfg 0 77 39 7 57.14 0 0 70 1 240 4884 0 0 30, frameCfg 16 loops x 2 TX,
+# 33.3 ms, cfarCfg 0 2 8 4 3 0 768). Derived: range resolution 0.0436 m (c / 2 S T_adc), range
+# bin 0.0409 m (256-point FFT), max range 8.37 m (0.8 fs c / 2 S), max velocity 5.06 m/s,
+# velocity resolution 0.63 m/s. `millimap radar import-cfg X.cfg` writes this format.
+profile:  # profileCfg
+  start_frequency_ghz: 77  # startFreq, GHz
+  idle_time_us: 39  # idleTime before each ramp, us
+  adc_start_time_us: 7  # adcStartTime after ramp start, us
+  ramp_end_time_us: 57.14  # rampEndTime, us
+  slope_mhz_per_us: 70  # freqSlopeConst, MHz/us
+  adc_samples: 240  # numAdcSamples, complex samples per chirp
+  sample_rate_ksps: 4884  # digOutSampleRate, ksps
+  rx_gain_db: 30  # rxGain, dB (may be calibrated)
+frame:  # frameCfg and chirpCfg
+  tx_order: [0, 2]  # TX index (0..2) of each chirp of a loop (chirpCfg txEnableMask), TDM-MIMO
+  loops: 16  # numLoops: chirps per TX per frame (Doppler FFT)
+  period_ms: 33.333  # framePeriodicity, ms
+channels:  # channelCfg
+  rx_mask: 15  # rxChannelEn, bit i = RX i
+  tx_mask: 5  # txChannelEn, bit i = TX i
+cfar_range:  # cfarCfg procDirection 0 (along range)
+  enabled: true  # run this CFAR pass
+  mode: CASO  # averageMode: CA (0), CAGO (1), CASO (2); OS = ordered statistic (not in TI's SDK)
+  window: 8  # winLen: noise cells on each side
+  guard: 4  # guardLen: guard cells on each side
+  noise_divide_shift: 3  # noiseDivShift: noise = window sum >> shift (CA: log2(2 window), GO/SO: log2(window))
+  cyclic: false  # cyclicMode: wrap at the ends
+  threshold_ti: 768  # thresholdScale, log2 magnitude in Q9: dB = value * 6.02 / 512 (may be calibrated)
+  os_rank: 12  # OS only: rank of the noise cell used, 1 .. 2 window
+cfar_doppler:  # cfarCfg procDirection 1 (along Doppler)
+  enabled: true  # run this CFAR pass
+  mode: CA  # averageMode: CA (0), CAGO (1), CASO (2); OS = ordered statistic (not in TI's SDK)
+  window: 4  # winLen: noise cells on each side
+  guard: 2  # guardLen: guard cells on each side
+  noise_divide_shift: 3  # noiseDivShift: noise = window sum >> shift (CA: log2(2 window), GO/SO: log2(window))
+  cyclic: true  # cyclicMode: wrap at the ends
+  threshold_ti: 384  # thresholdScale, log2 magnitude in Q9: dB = value * 6.02 / 512 (may be calibrated)
+  os_rank: 6  # OS only: rank of the noise cell used, 1 .. 2 window
+antenna:  # not in a .cfg: the board (AWR1443BOOST layout by default)
+  tx_positions_half_wavelengths: [[0, 0, 0], [0, -2, 1], [0, -4, 0]]  # [x, y, z] of TX0..TX2, lambda/2 at startFreq, x forward, y left, z up
+  rx_positions_half_wavelengths: [[0, 0, 0], [0, -1, 0], [0, -2, 0], [0, -3, 0]]  # RX0..RX3, same units
+  boresight_gain_dbi: 9  # G0 of each element, dBi; pattern G0 cos^n(off-boresight angle) (may be calibrated)
+  pattern_exponent: 2  # n of the cos^n pattern
+  board_size_m: 0.1  # antennas must lie in this square around RX0, m
+link:  # link budget
+  tx_power_dbm: 12  # per TX, dBm (AWR1443 datasheet 12 dBm)
+  noise_figure_db: 15  # receiver noise figure, dB (AWR1443 datasheet 15 dB) (may be calibrated)
+  temperature_k: 290  # noise temperature, K; noise = k T fs F
+processing:  # beyond cfarCfg
+  angle_fft_size: 64  # zero-padded azimuth FFT size over the virtual array
+  multi_peak_fraction: 0.5  # multiObjBeamForming: further azimuth peaks above this power fraction are points
+  peak_grouping: true  # peakGrouping: keep range-Doppler local maxima only
+sensing_radius_m: 6  # points beyond are dropped (milliMap: mostly multipath), m

@@ -1,0 +1,158 @@
+#include "sim/radar/if_synthesis.h"
+
+#include <Eigen/Core>
+
+#include <cmath>
+#include <sstream>
+
+#include "sim/core/random.h"
+
+namespace millimap {
+namespace {
+
+using Complexd = std::complex<double>;
+
+// Per-path quantities shared by both syntheses.
+struct PathTerms {
+  Complexd amplitude;        // A, sqrt(W) at the ADC
+  double tau = 0;            // s
+  double sample_cycles = 0;  // (S tau - f_D) / fs: cycles per sample
+};
+
+PathTerms TermsOf(const RadarConfig& config, const RadarPath& path) {
+  PathTerms t;
+  const double rx_chain = std::pow(10.0, config.profile.rx_gain_db / 10.0);
+  t.amplitude = path.gain * std::sqrt(config.TxPowerW() * config.ElementGain(path.departure) *
+                                      config.ElementGain(path.arrival) * rx_chain);
+  t.tau = path.length_m / kSpeedOfLight;
+  t.sample_cycles = (config.SlopeHzPerS() * t.tau - path.doppler_hz) / config.SampleRateHz();
+  return t;
+}
+
+// Phase (cycles) of sample 0 of loop 0 on virtual channel `vc`.
+double ChannelCycles(const RadarConfig& config, const RadarPath& path, const PathTerms& t,
+                     const VirtualChannel& vc) {
+  const double t0 = config.profile.adc_start_time_us * 1e-6;
+  const double f_adc = config.profile.start_frequency_ghz * 1e9 + config.SlopeHzPerS() * t0;
+  const double offset = path.departure.dot(config.TxPosition(vc.tx)) +
+                        path.arrival.dot(config.RxPosition(vc.rx));
+  const double tau_v = t.tau - offset / kSpeedOfLight;
+  const double t_chirp = vc.slot * config.ChirpTime() + t0;
+  return f_adc * tau_v - path.doppler_hz * t_chirp;
+}
+
+Complexd Phasor(double cycles) {
+  const double angle = 2.0 * M_PI * (cycles - std::floor(cycles));
+  return {std::cos(angle), std::sin(angle)};
+}
+
+}  // namespace
+
+std::vector<VirtualChannel> VirtualChannels(const RadarConfig& config) {
+  std::vector<VirtualChannel> channels;
+  const std::vector<int> rx = config.RxIndices();
+  for (int slot = 0; slot < config.NumTx(); ++slot) {
+    for (int r : rx) {
+      VirtualChannel vc;
+      vc.tx = config.frame.tx_order[slot];
+      vc.rx = r;
+      vc.slot = slot;
+      vc.position_half_wavelengths = config.antenna.tx_positions_half_wavelengths[vc.tx] +
+                                     config.antenna.rx_positions_half_wavelengths[r];
+      channels.push_back(vc);
+    }
+  }
+  return channels;
+}
+
+std::string AdcCube::ToString() const {
+  std::ostringstream s;
+  s << "AdcCube{" << channels << " channels x " << chirps << " chirps x " << samples
+    << " samples}";
+  return s.str();
+}
+
+double ReceivedPower(const RadarConfig& config, const RadarPath& path) {
+  return config.TxPowerW() * config.ElementGain(path.departure) *
+         config.ElementGain(path.arrival) * std::norm(path.gain);
+}
+
+AdcCube SynthesizeDirect(const RadarConfig& config, const std::vector<RadarPath>& paths) {
+  const std::vector<VirtualChannel> vcs = VirtualChannels(config);
+  const int loops = config.frame.loops;
+  const int samples = config.profile.adc_samples;
+  const double loop_time = config.NumTx() * config.ChirpTime();
+  AdcCube cube(static_cast<int>(vcs.size()), loops, samples);
+  std::vector<Complexd> sum(cube.data.size(), Complexd(0, 0));
+  for (const RadarPath& path : paths) {
+    const PathTerms t = TermsOf(config, path);
+    for (size_t v = 0; v < vcs.size(); ++v) {
+      const double base = ChannelCycles(config, path, t, vcs[v]);
+      for (int l = 0; l < loops; ++l) {
+        const double loop_cycles = base - path.doppler_hz * l * loop_time;
+        for (int n = 0; n < samples; ++n) {
+          sum[(v * loops + l) * samples + n] += t.amplitude * Phasor(loop_cycles + t.sample_cycles * n);
+        }
+      }
+    }
+  }
+  for (size_t i = 0; i < sum.size(); ++i) cube.data[i] = std::complex<float>(sum[i]);
+  return cube;
+}
+
+AdcCube SynthesizeFast(const RadarConfig& config, const std::vector<RadarPath>& paths) {
+  using MatrixC = Eigen::Matrix<std::complex<float>, Eigen::Dynamic, Eigen::Dynamic,
+                                Eigen::RowMajor>;
+  const std::vector<VirtualChannel> vcs = VirtualChannels(config);
+  const int loops = config.frame.loops;
+  const int samples = config.profile.adc_samples;
+  const int num_paths = static_cast<int>(paths.size());
+  const double loop_time = config.NumTx() * config.ChirpTime();
+  AdcCube cube(static_cast<int>(vcs.size()), loops, samples);
+  if (num_paths == 0) return cube;
+  // C[v * loops + l][p]: amplitude and carrier phase; E[p][n]: beat tone. Both by recurrence
+  // in double (the phase error after 256 steps is ~1e-13 rad), stored as float.
+  MatrixC c(cube.channels * loops, num_paths);
+  MatrixC e(num_paths, samples);
+  for (int p = 0; p < num_paths; ++p) {
+    const PathTerms t = TermsOf(config, paths[p]);
+    const Complexd loop_step = Phasor(-paths[p].doppler_hz * loop_time);
+    for (size_t v = 0; v < vcs.size(); ++v) {
+      Complexd value = t.amplitude * Phasor(ChannelCycles(config, paths[p], t, vcs[v]));
+      for (int l = 0; l < loops; ++l) {
+        c(v * loops + l, p) = std::complex<float>(value);
+        value *= loop_step;
+      }
+    }
+    const Complexd sample_step = Phasor(t.sample_cycles);
+    Complexd value(1, 0);
+    for (int n = 0; n < samples; ++n) {
+      e(p, n) = std::complex<float>(value);
+      value *= sample_step;
+    }
+  }
+  Eigen::Map<MatrixC> out(cube.data.data(), cube.channels * loops, samples);
+  out.noalias() = c * e;
+  return cube;
+}
+
+void AddThermalNoise(const RadarConfig& config, uint64_t seed, AdcCube* cube) {
+  const double rx_chain = std::pow(10.0, config.profile.rx_gain_db / 10.0);
+  // Each of the real and imaginary parts carries half the power.
+  const double sigma = std::sqrt(0.5 * config.NoisePowerW() * rx_chain);
+  Random random(seed, 0);
+  for (std::complex<float>& x : cube->data) {
+    const double re = random.Normal(0, sigma);
+    const double im = random.Normal(0, sigma);
+    x += std::complex<float>(static_cast<float>(re), static_cast<float>(im));
+  }
+}
+
+AdcCube SynthesizeFrame(const RadarConfig& config, const std::vector<RadarPath>& paths,
+                        uint64_t seed) {
+  AdcCube cube = SynthesizeFast(config, paths);
+  AddThermalNoise(config, seed, &cube);
+  return cube;
+}
+
+}  // namespace millimap

@@ -1,0 +1,139 @@
+#pragma once
+// Configuration of the simulated FMCW radar, mirroring the TI mmWave SDK CLI commands
+// (profileCfg, chirpCfg, frameCfg, channelCfg, cfarCfg) of the AWR1443, plus what a simulation
+// needs beyond them: antenna geometry and pattern, link budget and the sensing radius.
+// Defaults are the "best range resolution" profile of FACTS.md section 2
+// (profileCfg 0 77 39 7 57.14 0 0 70 1 240 4884 0 0 30, 16 loops x 2 TX, 33.3 ms).
+// The YAML form is configs/radar/awr1443.yaml (parsed by tools/config/radar_config_loader.h).
+
+#include <Eigen/Core>
+
+#include <string>
+#include <vector>
+
+namespace millimap {
+
+constexpr double kSpeedOfLight = 299792458.0;  // m/s
+constexpr double kBoltzmann = 1.380649e-23;    // J/K
+
+// profileCfg: one chirp profile.
+struct ChirpProfile {
+  double start_frequency_ghz = 77.0;  // startFreq: ramp start frequency, GHz
+  double idle_time_us = 39.0;         // idleTime: idle time before each ramp, us
+  double adc_start_time_us = 7.0;     // adcStartTime: ADC start after ramp start, us
+  double ramp_end_time_us = 57.14;    // rampEndTime: ramp duration, us
+  double slope_mhz_per_us = 70.0;     // freqSlopeConst: frequency slope, MHz/us
+  int adc_samples = 240;              // numAdcSamples: complex ADC samples per chirp
+  double sample_rate_ksps = 4884.0;   // digOutSampleRate: ADC sample rate, ksps
+  double rx_gain_db = 30.0;           // rxGain: receiver gain, dB (may be calibrated)
+};
+
+// frameCfg + chirpCfg: which TX fires in each chirp of a loop, loops per frame, period.
+struct FrameConfig {
+  std::vector<int> tx_order = {0, 2};  // chirpCfg txEnableMask per chirp: TX index (0..2)
+  int loops = 16;                      // numLoops: loops (Doppler chirps per TX) per frame
+  double period_ms = 33.333;           // framePeriodicity: frame period, ms
+};
+
+// channelCfg: enabled antennas, as bit masks (bit i = antenna i).
+struct ChannelConfig {
+  int rx_mask = 0xF;  // rxChannelEn: 4 RX enabled
+  int tx_mask = 0x5;  // txChannelEn: TX0 and TX2 (the two azimuth TX)
+};
+
+// cfarCfg: cell-averaging CFAR in TI's semantics. The detection matrix holds log2 magnitudes in
+// Q9 (512 = one factor of 2 in magnitude = 6.02 dB), so a threshold T means T * 6.02 / 512 dB
+// (768 -> 9.03 dB). The noise estimate is (sum of the window cells used) >> noise_divide_shift:
+// TI's guide sets the shift to log2(2 window) for CA and log2(window) for CAGO/CASO.
+enum class CfarMode { kCa = 0, kCago = 1, kCaso = 2, kOs = 3 };
+const char* ToString(CfarMode mode);
+// Parses "CA", "CAGO", "CASO", "OS" (case-insensitive); false for anything else.
+bool ParseCfarMode(const std::string& name, CfarMode* mode);
+
+struct CfarConfig {
+  bool enabled = true;          // run this CFAR pass (the Doppler pass may be switched off)
+  CfarMode mode = CfarMode::kCaso;  // averageMode: 0 CA, 1 CAGO, 2 CASO; OS is ours (not TI)
+  int window = 8;               // winLen: noise cells on each side of the cell under test
+  int guard = 4;                // guardLen: guard cells on each side, excluded from the noise
+  int noise_divide_shift = 3;   // noiseDivShift: noise = sum >> shift
+  bool cyclic = false;          // cyclicMode: wrap around the ends of the line
+  double threshold_ti = 768;    // thresholdScale, Q9 log2 units (768 = 9 dB) (may be calibrated)
+  int os_rank = 12;             // OS only: rank (1-based) of the ordered 2*window noise cells
+  double ThresholdDb() const;   // threshold_ti in dB
+};
+
+// Antennas, in units of half a wavelength at the start frequency, in the sensor frame
+// (x forward, y left, z up), origin at RX0. AWR1443BOOST: RX 0..3 along -y at lambda/2; TX0 and
+// TX2 along -y 2 lambda apart, so TX0,TX2 x RX make a uniform 8-element virtual array at lambda/2;
+// TX1 sits between them, lambda/2 higher: its 4 virtual channels give elevation.
+struct AntennaConfig {
+  std::vector<Eigen::Vector3d> tx_positions_half_wavelengths = {
+      {0, 0, 0}, {0, -2, 1}, {0, -4, 0}};
+  std::vector<Eigen::Vector3d> rx_positions_half_wavelengths = {
+      {0, 0, 0}, {0, -1, 0}, {0, -2, 0}, {0, -3, 0}};
+  // Gain pattern of every TX and RX element: G(theta) = G0 cos^n(theta), theta the angle off
+  // boresight (+x); zero behind the board. A patch element is about cos^1..cos^2.
+  double boresight_gain_dbi = 9.0;  // G0, dBi (may be calibrated)
+  double pattern_exponent = 2.0;    // n
+  double board_size_m = 0.10;       // antennas must lie within a square of this side, m
+};
+
+// Link budget of the simulation.
+struct LinkBudget {
+  double tx_power_dbm = 12.0;      // transmit power per TX, dBm (AWR1443 datasheet: 12 dBm)
+  double noise_figure_db = 15.0;   // receiver noise figure, dB (AWR1443: 15 dB at 76-77 GHz)
+  double temperature_k = 290.0;    // noise temperature, K
+};
+
+// Processing options beyond cfarCfg.
+struct ProcessingConfig {
+  int angle_fft_size = 64;          // zero-padded azimuth FFT size (power of two)
+  double multi_peak_fraction = 0.5; // further azimuth peaks above this power fraction are points
+  bool peak_grouping = true;        // keep only range-Doppler local maxima
+};
+
+struct RadarConfig {
+  ChirpProfile profile;
+  FrameConfig frame;
+  ChannelConfig channels;
+  CfarConfig cfar_range;                                            // cfarCfg procDirection 0
+  CfarConfig cfar_doppler{true, CfarMode::kCa, 4, 2, 3, true, 384, 6};  // procDirection 1
+  AntennaConfig antenna;
+  LinkBudget link;
+  ProcessingConfig processing;
+  double sensing_radius_m = 6.0;  // points farther than this are dropped (milliMap), m
+
+  // Derived quantities (SI units).
+  double Wavelength() const;            // at the start frequency, m
+  double SlopeHzPerS() const;
+  double SampleRateHz() const;
+  double AdcTime() const;               // numAdcSamples / rate, s
+  double ChirpTime() const;             // idle + ramp end, s
+  double AdcBandwidthHz() const;        // slope * ADC time
+  double CenterFrequencyHz() const;     // frequency at the middle of the ADC window
+  int NumTx() const { return static_cast<int>(frame.tx_order.size()); }
+  int NumRx() const;                    // enabled RX
+  int NumVirtual() const { return NumTx() * NumRx(); }
+  int RangeFftSize() const;             // next power of two >= adc_samples
+  int DopplerFftSize() const;           // next power of two >= loops
+  double RangeResolution() const;       // c / (2 S T_adc), m
+  double RangeBinSize() const;          // c fs / (2 S N_fft), m per FFT bin
+  double MaxRange() const;              // IF limit: 0.8 fs c / (2 S) (TI visualizer), m
+  double MaxVelocity() const;           // lambda / (4 N_tx T_chirp), m/s
+  double VelocityResolution() const;    // 2 v_max / loops, m/s
+  double NoisePowerW() const;           // k T B F with B = fs, W (before the RX gain)
+  double TxPowerW() const;
+  // Enabled RX indices, in order.
+  std::vector<int> RxIndices() const;
+  // Antenna positions in metres.
+  Eigen::Vector3d TxPosition(int tx) const;
+  Eigen::Vector3d RxPosition(int rx) const;
+  // Element power gain (linear) toward unit direction `u` (sensor frame).
+  double ElementGain(const Eigen::Vector3d& u) const;
+
+  // False with `error` naming the key (e.g. "profile.adc_samples: ...") when inconsistent.
+  bool IsValid(std::string* error) const;
+  std::string ToString() const;
+};
+
+}  // namespace millimap

@@ -1,0 +1,133 @@
+#include "sim/radar/radar_signal_chain.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "sim/radar/cfar.h"
+
+namespace millimap {
+namespace {
+
+const RadarConfig& Validated(const RadarConfig& config) {
+  std::string error;
+  if (!config.IsValid(&error)) throw std::invalid_argument("invalid RadarConfig: " + error);
+  return config;
+}
+
+int Signed(int bin, int size) { return bin < size / 2 ? bin : bin - size; }
+
+double CyclicDistance(double a, double b, int size) {
+  double d = std::fmod(std::abs(a - b), size);
+  return std::min(d, size - d);
+}
+
+}  // namespace
+
+RadarSignalChain::RadarSignalChain(const RadarConfig& config)
+    : config_(Validated(config)), range_doppler_(config_), angles_(config_) {
+  const double limit = std::min(config_.MaxRange(), config_.sensing_radius_m);
+  max_range_bin_ = std::min(config_.RangeFftSize() - 1,
+                            static_cast<int>(std::ceil(limit / config_.RangeBinSize())));
+}
+
+std::vector<CellDetection> RadarSignalChain::DetectCells(const DetectionMatrix& m) const {
+  std::vector<CellDetection> cells;
+  const int num_k = m.range_bins, num_d = m.doppler_bins;
+  const float doppler_threshold = static_cast<float>(config_.cfar_doppler.threshold_ti / 512.0);
+  for (int d = 0; d < num_d; ++d) {
+    const float* row = &m.log2_magnitude[size_t(d) * num_k];
+    const CfarLineResult range = CfarLine(row, num_k, 1, config_.cfar_range);
+    for (int k = 1; k <= max_range_bin_; ++k) {
+      if (!range.detected[k]) continue;
+      const float value = row[k];
+      if (config_.cfar_doppler.enabled) {
+        const float noise = CfarNoise(&m.log2_magnitude[k], num_d, num_k, d, config_.cfar_doppler);
+        if (!(value > noise + doppler_threshold)) continue;
+      }
+      if (config_.processing.peak_grouping) {
+        bool is_peak = true;
+        for (int dd = -1; dd <= 1 && is_peak; ++dd) {
+          for (int dk = -1; dk <= 1 && is_peak; ++dk) {
+            if (dd == 0 && dk == 0) continue;
+            const int kk = k + dk;
+            if (kk < 0 || kk >= num_k) continue;
+            const float neighbour = m.at((d + dd + num_d) % num_d, kk);
+            // Strictly greater on one side, so two equal neighbours give one peak.
+            is_peak = (dd > 0 || (dd == 0 && dk > 0)) ? value >= neighbour : value > neighbour;
+          }
+        }
+        if (!is_peak) continue;
+      }
+      cells.push_back({k, d, value, range.noise[k]});
+    }
+  }
+  return cells;
+}
+
+RadarFrame RadarSignalChain::Process(const AdcCube& adc, const std::vector<RadarPath>& paths) const {
+  RadarFrame frame;
+  RangeDopplerCube cube = range_doppler_.RangeFft(adc);
+  frame.range_profile = range_doppler_.RangeProfile(cube);
+  range_doppler_.DopplerFft(&cube);
+  const DetectionMatrix matrix = range_doppler_.NonCoherentSum(cube);
+  const std::vector<CellDetection> cells = DetectCells(matrix);
+
+  const double loop_time = config_.NumTx() * config_.ChirpTime();
+  const int num_d = cube.doppler_bins;
+  const double bin_size = config_.RangeBinSize();
+  const double lambda_c = kSpeedOfLight / config_.CenterFrequencyHz();
+  const double db_per_log2 = 20.0 * std::log10(2.0);
+  std::vector<std::complex<float>> values(cube.channels);
+  for (const CellDetection& cell : cells) {
+    const int d_signed = Signed(cell.doppler_bin, num_d);
+    const double nu = d_signed / (num_d * loop_time);  // measured Doppler frequency, Hz
+    for (int v = 0; v < cube.channels; ++v) values[v] = cube.at(v, cell.doppler_bin, cell.range_bin);
+    const double range = cell.range_bin * bin_size;
+    if (range > config_.sensing_radius_m) continue;
+    for (const AngleEstimate& angle : angles_.Estimate(values, nu)) {
+      RadarPoint p;
+      const double u_x = std::sqrt(std::max(0.0, 1.0 - angle.u_y * angle.u_y - angle.u_z * angle.u_z));
+      p.x = static_cast<float>(range * u_x);
+      p.y = static_cast<float>(range * angle.u_y);
+      p.z = static_cast<float>(range * angle.u_z);
+      p.velocity = static_cast<float>(nu * lambda_c / 2.0);
+      p.snr_db = static_cast<float>((cell.log2_magnitude - cell.noise_log2) * db_per_log2 +
+                                    10.0 * std::log10(angle.power_fraction));
+      p.range_bin = cell.range_bin;
+      p.doppler_bin = d_signed;
+      // Label from the dominant path.
+      double best = 0;
+      for (const RadarPath& path : paths) {
+        const double path_bin = 0.5 * path.length_m / bin_size;
+        const double path_doppler = -path.doppler_hz * num_d * loop_time;
+        if (std::abs(path_bin - cell.range_bin) > 1.5) continue;
+        if (CyclicDistance(path_doppler, cell.doppler_bin, num_d) > 1.5) continue;
+        const double score = ReceivedPower(config_, path) *
+                             angles_.ArrayResponse(path.arrival.y(), angle.u_y);
+        if (score > best) {
+          best = score;
+          p.bounces = path.bounces;
+          p.is_ghost = path.bounces >= 2;
+          p.element = path.last_element;
+          p.semantic_class = path.last_class;
+        }
+      }
+      frame.points.push_back(p);
+    }
+  }
+  return frame;
+}
+
+RadarFrame RadarSignalChain::ProcessFrame(const std::vector<RadarPath>& paths,
+                                          uint64_t seed) const {
+  return Process(SynthesizeFrame(config_, paths, seed), paths);
+}
+
+std::vector<float> RadarSignalChain::RangeProfile(const std::vector<RadarPath>& paths,
+                                                  uint64_t seed) const {
+  return range_doppler_.RangeProfile(range_doppler_.RangeFft(SynthesizeFrame(config_, paths, seed)));
+}
+
+}  // namespace millimap

@@ -1,0 +1,58 @@
+#pragma once
+// The radar's signal chain for one frame, from propagation paths to labelled points, like TI's
+// mmWave demo: IF synthesis (if_synthesis.h), range and Doppler FFTs and the non-coherent sum
+// (range_doppler.h), CFAR in range and then in Doppler (cfar.h), peak grouping, angle FFT
+// (angle_estimation.h), x/y/z, radial velocity, SNR, and the sensing-radius cut.
+//
+// Peak grouping (TI's xWR14xx demo): a detected cell is kept only when it is a local maximum of
+// the detection matrix among its 8 neighbours (range not wrapped, Doppler wrapped).
+// Labels: each point takes its labels from the path that contributes most to it: among the paths
+// whose range bin (length / 2 / bin size) and Doppler bin lie within 1.5 bins of the cell, the one
+// with the largest P_rx times the azimuth array response toward the point.
+
+#include <cstdint>
+#include <vector>
+
+#include "sim/radar/angle_estimation.h"
+#include "sim/radar/if_synthesis.h"
+#include "sim/radar/radar_config.h"
+#include "sim/radar/radar_path.h"
+#include "sim/radar/radar_point.h"
+#include "sim/radar/range_doppler.h"
+
+namespace millimap {
+
+// One detected range-Doppler cell, after both CFAR passes and peak grouping.
+struct CellDetection {
+  int range_bin = 0;
+  int doppler_bin = 0;        // unsigned FFT index, 0 .. D - 1
+  float log2_magnitude = 0;   // D at the cell
+  float noise_log2 = 0;       // range-CFAR noise estimate
+};
+
+class RadarSignalChain {
+ public:
+  // `config` must be valid (RadarConfig::IsValid); throws std::invalid_argument otherwise.
+  explicit RadarSignalChain(const RadarConfig& config);
+
+  // Synthesises the frame's ADC data from `paths` with noise seeded by `seed`, and processes it.
+  RadarFrame ProcessFrame(const std::vector<RadarPath>& paths, uint64_t seed) const;
+  // Processes given ADC data; `paths` (may be empty) only labels the points.
+  RadarFrame Process(const AdcCube& adc, const std::vector<RadarPath>& paths) const;
+  // The range profile alone (RangeDopplerProcessor::RangeProfile) of a synthesised frame.
+  std::vector<float> RangeProfile(const std::vector<RadarPath>& paths, uint64_t seed) const;
+
+  // CFAR (range, then Doppler) and peak grouping on a detection matrix.
+  std::vector<CellDetection> DetectCells(const DetectionMatrix& matrix) const;
+
+  const RadarConfig& config() const { return config_; }
+  const RangeDopplerProcessor& range_doppler() const { return range_doppler_; }
+
+ private:
+  RadarConfig config_;
+  RangeDopplerProcessor range_doppler_;
+  AngleEstimator angles_;
+  int max_range_bin_ = 0;  // last bin inside both the IF limit and the sensing radius
+};
+
+}  // namespace millimap

@@ -1,0 +1,77 @@
+#include "sim/radar/if_synthesis.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sim/core/random.h"
+#include "tests/sim/radar/radar_test_paths.h"
+
+namespace millimap {
+namespace {
+
+std::vector<RadarPath> RandomPaths(const RadarConfig& config, int count, uint64_t seed) {
+  Random random(seed);
+  std::vector<RadarPath> paths;
+  for (int i = 0; i < count; ++i) {
+    RadarPath p = testing::PointTarget(config, random.Uniform(0.5, 8.0),
+                                       random.Uniform(-1.2, 1.2), random.Uniform(-0.5, 0.5),
+                                       random.Uniform(0.01, 2.0));
+    p.arrival = testing::Direction(random.Uniform(-1.2, 1.2), random.Uniform(-0.5, 0.5));
+    p.length_m += random.Uniform(0, 4);  // multipath: longer than the direct echo
+    p.gain *= std::polar(1.0, random.Uniform(-M_PI, M_PI));
+    p.doppler_hz = random.Uniform(-2500, 2500);
+    paths.push_back(p);
+  }
+  return paths;
+}
+
+TEST(IfSynthesis, FastEqualsTheDirectSum) {
+  RadarConfig config;
+  config.frame.tx_order = {0, 1, 2};
+  config.channels.tx_mask = 7;
+  const std::vector<RadarPath> paths = RandomPaths(config, 25, 3);
+  const AdcCube direct = SynthesizeDirect(config, paths);
+  const AdcCube fast = SynthesizeFast(config, paths);
+  ASSERT_EQ(direct.data.size(), fast.data.size());
+  ASSERT_EQ(direct.channels, 12);
+  double max_direct = 0, max_diff = 0;
+  for (size_t i = 0; i < direct.data.size(); ++i) {
+    max_direct = std::max(max_direct, double(std::abs(direct.data[i])));
+    max_diff = std::max(max_diff, double(std::abs(direct.data[i] - fast.data[i])));
+  }
+  ASSERT_GT(max_direct, 0);
+  EXPECT_LT(max_diff / max_direct, 1e-4) << "max |fast - direct| " << max_diff;
+}
+
+TEST(IfSynthesis, OnePathHasThePowerOfTheLinkBudgetAndTheBeatFrequency) {
+  const RadarConfig config;
+  const RadarPath path = testing::PointTarget(config, 2.0, 0.3);
+  const AdcCube cube = SynthesizeDirect(config, {path});
+  // |x|^2 = P_rx * RX gain on every sample.
+  const double expected = ReceivedPower(config, path) * std::pow(10.0, config.profile.rx_gain_db / 10);
+  EXPECT_NEAR(std::norm(cube.at(3, 5, 17)) / expected, 1.0, 1e-5);
+  // Sample-to-sample phase step: 2 pi S tau / fs.
+  const double step = std::arg(cube.at(0, 0, 1) * std::conj(cube.at(0, 0, 0)));
+  const double beat = config.SlopeHzPerS() * path.length_m / kSpeedOfLight;
+  EXPECT_NEAR(step, std::remainder(2 * M_PI * beat / config.SampleRateHz(), 2 * M_PI), 1e-5);
+}
+
+TEST(IfSynthesis, NoiseHasPowerKTBFAndIsSeeded) {
+  const RadarConfig config;
+  AdcCube a(8, 16, 240), b(8, 16, 240), c(8, 16, 240);
+  AddThermalNoise(config, 11, &a);
+  AddThermalNoise(config, 11, &b);
+  AddThermalNoise(config, 12, &c);
+  EXPECT_EQ(a.data, b.data);
+  EXPECT_NE(a.data, c.data);
+  double power = 0;
+  for (const auto& x : a.data) power += std::norm(x);
+  power /= a.data.size();
+  const double expected = config.NoisePowerW() * std::pow(10.0, config.profile.rx_gain_db / 10);
+  // 30720 samples: the mean of |n|^2 has a relative standard deviation of 1 / sqrt(30720) = 0.6 %.
+  EXPECT_NEAR(power / expected, 1.0, 0.03);
+}
+
+}  // namespace
+}  // namespace millimap

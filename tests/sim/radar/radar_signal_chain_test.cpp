@@ -1,0 +1,163 @@
+#include "sim/radar/radar_signal_chain.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "sim/core/random.h"
+#include "tests/sim/radar/radar_test_paths.h"
+
+namespace millimap {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+double AzimuthOf(const RadarPoint& p) { return std::atan2(p.y, p.x); }
+double RangeOf(const RadarPoint& p) { return std::sqrt(p.x * p.x + p.y * p.y + p.z * p.z); }
+
+TEST(RadarSignalChain, OnePointTargetGivesOneDetectionAtItsRangeAndAzimuth) {
+  const RadarConfig config;
+  const RadarSignalChain chain(config);
+  const double range = 3.1, azimuth = 20 * kDeg;
+  RadarPath target = testing::PointTarget(config, range, azimuth);
+  target.bounces = 1;
+  target.last_element = 42;
+  target.last_class = SemanticClass::kDoor;
+  const RadarFrame frame = chain.ProcessFrame({target}, 5);
+  ASSERT_EQ(frame.points.size(), 1u) << frame.ToString();
+  const RadarPoint& p = frame.points[0];
+  EXPECT_NEAR(RangeOf(p), range, config.RangeResolution()) << p.ToString();
+  EXPECT_NEAR(AzimuthOf(p), azimuth, 2 * kDeg) << p.ToString();
+  EXPECT_NEAR(p.velocity, 0.0, 1e-6);
+  EXPECT_FALSE(p.is_ghost);
+  EXPECT_EQ(p.bounces, 1);
+  EXPECT_EQ(p.element, 42u);
+  EXPECT_EQ(p.semantic_class, SemanticClass::kDoor);
+  EXPECT_EQ(frame.range_profile.size(), 256u);
+}
+
+TEST(RadarSignalChain, MovingTargetHasItsRadialVelocityAndMultipathIsAGhost) {
+  const RadarConfig config;
+  const RadarSignalChain chain(config);
+  RadarPath target = testing::PointTarget(config, 2.5, -10 * kDeg);
+  // Receding at 2 m/s: f_D = -2 v / lambda (positive f_D approaches, radar_path.h).
+  const double v = 2.0;
+  target.doppler_hz = -2 * v / (kSpeedOfLight / config.CenterFrequencyHz());
+  target.bounces = 2;
+  const RadarFrame frame = chain.ProcessFrame({target}, 9);
+  ASSERT_EQ(frame.points.size(), 1u) << frame.ToString();
+  EXPECT_NEAR(frame.points[0].velocity, v, config.VelocityResolution() / 2);
+  EXPECT_TRUE(frame.points[0].is_ghost);
+  // TDM-MIMO Doppler compensation keeps the azimuth right for a moving target.
+  EXPECT_NEAR(AzimuthOf(frame.points[0]), -10 * kDeg, 2 * kDeg);
+}
+
+TEST(RadarSignalChain, TwoTargetsMergeWithinTheAngularResolutionAndSeparateBeyondIt) {
+  // 8 virtual elements at lambda/2: the beam is about 2 / 8 rad in sin(azimuth) (~15 deg).
+  const RadarConfig config;
+  const RadarSignalChain chain(config);
+  const double range = 3.0;
+  const RadarFrame apart = chain.ProcessFrame(
+      {testing::PointTarget(config, range, 20 * kDeg), testing::PointTarget(config, range, -20 * kDeg)}, 1);
+  ASSERT_EQ(apart.points.size(), 2u) << apart.ToString();
+  EXPECT_NEAR(std::abs(AzimuthOf(apart.points[0])), 20 * kDeg, 2 * kDeg);
+  EXPECT_NEAR(AzimuthOf(apart.points[0]) + AzimuthOf(apart.points[1]), 0.0, 3 * kDeg);
+  const RadarFrame close = chain.ProcessFrame(
+      {testing::PointTarget(config, range, 3 * kDeg), testing::PointTarget(config, range, -3 * kDeg)}, 1);
+  ASSERT_EQ(close.points.size(), 1u) << close.ToString();
+  EXPECT_NEAR(AzimuthOf(close.points[0]), 0.0, 3 * kDeg);
+}
+
+// Radar equation for a flat plate at normal incidence, R on a range-bin centre, boresight:
+//   P_rx = P_tx G0^2 |Gamma lambda / (4 pi 2R)|^2                  (radar_path.h, image method)
+//   SNR per ADC sample = P_rx / (k T fs F)                          (the RX gain scales both)
+//   SNR in the range-Doppler cell = SNR_sample * N_adc * g_r * L * g_d,
+// with the coherent gains N_adc = 240 samples and L = 16 loops, less the Hann window losses
+// g = (sum w)^2 / (N sum w^2) (~0.667 each). The non-coherent sum over the 8 channels adds signal
+// and noise powers alike and leaves the ratio unchanged. The CFAR noise estimate averages log2
+// magnitudes of the 8-channel sum, a chi-square with 16 degrees of freedom, and so lies below the
+// mean noise by (ln 8 - psi(8)) / ln 10 * 10 dB = 0.28 dB: the reported SNR is that much higher.
+TEST(RadarSignalChain, FlatPlateSnrFollowsTheRadarEquationWithProcessingGain) {
+  const RadarConfig config;
+  const RadarSignalChain chain(config);
+  const int bin = 70;
+  const double range = bin * config.RangeBinSize();  // 2.86 m
+  const double gamma = 0.01;
+  const RadarPath plate = testing::FlatPlate(config, range, gamma);
+  const double snr_sample = ReceivedPower(config, plate) / config.NoisePowerW();
+  const double gain = config.profile.adc_samples * WindowSnrGain(HannWindow(240)) *
+                      config.frame.loops * WindowSnrGain(HannWindow(16));
+  const double log_bias_db = (std::log(8.0) - 2.015641) / std::log(10.0) * 10;  // psi(8)
+  const double expected_db = 10 * std::log10(snr_sample * gain + 1) + log_bias_db;
+  double mean_db = 0;
+  const int seeds = 6;
+  for (int seed = 0; seed < seeds; ++seed) {
+    const RadarFrame frame = chain.ProcessFrame({plate}, seed);
+    ASSERT_EQ(frame.points.size(), 1u) << frame.ToString();
+    EXPECT_EQ(frame.points[0].range_bin, bin);
+    mean_db += frame.points[0].snr_db / seeds;
+  }
+  EXPECT_GT(expected_db, 15);  // a plate that is clear of the noise, below any sidelobe trouble
+  EXPECT_NEAR(mean_db, expected_db, 1.0) << "expected " << expected_db << " dB";
+}
+
+TEST(RadarSignalChain, PointsBeyondTheSensingRadiusAreDropped) {
+  const RadarConfig config;
+  const RadarSignalChain chain(config);
+  const RadarFrame frame = chain.ProcessFrame(
+      {testing::PointTarget(config, 7.0, 0, 0, 20.0), testing::PointTarget(config, 4.0, 0.3)}, 2);
+  ASSERT_EQ(frame.points.size(), 1u) << frame.ToString();
+  EXPECT_NEAR(RangeOf(frame.points[0]), 4.0, 0.05);
+}
+
+TEST(RadarSignalChain, NoiseAloneGivesFewFalseAlarmsAndTheSameSeedTheSameFrame) {
+  const RadarConfig config;
+  const RadarSignalChain chain(config);
+  const RadarFrame a = chain.ProcessFrame({}, 77);
+  EXPECT_LE(a.points.size(), 2u) << a.ToString();
+  const RadarFrame b = chain.ProcessFrame({}, 77);
+  EXPECT_EQ(a.range_profile, b.range_profile);
+}
+
+TEST(RadarSignalChain, ElevatedTxGivesElevation) {
+  RadarConfig config;
+  config.frame.tx_order = {0, 2, 1};
+  config.channels.tx_mask = 7;
+  const RadarSignalChain chain(config);
+  const RadarFrame frame = chain.ProcessFrame({testing::PointTarget(config, 3.0, 10 * kDeg, 15 * kDeg)}, 4);
+  ASSERT_EQ(frame.points.size(), 1u) << frame.ToString();
+  EXPECT_NEAR(std::asin(frame.points[0].z / RangeOf(frame.points[0])), 15 * kDeg, 3 * kDeg);
+}
+
+// Per-frame time on one core: synthesis of 100 paths, then range/Doppler FFTs, CFAR and angles.
+TEST(RadarSignalChain, SlowTimingOfOneFrame) {
+  const RadarConfig config;
+  const RadarSignalChain chain(config);
+  Random random(1);
+  std::vector<RadarPath> paths;
+  for (int i = 0; i < 100; ++i) {
+    paths.push_back(testing::PointTarget(config, random.Uniform(0.5, 6), random.Uniform(-1, 1)));
+  }
+  using Clock = std::chrono::steady_clock;
+  const int frames = 50;
+  double synth = 0, process = 0;
+  size_t points = 0;
+  for (int f = 0; f < frames; ++f) {
+    const auto t0 = Clock::now();
+    const AdcCube cube = SynthesizeFrame(config, paths, f);
+    const auto t1 = Clock::now();
+    points += chain.Process(cube, paths).points.size();
+    const auto t2 = Clock::now();
+    synth += std::chrono::duration<double, std::milli>(t1 - t0).count() / frames;
+    process += std::chrono::duration<double, std::milli>(t2 - t1).count() / frames;
+  }
+  std::printf("radar frame, 100 paths: synthesis %.3f ms, processing %.3f ms, total %.3f ms "
+              "(%.0f frames/s), %.1f points per frame\n",
+              synth, process, synth + process, 1000.0 / (synth + process), double(points) / frames);
+  EXPECT_LT(synth + process, 50.0);  // a loose guard; the goal is < 5 ms
+}
+
+}  // namespace
+}  // namespace millimap

@@ -1,0 +1,69 @@
+#include "tools/config/radar_config_loader.h"
+
+#include <gtest/gtest.h>
+
+#include "sim/core/error.h"
+#include "sim/radar/ti_cfg_import.h"
+
+namespace millimap::config {
+namespace {
+
+std::string ErrorOf(const std::string& text) {
+  try {
+    ParseRadarConfig(text, "radar.yaml");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+void ExpectSame(const RadarConfig& a, const RadarConfig& b) {
+  // The YAML writer prints every field; equal text means equal configurations.
+  EXPECT_EQ(RadarConfigToYaml(a), RadarConfigToYaml(b));
+}
+
+TEST(RadarConfigLoader, BundledFileHoldsTheDefaults) {
+  const RadarConfig c = LoadRadarConfig(std::string(MILLIMAP_SOURCE_DIR) + "/configs/radar/awr1443.yaml");
+  ExpectSame(c, RadarConfig());
+  EXPECT_EQ(c.profile.adc_samples, 240);
+}
+
+TEST(RadarConfigLoader, WriterRoundTrips) {
+  RadarConfig c;
+  c.profile.slope_mhz_per_us = 60.012;
+  c.frame.tx_order = {0, 1, 2};
+  c.channels.tx_mask = 7;
+  c.cfar_range.mode = CfarMode::kOs;
+  c.cfar_doppler.enabled = false;
+  c.antenna.tx_positions_half_wavelengths[1] = {0, -2.5, 1};
+  c.sensing_radius_m = 4.5;
+  const RadarConfig back = ParseRadarConfig(RadarConfigToYaml(c), "written.yaml");
+  ExpectSame(back, c);
+  EXPECT_EQ(back.cfar_range.mode, CfarMode::kOs);
+  EXPECT_DOUBLE_EQ(back.antenna.tx_positions_half_wavelengths[1].y(), -2.5);
+}
+
+TEST(RadarConfigLoader, ImportedCfgWritesAsLoadableYaml) {
+  const TiCfgImport imported =
+      ImportTiCfgFile(std::string(MILLIMAP_SOURCE_DIR) + "/tests/sim/radar/data/awr1443_best_range_res.cfg");
+  ExpectSame(ParseRadarConfig(RadarConfigToYaml(imported.config), "imported.yaml"), imported.config);
+}
+
+TEST(RadarConfigLoader, ErrorsNameFileLineAndKey) {
+  EXPECT_EQ(ErrorOf("cfar_range:\n  mode: CAXX\n"),
+            "radar.yaml:2: key 'cfar_range.mode': unknown CFAR mode 'CAXX'; expected CA, CAGO, "
+            "CASO or OS");
+  EXPECT_EQ(ErrorOf("profile:\n  slope: 3\n").rfind("radar.yaml:2: key 'profile.slope': unknown key", 0), 0u);
+  EXPECT_EQ(ErrorOf("profile:\n  adc_samples: many\n"),
+            "radar.yaml:2: key 'profile.adc_samples': expected an integer, got 'many'");
+  // IsValid's findings get the line of the key they name.
+  EXPECT_EQ(ErrorOf("frame:\n  loops: 16\nprofile:\n  adc_samples: 256\n")
+                .rfind("radar.yaml:4: key 'profile.adc_samples': the ADC window ends at", 0),
+            0u) << ErrorOf("frame:\n  loops: 16\nprofile:\n  adc_samples: 256\n");
+  EXPECT_EQ(ErrorOf("antenna:\n  tx_positions_half_wavelengths: [[0, 0, 0], [0, -90, 1], [0, -4, 0]]\n")
+                .rfind("radar.yaml:2: key 'antenna.tx_positions[1]': outside the board", 0),
+            0u);
+}
+
+}  // namespace
+}  // namespace millimap::config

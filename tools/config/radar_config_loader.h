@@ -1,0 +1,22 @@
+#pragma once
+// RadarConfig from YAML (configs/radar/awr1443.yaml is the bundled, commented example), and back.
+// Every key is optional and defaults to the RadarConfig member; unknown keys are errors. Errors
+// are InputErrors "file:line: key 'a.b': what", also for the checks of RadarConfig::IsValid.
+
+#include <string>
+
+#include "sim/core/config_node.h"
+#include "sim/radar/radar_config.h"
+
+namespace millimap::config {
+
+RadarConfig LoadRadarConfig(const std::string& path);
+// Parses YAML text; `name` stands for the file in errors.
+RadarConfig ParseRadarConfig(const std::string& text, const std::string& name);
+RadarConfig ParseRadarConfig(const ConfigNode& root);
+
+// The YAML form of `config`, every key commented (unit, the TI field it mirrors); parsing it
+// gives `config` back.
+std::string RadarConfigToYaml(const RadarConfig& config);
+
+}  // namespace millimap::config
