@@ -140,11 +140,18 @@ void AddThermalNoise(const RadarConfig& config, uint64_t seed, AdcCube* cube) {
   const double rx_chain = std::pow(10.0, config.profile.rx_gain_db / 10.0);
   // Each of the real and imaginary parts carries half the power.
   const double sigma = std::sqrt(0.5 * config.NoisePowerW() * rx_chain);
+  // Marsaglia's polar method (1964): a pair of independent normals from a point drawn uniformly
+  // in the unit disc, with one log and one square root and no trigonometry.
   Random random(seed, 0);
   for (std::complex<float>& x : cube->data) {
-    const double re = random.Normal(0, sigma);
-    const double im = random.Normal(0, sigma);
-    x += std::complex<float>(static_cast<float>(re), static_cast<float>(im));
+    double u, v, s;
+    do {
+      u = 2.0 * random.Uniform() - 1.0;
+      v = 2.0 * random.Uniform() - 1.0;
+      s = u * u + v * v;
+    } while (s >= 1.0 || s == 0.0);
+    const double scale = sigma * std::sqrt(-2.0 * std::log(s) / s);
+    x += std::complex<float>(static_cast<float>(u * scale), static_cast<float>(v * scale));
   }
 }
 

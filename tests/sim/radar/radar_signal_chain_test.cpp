@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 
@@ -131,7 +131,15 @@ TEST(RadarSignalChain, ElevatedTxGivesElevation) {
   EXPECT_NEAR(std::asin(frame.points[0].z / RangeOf(frame.points[0])), 15 * kDeg, 3 * kDeg);
 }
 
-// Per-frame time on one core: synthesis of 100 paths, then range/Doppler FFTs, CFAR and angles.
+// Thread CPU time, ms: the time on one core even when the machine is shared.
+double ThreadMs() {
+  timespec t;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
+}
+
+// Per-frame time on one core: synthesis of 100 paths (signal, noise), then range and Doppler
+// FFTs, CFAR and angles.
 TEST(RadarSignalChain, SlowTimingOfOneFrame) {
   const RadarConfig config;
   const RadarSignalChain chain(config);
@@ -140,23 +148,27 @@ TEST(RadarSignalChain, SlowTimingOfOneFrame) {
   for (int i = 0; i < 100; ++i) {
     paths.push_back(testing::PointTarget(config, random.Uniform(0.5, 6), random.Uniform(-1, 1)));
   }
-  using Clock = std::chrono::steady_clock;
   const int frames = 50;
-  double synth = 0, process = 0;
+  double signal = 0, noise = 0, process = 0;
   size_t points = 0;
   for (int f = 0; f < frames; ++f) {
-    const auto t0 = Clock::now();
-    const AdcCube cube = SynthesizeFrame(config, paths, f);
-    const auto t1 = Clock::now();
+    const double t0 = ThreadMs();
+    AdcCube cube = SynthesizeFast(config, paths);
+    const double t1 = ThreadMs();
+    AddThermalNoise(config, f, &cube);
+    const double t2 = ThreadMs();
     points += chain.Process(cube, paths).points.size();
-    const auto t2 = Clock::now();
-    synth += std::chrono::duration<double, std::milli>(t1 - t0).count() / frames;
-    process += std::chrono::duration<double, std::milli>(t2 - t1).count() / frames;
+    const double t3 = ThreadMs();
+    signal += (t1 - t0) / frames;
+    noise += (t2 - t1) / frames;
+    process += (t3 - t2) / frames;
   }
-  std::printf("radar frame, 100 paths: synthesis %.3f ms, processing %.3f ms, total %.3f ms "
-              "(%.0f frames/s), %.1f points per frame\n",
-              synth, process, synth + process, 1000.0 / (synth + process), double(points) / frames);
-  EXPECT_LT(synth + process, 50.0);  // a loose guard; the goal is < 5 ms
+  const double total = signal + noise + process;
+  std::printf("radar frame, 100 paths, thread CPU time: synthesis %.3f ms (signal %.3f, noise "
+              "%.3f), processing %.3f ms, total %.3f ms (%.0f frames/s), %.1f points per frame\n",
+              signal + noise, signal, noise, process, total, 1000.0 / total,
+              double(points) / frames);
+  EXPECT_LT(total, 50.0);  // a loose guard; the goal is < 5 ms
 }
 
 }  // namespace
