@@ -100,38 +100,52 @@ AdcCube SynthesizeDirect(const RadarConfig& config, const std::vector<RadarPath>
   return cube;
 }
 
-AdcCube SynthesizeFast(const RadarConfig& config, const std::vector<RadarPath>& paths) {
-  using MatrixC = Eigen::Matrix<std::complex<float>, Eigen::Dynamic, Eigen::Dynamic,
-                                Eigen::RowMajor>;
+PathPhasors ComputePathPhasors(const RadarConfig& config, const std::vector<RadarPath>& paths) {
   const std::vector<VirtualChannel> vcs = VirtualChannels(config);
   const int loops = config.frame.loops;
-  const int samples = config.profile.adc_samples;
-  const int num_paths = static_cast<int>(paths.size());
   const double loop_time = config.NumTx() * config.ChirpTime();
-  AdcCube cube(static_cast<int>(vcs.size()), loops, samples);
-  if (num_paths == 0) return cube;
-  // C[v * loops + l][p]: amplitude and carrier phase; E[p][n]: beat tone. Both by recurrence
-  // in double (the phase error after 256 steps is ~1e-13 rad), stored as float.
-  MatrixC c(cube.channels * loops, num_paths);
-  MatrixC e(num_paths, samples);
-  for (int p = 0; p < num_paths; ++p) {
+  PathPhasors out;
+  out.rows = static_cast<int>(vcs.size()) * loops;
+  out.channel.resize(paths.size() * out.rows);
+  out.sample_cycles.resize(paths.size());
+  // Loop to loop by recurrence in double (the phase error after 255 steps is ~1e-13 rad).
+  for (size_t p = 0; p < paths.size(); ++p) {
     const PathTerms t = TermsOf(config, paths[p]);
     const Complexd loop_step = Phasor(-paths[p].doppler_hz * loop_time);
+    std::complex<float>* row = &out.channel[p * out.rows];
     for (size_t v = 0; v < vcs.size(); ++v) {
       Complexd value = t.amplitude * Phasor(ChannelCycles(config, paths[p], t, vcs[v]));
       for (int l = 0; l < loops; ++l) {
-        c(v * loops + l, p) = std::complex<float>(value);
+        row[v * loops + l] = std::complex<float>(value);
         value *= loop_step;
       }
     }
-    const Complexd sample_step = Phasor(t.sample_cycles);
+    out.sample_cycles[p] = t.sample_cycles;
+  }
+  return out;
+}
+
+AdcCube SynthesizeFast(const RadarConfig& config, const std::vector<RadarPath>& paths) {
+  using MatrixC = Eigen::Matrix<std::complex<float>, Eigen::Dynamic, Eigen::Dynamic,
+                                Eigen::RowMajor>;
+  using ColMatrixC = Eigen::Matrix<std::complex<float>, Eigen::Dynamic, Eigen::Dynamic>;
+  const int samples = config.profile.adc_samples;
+  const int num_paths = static_cast<int>(paths.size());
+  AdcCube cube(config.NumVirtual(), config.frame.loops, samples);
+  if (num_paths == 0) return cube;
+  const PathPhasors phasors = ComputePathPhasors(config, paths);
+  // C[row][p] (stored path by path, i.e. column-major) times E[p][n], the beat tones.
+  const Eigen::Map<const ColMatrixC> c(phasors.channel.data(), phasors.rows, num_paths);
+  MatrixC e(num_paths, samples);
+  for (int p = 0; p < num_paths; ++p) {
+    const Complexd step = Phasor(phasors.sample_cycles[p]);
     Complexd value(1, 0);
     for (int n = 0; n < samples; ++n) {
       e(p, n) = std::complex<float>(value);
-      value *= sample_step;
+      value *= step;
     }
   }
-  Eigen::Map<MatrixC> out(cube.data.data(), cube.channels * loops, samples);
+  Eigen::Map<MatrixC> out(cube.data.data(), phasors.rows, samples);
   out.noalias() = c * e;
   return cube;
 }

@@ -63,6 +63,15 @@ AdcCube SynthesizeDirect(const RadarConfig& config, const std::vector<RadarPath>
 // matrix product.
 AdcCube SynthesizeFast(const RadarConfig& config, const std::vector<RadarPath>& paths);
 
+// Per-path factors of the fast synthesis: x[v][l][n] = sum_p channel[p][v * loops + l] *
+// exp(j 2 pi sample_cycles[p] n). Shared with the range-domain synthesis (range_domain_synthesis.h).
+struct PathPhasors {
+  int rows = 0;                                 // channels * loops
+  std::vector<std::complex<float>> channel;     // [p][row], amplitude and carrier phase
+  std::vector<double> sample_cycles;            // [p], beat cycles per ADC sample
+};
+PathPhasors ComputePathPhasors(const RadarConfig& config, const std::vector<RadarPath>& paths);
+
 // Adds thermal noise drawn from Random(seed, 0): the same seed gives the same bytes.
 void AddThermalNoise(const RadarConfig& config, uint64_t seed, AdcCube* cube);
 

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "sim/radar/cfar.h"
+#include "sim/radar/range_domain_synthesis.h"
 
 namespace millimap {
 namespace {
@@ -67,8 +68,21 @@ std::vector<CellDetection> RadarSignalChain::DetectCells(const DetectionMatrix& 
 }
 
 RadarFrame RadarSignalChain::Process(const AdcCube& adc, const std::vector<RadarPath>& paths) const {
+  return ProcessRangeCube(range_doppler_.RangeFft(adc), paths);
+}
+
+RangeDopplerCube RadarSignalChain::SynthesizeRangeCube(const std::vector<RadarPath>& paths,
+                                                       uint64_t seed) const {
+  AdcCube noise(config_.NumVirtual(), config_.frame.loops, config_.profile.adc_samples);
+  AddThermalNoise(config_, seed, &noise);
+  RangeDopplerCube cube = range_doppler_.RangeFft(noise);
+  AddPathRangeSpectra(config_, paths, &cube);
+  return cube;
+}
+
+RadarFrame RadarSignalChain::ProcessRangeCube(RangeDopplerCube cube,
+                                              const std::vector<RadarPath>& paths) const {
   RadarFrame frame;
-  RangeDopplerCube cube = range_doppler_.RangeFft(adc);
   frame.range_profile = range_doppler_.RangeProfile(cube);
   range_doppler_.DopplerFft(&cube);
   const DetectionMatrix matrix = range_doppler_.NonCoherentSum(cube);
@@ -122,12 +136,12 @@ RadarFrame RadarSignalChain::Process(const AdcCube& adc, const std::vector<Radar
 
 RadarFrame RadarSignalChain::ProcessFrame(const std::vector<RadarPath>& paths,
                                           uint64_t seed) const {
-  return Process(SynthesizeFrame(config_, paths, seed), paths);
+  return ProcessRangeCube(SynthesizeRangeCube(paths, seed), paths);
 }
 
 std::vector<float> RadarSignalChain::RangeProfile(const std::vector<RadarPath>& paths,
                                                   uint64_t seed) const {
-  return range_doppler_.RangeProfile(range_doppler_.RangeFft(SynthesizeFrame(config_, paths, seed)));
+  return range_doppler_.RangeProfile(SynthesizeRangeCube(paths, seed));
 }
 
 }  // namespace millimap

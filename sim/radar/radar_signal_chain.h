@@ -35,12 +35,18 @@ class RadarSignalChain {
   // `config` must be valid (RadarConfig::IsValid); throws std::invalid_argument otherwise.
   explicit RadarSignalChain(const RadarConfig& config);
 
-  // Synthesises the frame's ADC data from `paths` with noise seeded by `seed`, and processes it.
+  // Synthesises the frame from `paths` with noise seeded by `seed` and processes it: the noise as
+  // ADC samples (AddThermalNoise), range-transformed, plus the paths added straight into the
+  // range bins (AddPathRangeSpectra); equal to Process(SynthesizeFrame(...)) to 1e-4.
   RadarFrame ProcessFrame(const std::vector<RadarPath>& paths, uint64_t seed) const;
   // Processes given ADC data; `paths` (may be empty) only labels the points.
   RadarFrame Process(const AdcCube& adc, const std::vector<RadarPath>& paths) const;
   // The range profile alone (RangeDopplerProcessor::RangeProfile) of a synthesised frame.
   std::vector<float> RangeProfile(const std::vector<RadarPath>& paths, uint64_t seed) const;
+  // The range-FFT cube of a synthesised frame, as ProcessFrame makes it.
+  RangeDopplerCube SynthesizeRangeCube(const std::vector<RadarPath>& paths, uint64_t seed) const;
+  // Doppler FFT, detection, angles and labels on a range-FFT cube.
+  RadarFrame ProcessRangeCube(RangeDopplerCube cube, const std::vector<RadarPath>& paths) const;
 
   // CFAR (range, then Doppler) and peak grouping on a detection matrix.
   std::vector<CellDetection> DetectCells(const DetectionMatrix& matrix) const;

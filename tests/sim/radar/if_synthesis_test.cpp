@@ -5,6 +5,8 @@
 #include <cmath>
 
 #include "sim/core/random.h"
+#include "sim/radar/range_domain_synthesis.h"
+#include "sim/radar/range_doppler.h"
 #include "tests/sim/radar/radar_test_paths.h"
 
 namespace millimap {
@@ -42,6 +44,22 @@ TEST(IfSynthesis, FastEqualsTheDirectSum) {
   }
   ASSERT_GT(max_direct, 0);
   EXPECT_LT(max_diff / max_direct, 1e-4) << "max |fast - direct| " << max_diff;
+}
+
+TEST(IfSynthesis, RangeDomainSynthesisEqualsTheRangeFftOfTheDirectSum) {
+  const RadarConfig config;
+  const std::vector<RadarPath> paths = RandomPaths(config, 40, 5);
+  const RangeDopplerProcessor processor(config);
+  const RangeDopplerCube reference = processor.RangeFft(SynthesizeDirect(config, paths));
+  RangeDopplerCube fast = processor.RangeFft(AdcCube(config.NumVirtual(), 16, 240));
+  AddPathRangeSpectra(config, paths, &fast);
+  double max_reference = 0, max_diff = 0;
+  for (size_t i = 0; i < reference.data.size(); ++i) {
+    max_reference = std::max(max_reference, double(std::abs(reference.data[i])));
+    max_diff = std::max(max_diff, double(std::abs(reference.data[i] - fast.data[i])));
+  }
+  ASSERT_GT(max_reference, 0);
+  EXPECT_LT(max_diff / max_reference, 1e-4) << "max |fast - direct| " << max_diff;
 }
 
 TEST(IfSynthesis, OnePathHasThePowerOfTheLinkBudgetAndTheBeatFrequency) {

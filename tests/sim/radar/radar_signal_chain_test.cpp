@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "sim/core/random.h"
+#include "sim/radar/range_domain_synthesis.h"
 #include "tests/sim/radar/radar_test_paths.h"
 
 namespace millimap {
@@ -121,6 +122,26 @@ TEST(RadarSignalChain, NoiseAloneGivesFewFalseAlarmsAndTheSameSeedTheSameFrame) 
   EXPECT_EQ(a.range_profile, b.range_profile);
 }
 
+TEST(RadarSignalChain, RangeDomainFrameEqualsTheTimeDomainFrame) {
+  const RadarConfig config;
+  const RadarSignalChain chain(config);
+  const std::vector<RadarPath> paths = {testing::PointTarget(config, 1.7, 0.4),
+                                        testing::PointTarget(config, 3.3, -0.2, 0, 0.1)};
+  const RadarFrame fast = chain.ProcessFrame(paths, 21);
+  const RadarFrame slow = chain.Process(SynthesizeFrame(config, paths, 21), paths);
+  ASSERT_EQ(fast.points.size(), slow.points.size());
+  ASSERT_EQ(fast.points.size(), 2u);
+  for (size_t i = 0; i < fast.points.size(); ++i) {
+    EXPECT_NEAR(fast.points[i].x, slow.points[i].x, 1e-4);
+    EXPECT_NEAR(fast.points[i].y, slow.points[i].y, 1e-4);
+    EXPECT_NEAR(fast.points[i].snr_db, slow.points[i].snr_db, 0.01);
+  }
+  ASSERT_EQ(fast.range_profile.size(), slow.range_profile.size());
+  for (size_t k = 0; k < fast.range_profile.size(); ++k) {
+    EXPECT_NEAR(fast.range_profile[k], slow.range_profile[k], 1e-3 * slow.range_profile[k]);
+  }
+}
+
 TEST(RadarSignalChain, ElevatedTxGivesElevation) {
   RadarConfig config;
   config.frame.tx_order = {0, 2, 1};
@@ -149,25 +170,34 @@ TEST(RadarSignalChain, SlowTimingOfOneFrame) {
     paths.push_back(testing::PointTarget(config, random.Uniform(0.5, 6), random.Uniform(-1, 1)));
   }
   const int frames = 50;
-  double signal = 0, noise = 0, process = 0;
+  double time_domain = 0, noise = 0, signal = 0, process = 0;
   size_t points = 0;
   for (int f = 0; f < frames; ++f) {
+    // The time-domain synthesis (SynthesizeFast), for comparison.
     const double t0 = ThreadMs();
-    AdcCube cube = SynthesizeFast(config, paths);
+    const AdcCube adc = SynthesizeFast(config, paths);
     const double t1 = ThreadMs();
-    AddThermalNoise(config, f, &cube);
+    // What ProcessFrame does: noise ADC samples and their range FFT, then the paths added in
+    // the range domain, then Doppler, CFAR, angles and labels.
+    AdcCube noise_cube(config.NumVirtual(), config.frame.loops, config.profile.adc_samples);
+    AddThermalNoise(config, f, &noise_cube);
+    RangeDopplerCube cube = chain.range_doppler().RangeFft(noise_cube);
     const double t2 = ThreadMs();
-    points += chain.Process(cube, paths).points.size();
+    AddPathRangeSpectra(config, paths, &cube);
     const double t3 = ThreadMs();
-    signal += (t1 - t0) / frames;
+    points += chain.ProcessRangeCube(std::move(cube), paths).points.size();
+    const double t4 = ThreadMs();
+    time_domain += (t1 - t0) / frames;
     noise += (t2 - t1) / frames;
-    process += (t3 - t2) / frames;
+    signal += (t3 - t2) / frames;
+    process += (t4 - t3) / frames;
+    EXPECT_GT(adc.data.size(), 0u);
   }
-  const double total = signal + noise + process;
-  std::printf("radar frame, 100 paths, thread CPU time: synthesis %.3f ms (signal %.3f, noise "
-              "%.3f), processing %.3f ms, total %.3f ms (%.0f frames/s), %.1f points per frame\n",
-              signal + noise, signal, noise, process, total, 1000.0 / total,
-              double(points) / frames);
+  const double total = noise + signal + process;
+  std::printf("radar frame, 100 paths, thread CPU time: noise + range FFT %.3f ms, paths in range "
+              "domain %.3f ms, Doppler + CFAR + angles %.3f ms; total %.3f ms (%.0f frames/s), "
+              "%.1f points per frame; time-domain synthesis of the paths alone %.3f ms\n",
+              noise, signal, process, total, 1000.0 / total, double(points) / frames, time_domain);
   EXPECT_LT(total, 50.0);  // a loose guard; the goal is < 5 ms
 }
 

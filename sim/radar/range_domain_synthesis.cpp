@@ -1,0 +1,75 @@
+#include "sim/radar/range_domain_synthesis.h"
+
+#include <cmath>
+#include <complex>
+
+#include "sim/radar/if_synthesis.h"
+
+namespace millimap {
+namespace {
+
+using Complexd = std::complex<double>;
+
+// G(x) = sum_{n<N} x^n for |x| = 1, given x^N.
+Complexd GeometricSum(Complexd x, Complexd x_pow_n, int n) {
+  const Complexd denominator = 1.0 - x;
+  if (std::abs(denominator) < 1e-9) return Complexd(n, 0);
+  return (1.0 - x_pow_n) / denominator;
+}
+
+}  // namespace
+
+void AddPathRangeSpectra(const RadarConfig& config, const std::vector<RadarPath>& paths,
+                         RangeDopplerCube* cube, int half_width_bins) {
+  if (paths.empty()) return;
+  const PathPhasors phasors = ComputePathPhasors(config, paths);
+  const int n = config.profile.adc_samples;
+  const int k_size = cube->range_bins;
+  const int rows = phasors.rows;  // channels * loops, the first rows of each channel's block
+  const int loops = config.frame.loops;
+  const int width = std::min(2 * half_width_bins + 1, k_size);
+  const double b = 2.0 * M_PI / (n - 1);
+  const Complexd shift[3] = {1.0, std::polar(1.0, b), std::polar(1.0, -b)};
+  const double weight[3] = {0.5, -0.25, -0.25};
+  const Complexd step = std::polar(1.0, -2.0 * M_PI / k_size);           // W
+  const Complexd step_pow_n = std::polar(1.0, -2.0 * M_PI * n / k_size);  // W^N
+  std::vector<std::complex<float>> spectrum(width);
+  std::vector<int> bins(width);
+  for (size_t p = 0; p < paths.size(); ++p) {
+    const double cycles = phasors.sample_cycles[p];
+    const int center = static_cast<int>(std::lround(cycles * k_size));
+    const int first = width == k_size ? 0 : center - half_width_bins;
+    // x = z W^k e^{j s} for each of the three terms, advanced bin by bin by W (and x^N by W^N).
+    Complexd x[3], x_pow_n[3];
+    const double start = 2.0 * M_PI * (cycles - double(first) / k_size);
+    for (int t = 0; t < 3; ++t) {
+      const double angle = start + std::arg(shift[t]);
+      x[t] = std::polar(1.0, angle);
+      x_pow_n[t] = std::polar(1.0, std::fmod(angle * n, 2.0 * M_PI));
+    }
+    for (int j = 0; j < width; ++j) {
+      Complexd sum(0, 0);
+      for (int t = 0; t < 3; ++t) {
+        sum += weight[t] * GeometricSum(x[t], x_pow_n[t], n);
+        x[t] *= step;
+        x_pow_n[t] *= step_pow_n;
+      }
+      spectrum[j] = std::complex<float>(sum);
+      bins[j] = ((first + j) % k_size + k_size) % k_size;
+    }
+    const std::complex<float>* channel = &phasors.channel[p * rows];
+    for (int row = 0; row < rows; ++row) {
+      const float cr = channel[row].real(), ci = channel[row].imag();
+      const int v = row / loops, l = row % loops;
+      float* out = reinterpret_cast<float*>(&cube->at(v, l, 0));
+      // Written out: std::complex<float> products call the NaN-checking __mulsc3.
+      for (int j = 0; j < width; ++j) {
+        const float sr = spectrum[j].real(), si = spectrum[j].imag();
+        out[2 * bins[j]] += cr * sr - ci * si;
+        out[2 * bins[j] + 1] += cr * si + ci * sr;
+      }
+    }
+  }
+}
+
+}  // namespace millimap
