@@ -76,7 +76,13 @@ RangeDopplerCube RadarSignalChain::SynthesizeRangeCube(const std::vector<RadarPa
   AdcCube noise(config_.NumVirtual(), config_.frame.loops, config_.profile.adc_samples);
   AddThermalNoise(config_, seed, &noise);
   RangeDopplerCube cube = range_doppler_.RangeFft(noise);
-  AddPathRangeSpectra(config_, paths, &cube);
+  // Paths are added over as many bins as keeps their truncated sidelobes 40 dB below the noise
+  // of a bin: sigma_bin = sqrt(k T fs F * RX gain * sum w^2).
+  double sum_w2 = 0;
+  for (float w : range_doppler_.range_window()) sum_w2 += double(w) * w;
+  const double noise_bin = std::sqrt(config_.NoisePowerW() *
+                                     std::pow(10.0, config_.profile.rx_gain_db / 10.0) * sum_w2);
+  AddPathRangeSpectra(config_, paths, &cube, 24, 1e-2 * noise_bin);
   return cube;
 }
 

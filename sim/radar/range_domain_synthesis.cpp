@@ -1,5 +1,6 @@
 #include "sim/radar/range_domain_synthesis.h"
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 
@@ -20,25 +21,38 @@ Complexd GeometricSum(Complexd x, Complexd x_pow_n, int n) {
 }  // namespace
 
 void AddPathRangeSpectra(const RadarConfig& config, const std::vector<RadarPath>& paths,
-                         RangeDopplerCube* cube, int half_width_bins) {
+                         RangeDopplerCube* cube, int half_width_bins, double tolerance) {
   if (paths.empty()) return;
   const PathPhasors phasors = ComputePathPhasors(config, paths);
   const int n = config.profile.adc_samples;
   const int k_size = cube->range_bins;
   const int rows = phasors.rows;  // channels * loops, the first rows of each channel's block
   const int loops = config.frame.loops;
-  const int width = std::min(2 * half_width_bins + 1, k_size);
+  const int max_width = std::min(2 * half_width_bins + 1, k_size);
+  double window_sum = 0;  // sum of the Hann weights: (N - 1) / 2
+  for (int i = 0; i < n; ++i) window_sum += 0.5 * (1.0 - std::cos(2.0 * M_PI * i / (n - 1)));
   const double b = 2.0 * M_PI / (n - 1);
   const Complexd shift[3] = {1.0, std::polar(1.0, b), std::polar(1.0, -b)};
   const double weight[3] = {0.5, -0.25, -0.25};
   const Complexd step = std::polar(1.0, -2.0 * M_PI / k_size);           // W
   const Complexd step_pow_n = std::polar(1.0, -2.0 * M_PI * n / k_size);  // W^N
-  std::vector<std::complex<float>> spectrum(width);
-  std::vector<int> bins(width);
+  std::vector<std::complex<float>> spectrum(max_width);
+  std::vector<int> bins(max_width);
   for (size_t p = 0; p < paths.size(); ++p) {
     const double cycles = phasors.sample_cycles[p];
     const int center = static_cast<int>(std::lround(cycles * k_size));
-    const int first = width == k_size ? 0 : center - half_width_bins;
+    int half_width = half_width_bins;
+    if (tolerance > 0) {
+      // Largest channel amplitude of this path times the peak of its spectrum.
+      double amplitude = 0;
+      for (int row = 0; row < rows; row += loops) {
+        amplitude = std::max(amplitude, double(std::abs(phasors.channel[p * rows + row])));
+      }
+      const double k = std::cbrt(amplitude * window_sum * 2.0 / (M_PI * tolerance));
+      half_width = std::clamp(static_cast<int>(std::ceil(k)), 2, half_width_bins);
+    }
+    const int width = std::min(2 * half_width + 1, k_size);
+    const int first = width == k_size ? 0 : center - half_width;
     // x = z W^k e^{j s} for each of the three terms, advanced bin by bin by W (and x^N by W^N).
     Complexd x[3], x_pow_n[3];
     const double start = 2.0 * M_PI * (cycles - double(first) / k_size);
@@ -58,15 +72,26 @@ void AddPathRangeSpectra(const RadarConfig& config, const std::vector<RadarPath>
       bins[j] = ((first + j) % k_size + k_size) % k_size;
     }
     const std::complex<float>* channel = &phasors.channel[p * rows];
+    const bool contiguous = bins[0] + width <= k_size && bins[width - 1] == bins[0] + width - 1;
+    const float* sp = reinterpret_cast<const float*>(spectrum.data());
     for (int row = 0; row < rows; ++row) {
       const float cr = channel[row].real(), ci = channel[row].imag();
       const int v = row / loops, l = row % loops;
       float* out = reinterpret_cast<float*>(&cube->at(v, l, 0));
       // Written out: std::complex<float> products call the NaN-checking __mulsc3.
-      for (int j = 0; j < width; ++j) {
-        const float sr = spectrum[j].real(), si = spectrum[j].imag();
-        out[2 * bins[j]] += cr * sr - ci * si;
-        out[2 * bins[j] + 1] += cr * si + ci * sr;
+      if (contiguous) {
+        float* o = out + 2 * bins[0];
+        for (int j = 0; j < width; ++j) {
+          const float sr = sp[2 * j], si = sp[2 * j + 1];
+          o[2 * j] += cr * sr - ci * si;
+          o[2 * j + 1] += cr * si + ci * sr;
+        }
+      } else {
+        for (int j = 0; j < width; ++j) {
+          const float sr = sp[2 * j], si = sp[2 * j + 1];
+          out[2 * bins[j]] += cr * sr - ci * si;
+          out[2 * bins[j] + 1] += cr * si + ci * sr;
+        }
       }
     }
   }

@@ -10,6 +10,12 @@
 // peak they are 2e-5 of it, so each path is added over +-half_width bins around its beat bin.
 // The cost is rows x paths x (2 half_width + 1) complex multiply-adds, against
 // rows x paths x N for the time-domain product of SynthesizeFast plus the range FFTs.
+// With `tolerance` > 0 (an amplitude per bin, sqrt(W)), a weak path is added over fewer bins:
+// the Hann sidelobes beyond k bins are below |A| (sum w) 2 / (pi k^3), so each path gets the
+// smallest half width (at least 2, at most half_width_bins) whose bound is under the tolerance.
+// The signal chain sets it 40 dB below the thermal noise of a bin, where leaving the rest out
+// changes nothing that can be detected; the many weak diffuse paths of a traced scene then cost
+// a few bins each.
 
 #include <vector>
 
@@ -22,6 +28,7 @@ namespace millimap {
 // Adds the windowed range spectra of `paths` to `cube` (as RangeDopplerProcessor::RangeFft
 // makes it: [channel][loop][range bin], not yet Doppler-transformed).
 void AddPathRangeSpectra(const RadarConfig& config, const std::vector<RadarPath>& paths,
-                         RangeDopplerCube* cube, int half_width_bins = 24);
+                         RangeDopplerCube* cube, int half_width_bins = 24,
+                         double tolerance = 0);
 
 }  // namespace millimap
