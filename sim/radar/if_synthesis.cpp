@@ -100,27 +100,31 @@ AdcCube SynthesizeDirect(const RadarConfig& config, const std::vector<RadarPath>
   return cube;
 }
 
-PathPhasors ComputePathPhasors(const RadarConfig& config, const std::vector<RadarPath>& paths) {
-  const std::vector<VirtualChannel> vcs = VirtualChannels(config);
+double ComputePathPhasor(const RadarConfig& config, const std::vector<VirtualChannel>& vcs,
+                         const RadarPath& path, std::complex<float>* row) {
   const int loops = config.frame.loops;
   const double loop_time = config.NumTx() * config.ChirpTime();
+  const PathTerms t = TermsOf(config, path);
+  // Loop to loop by recurrence in double (the phase error after 255 steps is ~1e-13 rad).
+  const Complexd loop_step = Phasor(-path.doppler_hz * loop_time);
+  for (size_t v = 0; v < vcs.size(); ++v) {
+    Complexd value = t.amplitude * Phasor(ChannelCycles(config, path, t, vcs[v]));
+    for (int l = 0; l < loops; ++l) {
+      row[v * loops + l] = std::complex<float>(value);
+      value *= loop_step;
+    }
+  }
+  return t.sample_cycles;
+}
+
+PathPhasors ComputePathPhasors(const RadarConfig& config, const std::vector<RadarPath>& paths) {
+  const std::vector<VirtualChannel> vcs = VirtualChannels(config);
   PathPhasors out;
-  out.rows = static_cast<int>(vcs.size()) * loops;
+  out.rows = static_cast<int>(vcs.size()) * config.frame.loops;
   out.channel.resize(paths.size() * out.rows);
   out.sample_cycles.resize(paths.size());
-  // Loop to loop by recurrence in double (the phase error after 255 steps is ~1e-13 rad).
   for (size_t p = 0; p < paths.size(); ++p) {
-    const PathTerms t = TermsOf(config, paths[p]);
-    const Complexd loop_step = Phasor(-paths[p].doppler_hz * loop_time);
-    std::complex<float>* row = &out.channel[p * out.rows];
-    for (size_t v = 0; v < vcs.size(); ++v) {
-      Complexd value = t.amplitude * Phasor(ChannelCycles(config, paths[p], t, vcs[v]));
-      for (int l = 0; l < loops; ++l) {
-        row[v * loops + l] = std::complex<float>(value);
-        value *= loop_step;
-      }
-    }
-    out.sample_cycles[p] = t.sample_cycles;
+    out.sample_cycles[p] = ComputePathPhasor(config, vcs, paths[p], &out.channel[p * out.rows]);
   }
   return out;
 }

@@ -71,6 +71,9 @@ struct PathPhasors {
   std::vector<double> sample_cycles;            // [p], beat cycles per ADC sample
 };
 PathPhasors ComputePathPhasors(const RadarConfig& config, const std::vector<RadarPath>& paths);
+// The same for one path: writes channels * loops values to `channel` and returns sample_cycles.
+double ComputePathPhasor(const RadarConfig& config, const std::vector<VirtualChannel>& channels,
+                         const RadarPath& path, std::complex<float>* channel);
 
 // Adds thermal noise drawn from Random(seed, 0): the same seed gives the same bytes.
 void AddThermalNoise(const RadarConfig& config, uint64_t seed, AdcCube* cube);

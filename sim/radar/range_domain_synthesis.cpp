@@ -14,8 +14,9 @@ using Complexd = std::complex<double>;
 // G(x) = sum_{n<N} x^n for |x| = 1, given x^N.
 Complexd GeometricSum(Complexd x, Complexd x_pow_n, int n) {
   const Complexd denominator = 1.0 - x;
-  if (std::abs(denominator) < 1e-9) return Complexd(n, 0);
-  return (1.0 - x_pow_n) / denominator;
+  const double norm = std::norm(denominator);
+  if (norm < 1e-18) return Complexd(n, 0);
+  return (1.0 - x_pow_n) * std::conj(denominator) / norm;
 }
 
 }  // namespace
@@ -23,11 +24,12 @@ Complexd GeometricSum(Complexd x, Complexd x_pow_n, int n) {
 void AddPathRangeSpectra(const RadarConfig& config, const std::vector<RadarPath>& paths,
                          RangeDopplerCube* cube, int half_width_bins, double tolerance) {
   if (paths.empty()) return;
-  const PathPhasors phasors = ComputePathPhasors(config, paths);
+  const std::vector<VirtualChannel> channels = VirtualChannels(config);
   const int n = config.profile.adc_samples;
   const int k_size = cube->range_bins;
-  const int rows = phasors.rows;  // channels * loops, the first rows of each channel's block
   const int loops = config.frame.loops;
+  const int rows = static_cast<int>(channels.size()) * loops;
+  std::vector<std::complex<float>> channel(rows);
   const int max_width = std::min(2 * half_width_bins + 1, k_size);
   double window_sum = 0;  // sum of the Hann weights: (N - 1) / 2
   for (int i = 0; i < n; ++i) window_sum += 0.5 * (1.0 - std::cos(2.0 * M_PI * i / (n - 1)));
@@ -39,15 +41,16 @@ void AddPathRangeSpectra(const RadarConfig& config, const std::vector<RadarPath>
   std::vector<std::complex<float>> spectrum(max_width);
   std::vector<int> bins(max_width);
   for (size_t p = 0; p < paths.size(); ++p) {
-    const double cycles = phasors.sample_cycles[p];
+    const double cycles = ComputePathPhasor(config, channels, paths[p], channel.data());
     const int center = static_cast<int>(std::lround(cycles * k_size));
     int half_width = half_width_bins;
     if (tolerance > 0) {
       // Largest channel amplitude of this path times the peak of its spectrum.
       double amplitude = 0;
       for (int row = 0; row < rows; row += loops) {
-        amplitude = std::max(amplitude, double(std::abs(phasors.channel[p * rows + row])));
+        amplitude = std::max(amplitude, double(std::norm(channel[row])));
       }
+      amplitude = std::sqrt(amplitude);
       const double k = std::cbrt(amplitude * window_sum * 2.0 / (M_PI * tolerance));
       half_width = std::clamp(static_cast<int>(std::ceil(k)), 2, half_width_bins);
     }
@@ -71,7 +74,6 @@ void AddPathRangeSpectra(const RadarConfig& config, const std::vector<RadarPath>
       spectrum[j] = std::complex<float>(sum);
       bins[j] = ((first + j) % k_size + k_size) % k_size;
     }
-    const std::complex<float>* channel = &phasors.channel[p * rows];
     const bool contiguous = bins[0] + width <= k_size && bins[width - 1] == bins[0] + width - 1;
     const float* sp = reinterpret_cast<const float*>(spectrum.data());
     for (int row = 0; row < rows; ++row) {
