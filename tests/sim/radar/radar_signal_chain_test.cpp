@@ -170,7 +170,7 @@ TEST(RadarSignalChain, SlowTimingOfOneFrame) {
     paths.push_back(testing::PointTarget(config, random.Uniform(0.5, 6), random.Uniform(-1, 1)));
   }
   const int frames = 50;
-  double time_domain = 0, noise = 0, signal = 0, process = 0;
+  double time_domain = 0, noise = 0, signal = 0, process = 0, frame_total = 0;
   size_t points = 0;
   for (int f = 0; f < frames; ++f) {
     // The time-domain synthesis (SynthesizeFast), for comparison.
@@ -187,6 +187,9 @@ TEST(RadarSignalChain, SlowTimingOfOneFrame) {
     const double t3 = ThreadMs();
     points += chain.ProcessRangeCube(std::move(cube), paths).points.size();
     const double t4 = ThreadMs();
+    points += chain.ProcessFrame(paths, f).points.size();  // all of it, as a simulator calls it
+    const double t5 = ThreadMs();
+    frame_total += (t5 - t4) / frames;
     time_domain += (t1 - t0) / frames;
     noise += (t2 - t1) / frames;
     signal += (t3 - t2) / frames;
@@ -196,9 +199,11 @@ TEST(RadarSignalChain, SlowTimingOfOneFrame) {
   const double total = noise + signal + process;
   std::printf("radar frame, 100 paths, thread CPU time: noise + range FFT %.3f ms, paths in range "
               "domain %.3f ms, Doppler + CFAR + angles %.3f ms; total %.3f ms (%.0f frames/s), "
-              "%.1f points per frame; time-domain synthesis of the paths alone %.3f ms\n",
-              noise, signal, process, total, 1000.0 / total, double(points) / frames, time_domain);
-  EXPECT_LT(total, 50.0);  // a loose guard; the goal is < 5 ms
+              "%.1f points per frame; ProcessFrame %.3f ms; time-domain synthesis of the paths "
+              "alone %.3f ms\n",
+              noise, signal, process, total, 1000.0 / total, double(points) / (2 * frames),
+              frame_total, time_domain);
+  EXPECT_LT(frame_total, 50.0);  // a loose guard; the goal is < 5 ms
 }
 
 }  // namespace
