@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
   tools::AddSceneShowCommand(app, context);
   tools::AddSceneGenerateCommand(app, context);
   tools::AddBenchLidarCommand(app, context);
+  tools::AddRadarImportCfgCommand(app, context);
 
   try {
     app.parse(argc, argv);

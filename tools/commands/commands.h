@@ -24,5 +24,6 @@ void AddSceneRasterCommand(CLI::App& app, CommandContext& context);
 void AddSceneShowCommand(CLI::App& app, CommandContext& context);
 void AddSceneGenerateCommand(CLI::App& app, CommandContext& context);
 void AddBenchLidarCommand(CLI::App& app, CommandContext& context);
+void AddRadarImportCfgCommand(CLI::App& app, CommandContext& context);
 
 }  // namespace millimap::tools
