@@ -82,17 +82,19 @@ void OccupancyGrid::InsertScan(const Eigen::Isometry3d& sensor_pose,
   RequireInput(max_range.empty() || max_range.size() == points.size(), "InsertScan",
                "expected one max-range flag per point");
   const Eigen::Vector3d origin = sensor_pose.translation();
+  const double sensing_radius_squared = options_.sensing_radius * options_.sensing_radius;
+  const double max_range_squared = options_.max_range * options_.max_range;
   rays_2d_.clear();
   flags_2d_.clear();
   for (size_t i = 0; i < points.size(); ++i) {
     const Eigen::Vector3d local = points[i].cast<double>();
-    const double range = local.norm();
-    if (!(range <= options_.sensing_radius)) continue;  // also drops NaN points
+    const double range_squared = local.squaredNorm();
+    if (!(range_squared <= sensing_radius_squared)) continue;  // also drops NaN points
     Eigen::Vector3d world = sensor_pose * local;
     if (world.z() < options_.z_min || world.z() > options_.z_max) continue;
     bool clear_only = !max_range.empty() && max_range[i] != 0;
-    if (range > options_.max_range) {
-      world = origin + (world - origin) * (options_.max_range / range);
+    if (range_squared > max_range_squared) {
+      world = origin + (world - origin) * (options_.max_range / std::sqrt(range_squared));
       clear_only = true;
     }
     rays_2d_.push_back(world.head<2>());
@@ -145,7 +147,7 @@ void OccupancyGrid::InsertRays(const Eigen::Vector2d& origin,
   for (size_t i = 0; i < endpoints.size(); ++i) {
     VisitRayCells(start, cell_points_[i], [&](int x, int y) {
       Cell& cell = cells[static_cast<int64_t>(y - offset_y) * width + (x - offset_x)];
-      if (cell.mark == hit_mark || cell.mark == free_mark) return;
+      if (cell.mark == hit_mark || cell.mark == free_mark) return;  // once per scan
       cell.mark = free_mark;
       cell.log_odds = std::max(cell.log_odds + miss, clamp_min);
     });

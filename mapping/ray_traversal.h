@@ -57,29 +57,31 @@ inline void VisitRayCells(const Eigen::Vector2d& start, const Eigen::Vector2d& e
                    : dx < 0 ? (start.x() - x) * t_delta_x : kInf;
   double t_max_y = dy > 0 ? (y + 1 - start.y()) * t_delta_y
                    : dy < 0 ? (start.y() - y) * t_delta_y : kInf;
-  // An axis that has reached the end cell's coordinate stops stepping; this bounds the loop at
-  // |last.x - first.x| + |last.y - first.y| steps whatever the rounding.
+  // An axis that has reached the end cell's coordinate stops stepping (t_max = inf), and the
+  // walk takes exactly |last.x - first.x| + |last.y - first.y| unit steps (a diagonal counts
+  // two), whatever the rounding.
   if (x == last.x) t_max_x = kInf;
   if (y == last.y) t_max_y = kInf;
   // Crossings closer than this (in t, which runs 0 to 1) are one corner crossing, stepped
   // diagonally; it absorbs the rounding of the repeated t_delta additions.
   constexpr double kTie = 1e-9;
-  while (x != last.x || y != last.y) {
-    const double diff = t_max_x - t_max_y;
-    if (std::abs(diff) <= kTie) {  // inf - finite is inf: never a tie
+  int steps_left = std::abs(last.x - x) + std::abs(last.y - y);
+  while (steps_left > 0) {
+    if (t_max_x < t_max_y - kTie) {  // inf - kTie is inf: an exhausted axis never steps
+      x += step_x;
+      t_max_x = x == last.x ? kInf : t_max_x + t_delta_x;
+      --steps_left;
+    } else if (t_max_y < t_max_x - kTie) {
+      y += step_y;
+      t_max_y = y == last.y ? kInf : t_max_y + t_delta_y;
+      --steps_left;
+    } else {  // a corner: both crossings at once
       x += step_x;
       y += step_y;
-      t_max_x += t_delta_x;
-      t_max_y += t_delta_y;
-    } else if (diff < 0) {
-      x += step_x;
-      t_max_x += t_delta_x;
-    } else {
-      y += step_y;
-      t_max_y += t_delta_y;
+      t_max_x = x == last.x ? kInf : t_max_x + t_delta_x;
+      t_max_y = y == last.y ? kInf : t_max_y + t_delta_y;
+      steps_left -= 2;
     }
-    if (x == last.x) t_max_x = kInf;
-    if (y == last.y) t_max_y = kInf;
     visit(x, y);
   }
 }

@@ -12,6 +12,8 @@ file(GLOB command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands
 add_executable(millimap ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp ${command_sources})
 add_dependencies(millimap millimap_version)
 target_include_directories(millimap PRIVATE ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
+# octomap: only for `millimap bench mapping` (the reference our occupancy grid is timed against).
+target_include_directories(millimap SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 target_link_libraries(millimap PRIVATE millimap_config millimap_models millimap_mapping
-  millimap_sim CLI11::CLI11 benchmark::benchmark)
+  millimap_sim CLI11::CLI11 benchmark::benchmark octomap)
 millimap_configure_target(millimap)

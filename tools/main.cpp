@@ -29,6 +29,8 @@ int main(int argc, char** argv) {
 
   tools::CommandContext context;
   tools::AddSelfcheckCommand(app, context);
+  tools::AddBenchMappingCommand(app, context);
+  tools::AddEvaluateCommand(app, context);
 
   try {
     app.parse(argc, argv);
