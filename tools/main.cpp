@@ -31,6 +31,9 @@ int main(int argc, char** argv) {
   tools::AddSelfcheckCommand(app, context);
   tools::AddBenchMappingCommand(app, context);
   tools::AddEvaluateCommand(app, context);
+  tools::AddSceneImportCommand(app, context);
+  tools::AddSceneRasterCommand(app, context);
+  tools::AddSceneShowCommand(app, context);
 
   try {
     app.parse(argc, argv);

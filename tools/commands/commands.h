@@ -21,5 +21,8 @@ CLI::App* CommandGroup(CLI::App& parent, const std::string& name, const std::str
 void AddSelfcheckCommand(CLI::App& app, CommandContext& context);
 void AddBenchMappingCommand(CLI::App& app, CommandContext& context);
 void AddEvaluateCommand(CLI::App& app, CommandContext& context);
+void AddSceneImportCommand(CLI::App& app, CommandContext& context);
+void AddSceneRasterCommand(CLI::App& app, CommandContext& context);
+void AddSceneShowCommand(CLI::App& app, CommandContext& context);
 
 }  // namespace millimap::tools
