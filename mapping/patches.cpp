@@ -74,7 +74,8 @@ std::vector<int> TileStarts(int extent, int size, int stride) {
 std::vector<PatchWindow> TrainingWindows(const cv::Size& image_size, const PatchOptions& options) {
   std::string error;
   RequireInput(options.IsValid(&error), "patch options", error);
-  const int stride = std::max(1, static_cast<int>(std::lround(options.size * (1 - options.overlap))));
+  const int stride =
+      std::max(1, static_cast<int>(std::lround(options.size * (1 - options.overlap))));
   std::vector<PatchWindow> windows;
   uint64_t tile = 0;
   for (const int row : TileStarts(image_size.height, options.size, stride)) {
@@ -124,7 +125,8 @@ std::vector<TrainingPatch> CutTrainingPatches(const PatchLayers& layers,
   const cv::Size size = layers.radar.size();
   auto check = [&size](const cv::Mat& layer, const char* name, bool optional) {
     if (optional && layer.empty()) return;
-    RequireInput(layer.size() == size && layer.type() == CV_8UC1, std::string("patch layer ") + name,
+    RequireInput(layer.size() == size && layer.type() == CV_8UC1,
+                 std::string("patch layer ") + name,
                  "expected a CV_8UC1 image of the radar grid's size");
   };
   check(layers.radar, "radar", false);

@@ -37,7 +37,7 @@ struct PatchOptions {
   double overlap = 0.5;     // fraction of the side shared by neighbouring tiles (milliMap: 50 %)
   int augmentations = 3;    // augmented copies per tile, besides the tile itself
   bool rotate = true;       // augmented copies get a random yaw in [0, 2 pi)
-  int max_shift = 16;       // px; augmented copies move by a random shift in [-max_shift, +max_shift]
+  int max_shift = 16;       // px; augmented copies shift by a random [-max_shift, +max_shift]
   uint64_t seed = 1;        // seeds the augmentation (one stream per tile)
   bool IsValid(std::string* error) const;  // error names the key
 };
@@ -72,6 +72,7 @@ struct TrainingPatch {
 
 // Every TrainingWindows window cut from every layer (maps filled with unknown, the trajectory
 // with 0, off the image). Throws InputError when the layers differ in size or type.
-std::vector<TrainingPatch> CutTrainingPatches(const PatchLayers& layers, const PatchOptions& options);
+std::vector<TrainingPatch> CutTrainingPatches(const PatchLayers& layers,
+                                              const PatchOptions& options);
 
 }  // namespace millimap::mapping

@@ -25,8 +25,10 @@ std::vector<TrajectoryPatch> TrajectoryPatches(const RosMap& frame,
   const int anchor_col = static_cast<int>(std::floor(first.x())) - size / 2;
   const int anchor_row = static_cast<int>(std::floor(first.y())) - size / 2;
   auto tile_of = [&](const Eigen::Vector2d& pixel) {
-    return Eigen::Vector2i(static_cast<int>(std::floor((std::floor(pixel.x()) - anchor_col) / size)),
-                           static_cast<int>(std::floor((std::floor(pixel.y()) - anchor_row) / size)));
+    const double col = std::floor(pixel.x()) - anchor_col;
+    const double row = std::floor(pixel.y()) - anchor_row;
+    return Eigen::Vector2i(static_cast<int>(std::floor(col / size)),
+                           static_cast<int>(std::floor(row / size)));
   };
   Eigen::Vector2i current(0, 0);
   for (size_t i = 0; i < positions.size(); ++i) {

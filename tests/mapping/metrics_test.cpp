@@ -74,7 +74,8 @@ TEST(MapAlignment, FinerAndShiftedMapsAlignExactly) {
   // The same map at 0.05 m: every cell becomes 2 x 2.
   cv::Mat fine;
   cv::resize(truth_states, fine, cv::Size(), 2, 2, cv::INTER_NEAREST);
-  EXPECT_EQ(cv::countNonZero(AlignStates(MapOf(fine, 0.05, truth.origin), truth) != truth_states), 0);
+  const cv::Mat aligned = AlignStates(MapOf(fine, 0.05, truth.origin), truth);
+  EXPECT_EQ(cv::countNonZero(aligned != truth_states), 0);
   // The same map on a larger canvas whose origin is 2 cells left and 1 cell below.
   cv::Mat canvas(5, 7, CV_8UC1, cv::Scalar(U));
   truth_states.copyTo(canvas(cv::Rect(2, 1, 4, 3)));  // row 1 from the top = 1 cell above bottom

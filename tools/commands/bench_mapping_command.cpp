@@ -130,7 +130,8 @@ void RunBench(const BenchOptions& options) {
         "\"millimap_rays_per_s\": %.1f, \"octomap_rays_per_s\": %.1f, \"ratio_vs_octomap\": %.2f, "
         "\"repeats\": %d, \"agreement_iou_occupied\": %.4f, \"agreement_miou\": %.4f}\n",
         options.scans, options.rays, options.resolution, options.max_range, ours_rate,
-        octomap_rate, ours_rate / octomap_rate, options.repeats, agreement.iou_occupied, agreement.miou);
+        octomap_rate, ours_rate / octomap_rate, options.repeats, agreement.iou_occupied,
+        agreement.miou);
     return;
   }
   std::printf("%d scans x %d rays, box room 19.9 m, %.2f m cells, max range %.1f m, "
