@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <opencv2/imgcodecs.hpp>
+
 #include <cmath>
+#include <filesystem>
 
 #include "sim/core/error.h"
 
@@ -110,6 +113,20 @@ TEST(OccupancyGrid, ExportsMapServerPixelsTopRowFirst) {
   const RosMap wide = grid.ToRosMap(CellBox{-1, 0, 1, 2});
   EXPECT_EQ(wide.image.at<uint8_t>(0, 0), kUnknownPixel);
   EXPECT_NEAR(wide.origin.x(), -0.1, 1e-12);
+}
+
+TEST(OccupancyGrid, SavesThePngOfItsMap) {
+  OccupancyGrid grid;
+  grid.InsertRays(Centre(0, 0), {Centre(4, 3), Centre(-2, 5)}, {0, 1});
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "millimap_occupancy_grid_test.png").string();
+  grid.SavePng(path);
+  const cv::Mat back = cv::imread(path, cv::IMREAD_UNCHANGED);
+  std::filesystem::remove(path);
+  const RosMap map = grid.ToRosMap();
+  ASSERT_EQ(back.size(), map.image.size());
+  EXPECT_EQ(cv::countNonZero(back != map.image), 0);
+  EXPECT_THROW(OccupancyGrid().SavePng(path), InputError);  // nothing inserted
 }
 
 TEST(OccupancyGrid, RejectsBadOptions) {
