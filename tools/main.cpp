@@ -29,6 +29,8 @@ int main(int argc, char** argv) {
 
   tools::CommandContext context;
   tools::AddSelfcheckCommand(app, context);
+  tools::AddBenchMappingCommand(app, context);
+  tools::AddEvaluateCommand(app, context);
   tools::AddSceneImportCommand(app, context);
   tools::AddSceneRasterCommand(app, context);
   tools::AddSceneShowCommand(app, context);
