@@ -45,6 +45,11 @@ TEST(SurveyRouteTest, StopsFacingEachTargetAtTheStandoff) {
                 2 * o.sweep_half_angle_rad / o.sweep_rate_rps, 2.0);
   }
   EXPECT_EQ(StopAt(run, 0.0), nullptr);
+  // The whole survey keeps the clearance.
+  const testing_util::BlockingCells blocking(office.map);
+  for (const PoseStamped& p : run.trajectory.Sample(20)) {
+    ASSERT_GE(blocking.DistanceTo(p.x, p.y), o.route.planner.clearance_m) << p.ToString();
+  }
 }
 
 TEST(SurveyRouteTest, JitterIsSeededAndRealistic) {
