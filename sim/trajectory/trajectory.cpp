@@ -28,6 +28,27 @@ double YawOf(const PoseStamped& p) {
   return std::atan2(forward.y(), forward.x());
 }
 
+Eigen::Isometry3d ToIsometry(const PoseStamped& p) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() = Eigen::Quaterniond(p.qw, p.qx, p.qy, p.qz).normalized().toRotationMatrix();
+  t.translation() = Eigen::Vector3d(p.x, p.y, p.z);
+  return t;
+}
+
+PoseStamped FromIsometry(double t, const Eigen::Isometry3d& transform) {
+  const Eigen::Quaterniond q(transform.rotation());
+  const Eigen::Vector3d x = transform.translation();
+  return PoseStamped{t, x.x(), x.y(), x.z(), q.x(), q.y(), q.z(), q.w()};
+}
+
+PoseStamped SensorPose(const PoseStamped& body, const std::vector<double>& e) {
+  if (e.size() != 7) throw std::invalid_argument("SensorPose: extrinsic needs 7 numbers");
+  const PoseStamped extrinsic{0, e[0], e[1], e[2], e[3], e[4], e[5], e[6]};
+  const double norm = std::sqrt(e[3] * e[3] + e[4] * e[4] + e[5] * e[5] + e[6] * e[6]);
+  if (std::abs(norm - 1) > 1e-6) throw std::invalid_argument("SensorPose: quaternion not unit");
+  return FromIsometry(body.t, ToIsometry(body) * ToIsometry(extrinsic));
+}
+
 Trajectory::Trajectory(std::vector<PoseStamped> keyframes) {
   for (const PoseStamped& k : keyframes) Append(k);
 }

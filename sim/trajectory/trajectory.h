@@ -5,6 +5,7 @@
 // few degrees) that this reproduces their motion.
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include <string>
 #include <vector>
@@ -26,6 +27,14 @@ double WrapAngle(double a);
 PoseStamped MakePose(double t, const Pose2D& pose, double z = 0);
 // The yaw of a pose's orientation (rotation about z of its heading).
 double YawOf(const PoseStamped& pose);
+
+// Poses as rigid transforms (world_T_body), and a sensor's pose from the body's and the
+// stream's extrinsic (x y z qx qy qz qw, the sensor in the body frame):
+// world_T_sensor = world_T_body * body_T_sensor.
+Eigen::Isometry3d ToIsometry(const PoseStamped& pose);
+PoseStamped FromIsometry(double t, const Eigen::Isometry3d& transform);
+// std::invalid_argument unless `extrinsic` has 7 numbers with a unit quaternion.
+PoseStamped SensorPose(const PoseStamped& body, const std::vector<double>& extrinsic);
 
 class Trajectory {
  public:
