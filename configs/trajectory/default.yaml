@@ -1,0 +1,54 @@
+# Trajectory of a simulated run (read by tools/config/trajectory_config.cpp). Units in every key
+# name or comment; frames REP-103 (x forward, y left, z up).
+mode: robot            # robot (coverage route + wheel odometry), handheld (walker + PDR), survey
+pose_rate_hz: 50       # rate of poses_truth.txt and poses_odom.txt, Hz
+
+robot:                 # automatic coverage route over the scene's ground-truth RosMap
+  clearance_m: 0.35            # least distance from the body centre to any non-free cell, m
+  cell_m: 0.1                  # planning grid block, m
+  preferred_clearance_m: 0.8   # corridors: no cost penalty beyond this clearance, m
+  clearance_weight: 2.0        # step cost factor 1 + weight * (1 - clearance / preferred)
+  max_radius_m: 0.6            # largest fillet arc at corners, m
+  min_radius_m: 0.15           # corners tighter than this turn on the spot, m
+  max_fillet_turn_rad: 2.6     # sharper corners (about 150 deg) turn on the spot, rad
+  max_speed_mps: 0.8           # speed cap, m/s (the task asks for <= 1 m/s)
+  max_accel_mps2: 0.5          # linear acceleration and braking, m/s^2
+  max_turn_rate_rps: 0.8       # yaw rate cap, rad/s
+  max_angular_accel_rps2: 1.5  # yaw acceleration on turns on the spot, rad/s^2
+  goal_spacing_m: 1.0          # lattice of coverage candidates, m
+  coverage_radius_m: 1.5       # a candidate counts as covered when seen within this range, m
+  body_height_m: 0.0           # z of the body frame (robot base on the floor), m
+  # start: [1.0, 1.0, 0.0]     # optional start [x m, y m, yaw rad]; default: most open cell
+
+odometry:              # wheel odometry, Probabilistic Robotics table 5.6 as in ROS AMCL
+  alpha1: 0.2          # rotation noise from rotation (AMCL default, FACTS.md 5)
+  alpha2: 0.2          # rotation noise from translation, rad^2/m^2 (AMCL default)
+  alpha3: 0.2          # translation noise from translation (AMCL default)
+  alpha4: 0.2          # translation noise from rotation, m^2/rad^2 (AMCL default)
+  update_min_d: 0.2    # m between noisy increments (AMCL update_min_d)
+  update_min_a: 0.5236 # rad between noisy increments (AMCL update_min_a, pi/6)
+
+handheld:              # a person walking with the rig at chest height
+  step_length_m: 0.7                       # true step length, m (1.8 Hz at 1.26 m/s)
+  chest_height_m: 1.3                      # rig height, m
+  bob_amplitude_m: 0.025                   # vertical bob once per step, m
+  sway_amplitude_m: 0.02                   # sideways sway once per stride, m
+  step_length_bias: 0.0                    # relative bias of the PDR step length
+  step_length_noise: 0.05                  # relative std of the PDR step length per step
+  heading_noise_rad: 0.02                  # PDR heading noise per step, rad
+  heading_random_walk_rad_per_sqrt_s: 0.005  # gyro bias random walk, rad/sqrt(s)
+  route:                                   # walking route (same keys as robot:)
+    clearance_m: 0.3
+    max_speed_mps: 1.26
+    max_accel_mps2: 1.0
+    max_turn_rate_rps: 1.5
+    max_angular_accel_rps2: 4.0
+
+survey:                # stops in front of target surfaces for the surface classifier
+  standoff_m: 0.5              # distance from the surface at the stop, m
+  standoff_jitter_m: 0.03      # std of that distance, m
+  angle_jitter_rad: 0.05       # std of the settled heading from perpendicular, rad
+  sweep_half_angle_rad: 1.0472 # sweep +-60 deg (AWR1443 azimuth field of view), rad
+  sweep_rate_rps: 0.4          # turn rate while sweeping, rad/s
+  dwell_s: 3.0                 # time perpendicular at each stop, s (30 profiles at 10 Hz)
+  snap_radius_m: 0.3           # the stop may move this far to reach free space, m

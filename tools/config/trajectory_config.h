@@ -1,0 +1,27 @@
+#pragma once
+// The trajectory config (configs/trajectory/default.yaml): which motion mode a run uses and the
+// options of each mode, parsed and validated into the library structs. Every error names the
+// file, line and key.
+
+#include <string>
+
+#include "sim/trajectory/coverage_route.h"
+#include "sim/trajectory/pedestrian_dead_reckoning.h"
+#include "sim/trajectory/survey_route.h"
+#include "sim/trajectory/wheel_odometry.h"
+
+namespace millimap::config {
+
+struct TrajectoryConfig {
+  std::string mode = "robot";     // robot, handheld or survey
+  double pose_rate_hz = 50;       // rate of poses_truth.txt / poses_odom.txt, Hz
+  CoverageOptions robot;          // robot mode route
+  WheelOdometryOptions odometry;  // robot and survey modes
+  HandheldOptions handheld;       // hand-held mode (route + PDR)
+  SurveyOptions survey;           // survey mode (its route options are robot's)
+};
+
+// Parses a trajectory config; absent keys keep the defaults of the structs.
+TrajectoryConfig LoadTrajectoryConfig(const std::string& path);
+
+}  // namespace millimap::config
