@@ -25,8 +25,8 @@ std::vector<std::string> SplitCells(std::string_view line) {
   size_t start = 0;
   while (true) {
     const size_t comma = line.find(',', start);
-    cells.push_back(Trim(line.substr(start, comma == std::string_view::npos ? line.npos
-                                                                            : comma - start)));
+    cells.push_back(
+        Trim(line.substr(start, comma == std::string_view::npos ? line.npos : comma - start)));
     if (comma == std::string_view::npos) break;
     start = comma + 1;
   }
@@ -156,9 +156,9 @@ RecordingHeader ImportCsv(const CsvImportOptions& options, const std::string& ou
         p.is_ghost = IntegerCell(value(row, 5, 0), 0, 1, where, "is_ghost") == 1;
         p.bounces = int(IntegerCell(value(row, 6, 1), 0, max_id, where, "bounces"));
         p.element = uint32_t(IntegerCell(value(row, 7, 0), 0, max_id, where, "element"));
-        p.semantic_class = static_cast<SemanticClass>(IntegerCell(
-            value(row, 8, double(SemanticClass::kOther)), 0, kNumSemanticClasses - 1, where,
-            "class"));
+        p.semantic_class =
+            static_cast<SemanticClass>(IntegerCell(value(row, 8, double(SemanticClass::kOther)), 0,
+                                                   kNumSemanticClasses - 1, where, "class"));
         frame.points.push_back(p);
       }
       writer.WriteRadar(frame);

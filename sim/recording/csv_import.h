@@ -17,11 +17,11 @@
 namespace millimap {
 
 struct CsvImportOptions {
-  std::string csv_dir;         // folder of .csv files, one frame each, read in name order
+  std::string csv_dir;           // folder of .csv files, one frame each, read in name order
   std::string stream = "lidar";  // "lidar" or "radar"
-  std::string poses_file;      // optional "t x y z qx qy qz qw" file
-  double rate_hz = 10;         // frame rate when the files have no time column, Hz
-  std::string sensor;          // written to the header
+  std::string poses_file;        // optional "t x y z qx qy qz qw" file
+  double rate_hz = 10;           // frame rate when the files have no time column, Hz
+  std::string sensor;            // written to the header
 
   bool IsValid(std::string* error) const;
 };

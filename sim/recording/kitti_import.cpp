@@ -1,7 +1,6 @@
 #include "sim/recording/kitti_import.h"
 
 #include <Eigen/Geometry>
-
 #include <filesystem>
 
 #include "sim/core/error.h"

@@ -17,10 +17,10 @@
 namespace millimap {
 
 struct KittiImportOptions {
-  std::string scans_dir;         // folder of NNNNNN.bin velodyne scans
-  std::string poses_file;        // KITTI poses file (12 numbers a line)
-  std::string times_file;        // optional times.txt; empty: i / rate_hz
-  double rate_hz = 10;           // scan rate, Hz (KITTI's HDL-64E spins at 10 Hz)
+  std::string scans_dir;                    // folder of NNNNNN.bin velodyne scans
+  std::string poses_file;                   // KITTI poses file (12 numbers a line)
+  std::string times_file;                   // optional times.txt; empty: i / rate_hz
+  double rate_hz = 10;                      // scan rate, Hz (KITTI's HDL-64E spins at 10 Hz)
   std::string sensor = "Velodyne HDL-64E";  // written to the header
 
   bool IsValid(std::string* error) const;

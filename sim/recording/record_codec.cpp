@@ -49,16 +49,16 @@ long IntegerValue(float value, long lo, long hi, const std::string& file, size_t
                   const char* field) {
   if (!std::isfinite(value) || value != std::floor(value) || value < lo || value > hi) {
     std::ostringstream what;
-    what << "record " << record << ": field '" << field << "' must be an integer in [" << lo
-         << ", " << hi << "], got " << value;
+    what << "record " << record << ": field '" << field << "' must be an integer in [" << lo << ", "
+         << hi << "], got " << value;
     ThrowInputError(file, what.str());
   }
   return static_cast<long>(value);
 }
 
 // Columns of `wanted` names in the header layout; x, y and z are required.
-std::vector<int> Columns(const std::vector<FieldSpec>& fields,
-                         const std::vector<FieldSpec>& wanted, const std::string& file) {
+std::vector<int> Columns(const std::vector<FieldSpec>& fields, const std::vector<FieldSpec>& wanted,
+                         const std::string& file) {
   std::vector<int> columns;
   for (const FieldSpec& w : wanted) columns.push_back(ColumnOf(fields, w.name));
   for (int i = 0; i < 3; ++i) {
@@ -146,8 +146,10 @@ std::vector<RadarPoint> DecodeRadarPoints(const std::string& bytes,
     if (c[4] >= 0) p.snr_db = get(c[4]);
     if (c[5] >= 0) p.is_ghost = IntegerValue(get(c[5]), 0, 1, file, r, "is_ghost") == 1;
     const long max_id = kMaxExactFloatInteger - 1;
-    if (c[6] >= 0) p.bounces = static_cast<int>(IntegerValue(get(c[6]), 0, max_id, file, r, "bounces"));
-    if (c[7] >= 0) p.element = static_cast<uint32_t>(IntegerValue(get(c[7]), 0, max_id, file, r, "element"));
+    if (c[6] >= 0)
+      p.bounces = static_cast<int>(IntegerValue(get(c[6]), 0, max_id, file, r, "bounces"));
+    if (c[7] >= 0)
+      p.element = static_cast<uint32_t>(IntegerValue(get(c[7]), 0, max_id, file, r, "element"));
     if (c[8] >= 0) {
       p.semantic_class = static_cast<SemanticClass>(
           IntegerValue(get(c[8]), 0, kNumSemanticClasses - 1, file, r, "class"));
@@ -171,7 +173,8 @@ std::vector<LidarPoint> DecodeLidarPoints(const std::string& bytes,
     p.z = get(c[2]);
     if (c[3] >= 0) p.intensity = get(c[3]);
     if (c[4] >= 0) {
-      p.ring = static_cast<int>(IntegerValue(get(c[4]), -1, kMaxExactFloatInteger - 1, file, r, "ring"));
+      p.ring =
+          static_cast<int>(IntegerValue(get(c[4]), -1, kMaxExactFloatInteger - 1, file, r, "ring"));
     }
   }
   return points;

@@ -15,9 +15,9 @@ bool RadarPoint::operator==(const RadarPoint& o) const {
 
 std::string RadarPoint::ToString() const {
   std::ostringstream s;
-  s << "RadarPoint(" << x << ", " << y << ", " << z << ", v " << velocity << " m/s, snr "
-    << snr_db << " dB, " << (is_ghost ? "ghost" : "real") << ", bounces " << bounces
-    << ", element " << element << ", " << millimap::ToString(semantic_class) << ")";
+  s << "RadarPoint(" << x << ", " << y << ", " << z << ", v " << velocity << " m/s, snr " << snr_db
+    << " dB, " << (is_ghost ? "ghost" : "real") << ", bounces " << bounces << ", element "
+    << element << ", " << millimap::ToString(semantic_class) << ")";
   return s.str();
 }
 
@@ -33,21 +33,21 @@ std::string LidarPoint::ToString() const {
 }
 
 bool PoseStamped::operator==(const PoseStamped& o) const {
-  return t == o.t && x == o.x && y == o.y && z == o.z && qx == o.qx && qy == o.qy &&
-         qz == o.qz && qw == o.qw;
+  return t == o.t && x == o.x && y == o.y && z == o.z && qx == o.qx && qy == o.qy && qz == o.qz &&
+         qw == o.qw;
 }
 
 std::string PoseStamped::ToString() const {
-  return "PoseStamped(t " + FormatNumber(t) + ", " + FormatNumber(x) + " " + FormatNumber(y) +
-         " " + FormatNumber(z) + ", q " + FormatNumber(qx) + " " + FormatNumber(qy) + " " +
+  return "PoseStamped(t " + FormatNumber(t) + ", " + FormatNumber(x) + " " + FormatNumber(y) + " " +
+         FormatNumber(z) + ", q " + FormatNumber(qx) + " " + FormatNumber(qy) + " " +
          FormatNumber(qz) + " " + FormatNumber(qw) + ")";
 }
 
 const std::vector<FieldSpec>& RadarFields() {
   static const std::vector<FieldSpec> fields = {
-      {"x", "float32", "m"},          {"y", "float32", "m"},
-      {"z", "float32", "m"},          {"velocity", "float32", "m/s"},
-      {"snr_db", "float32", "dB"},    {"is_ghost", "float32", "bool"},
+      {"x", "float32", "m"},           {"y", "float32", "m"},
+      {"z", "float32", "m"},           {"velocity", "float32", "m/s"},
+      {"snr_db", "float32", "dB"},     {"is_ghost", "float32", "bool"},
       {"bounces", "float32", "count"}, {"element", "float32", "id"},
       {"class", "float32", "id"}};
   return fields;
@@ -69,8 +69,8 @@ const std::vector<FieldSpec>& ProfileFields() {
 
 std::string RecordingHeader::ToString() const {
   std::ostringstream s;
-  s << "RecordingHeader(scene '" << scene << "', seed " << seed << ", mode '" << mode
-    << "', radar " << (radar.present ? std::to_string(radar.frames) : "-") << ", lidar "
+  s << "RecordingHeader(scene '" << scene << "', seed " << seed << ", mode '" << mode << "', radar "
+    << (radar.present ? std::to_string(radar.frames) : "-") << ", lidar "
     << (lidar.present ? std::to_string(lidar.frames) : "-") << ", profiles "
     << (profiles.present ? std::to_string(profiles.frames) : "-") << ", poses " << poses_truth
     << "/" << poses_odom << ", " << (complete ? "complete" : "incomplete") << ")";

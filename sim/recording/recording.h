@@ -34,9 +34,9 @@ struct RadarPoint {
   float velocity = 0;         // radial velocity, m/s, positive moving away from the sensor
   float snr_db = 0;           // detection signal-to-noise ratio, dB
   // Sim-only labels.
-  bool is_ghost = false;      // true when no surface exists at the point (multipath ghost)
-  int bounces = 1;            // surface interactions on the path (1 = direct echo)
-  uint32_t element = 0;       // element index of the last surface touched (< 2^24, see below)
+  bool is_ghost = false;  // true when no surface exists at the point (multipath ghost)
+  int bounces = 1;        // surface interactions on the path (1 = direct echo)
+  uint32_t element = 0;   // element index of the last surface touched (< 2^24, see below)
   SemanticClass semantic_class = SemanticClass::kOther;  // class of the last surface touched
 
   bool operator==(const RadarPoint& o) const;
@@ -78,8 +78,8 @@ struct RangeProfile {
 
 // A stamped 3-D pose, quaternion (x, y, z, w) as in ROS and the TUM format.
 struct PoseStamped {
-  double t = 0;                        // s
-  double x = 0, y = 0, z = 0;          // position, m
+  double t = 0;                // s
+  double x = 0, y = 0, z = 0;  // position, m
   double qx = 0, qy = 0, qz = 0, qw = 1;
   bool operator==(const PoseStamped& o) const;
   std::string ToString() const;
@@ -103,29 +103,29 @@ const std::vector<FieldSpec>& ProfileFields();  // value (unit from StreamInfo::
 
 // Description of one sensor stream in the header.
 struct StreamInfo {
-  bool present = false;          // the stream is recorded
-  std::string sensor;            // e.g. "TI AWR1443", "Velodyne VLP-16"
-  std::string config;            // path of the sensor config used, or empty
-  double rate_hz = 0;            // nominal frame rate, Hz
+  bool present = false;                                // the stream is recorded
+  std::string sensor;                                  // e.g. "TI AWR1443", "Velodyne VLP-16"
+  std::string config;                                  // path of the sensor config used, or empty
+  double rate_hz = 0;                                  // nominal frame rate, Hz
   std::vector<double> extrinsic{0, 0, 0, 0, 0, 0, 1};  // sensor pose in the body: x y z qx qy qz qw
-  std::string unit;              // profiles only: unit of a bin value, e.g. "dB"
-  double bin_size_m = 0;         // profiles only: range per bin, m
-  size_t frames = 0;             // frames written (and described by index.txt)
-  std::vector<FieldSpec> fields; // record layout; the writer fills the default layout when empty
+  std::string unit;               // profiles only: unit of a bin value, e.g. "dB"
+  double bin_size_m = 0;          // profiles only: range per bin, m
+  size_t frames = 0;              // frames written (and described by index.txt)
+  std::vector<FieldSpec> fields;  // record layout; the writer fills the default layout when empty
 };
 
 // Everything recording.yaml says.
 struct RecordingHeader {
-  std::string scene;                     // scene file or name
-  uint64_t seed = 0;                     // seed of the run
-  double smoke_extinction_per_m = 0;     // optical extinction alpha of smoke, 1/m (0 = clear)
-  std::string smoke;                     // free description of the smoke field, e.g. "uniform"
-  std::string mode;                      // trajectory mode: "robot", "handheld", "survey", ...
-  std::string source;                    // "millimap simulate", "kitti import", "csv import"
+  std::string scene;                  // scene file or name
+  uint64_t seed = 0;                  // seed of the run
+  double smoke_extinction_per_m = 0;  // optical extinction alpha of smoke, 1/m (0 = clear)
+  std::string smoke;                  // free description of the smoke field, e.g. "uniform"
+  std::string mode;                   // trajectory mode: "robot", "handheld", "survey", ...
+  std::string source;                 // "millimap simulate", "kitti import", "csv import"
   StreamInfo radar, lidar, profiles;
-  size_t poses_truth = 0;                // lines in poses_truth.txt
-  size_t poses_odom = 0;                 // lines in poses_odom.txt
-  bool complete = false;                 // false while writing or after an interrupted run
+  size_t poses_truth = 0;  // lines in poses_truth.txt
+  size_t poses_odom = 0;   // lines in poses_odom.txt
+  bool complete = false;   // false while writing or after an interrupted run
 
   std::string ToString() const;
 };

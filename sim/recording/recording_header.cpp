@@ -53,8 +53,8 @@ void WriteStream(std::ostringstream& y, const char* name, const char* directory,
 
 StreamInfo ParseStream(const ConfigNode& node, const char* directory) {
   node.RequireMap();
-  node.RejectUnknownKeys({"directory", "frames", "rate_hz", "sensor", "config", "extrinsic",
-                          "unit", "bin_size_m", "fields"});
+  node.RejectUnknownKeys({"directory", "frames", "rate_hz", "sensor", "config", "extrinsic", "unit",
+                          "bin_size_m", "fields"});
   StreamInfo s;
   s.present = true;
   if (node.Require<std::string>("directory") != directory) {

@@ -79,15 +79,15 @@ std::string RecordingReader::FramePath(const char* stream_dir, size_t i) const {
 RadarFrame RecordingReader::ReadRadar(size_t i) const {
   const IndexEntry& e = radar_index_.at(i);
   const std::string path = FramePath(kRadarDir, i);
-  return RadarFrame{e.time, DecodeRadarPoints(ReadWholeFile(path), header_.radar.fields,
-                                              e.records, path)};
+  return RadarFrame{e.time,
+                    DecodeRadarPoints(ReadWholeFile(path), header_.radar.fields, e.records, path)};
 }
 
 LidarScan RecordingReader::ReadLidar(size_t i) const {
   const IndexEntry& e = lidar_index_.at(i);
   const std::string path = FramePath(kLidarDir, i);
-  return LidarScan{e.time, DecodeLidarPoints(ReadWholeFile(path), header_.lidar.fields,
-                                             e.records, path)};
+  return LidarScan{e.time,
+                   DecodeLidarPoints(ReadWholeFile(path), header_.lidar.fields, e.records, path)};
 }
 
 RangeProfile RecordingReader::ReadProfile(size_t i) const {

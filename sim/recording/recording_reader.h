@@ -43,8 +43,8 @@ class RecordingReader {
 
  private:
   RecordingReader() = default;
-  std::vector<IndexEntry> OpenStream(const StreamInfo& stream, const char* subdir,
-                                     bool with_label, size_t fields_per_record) const;
+  std::vector<IndexEntry> OpenStream(const StreamInfo& stream, const char* subdir, bool with_label,
+                                     size_t fields_per_record) const;
 
   std::string dir_;
   RecordingHeader header_;

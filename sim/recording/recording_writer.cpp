@@ -13,12 +13,13 @@ namespace {
 
 std::string Join(const std::string& dir, const std::string& name) { return dir + "/" + name; }
 
+// Frames are always encoded in the default layout; a profile stream may rename its one field.
 void PrepareStream(StreamInfo& s, const std::vector<FieldSpec>& default_fields) {
   s.frames = 0;
   if (s.fields.empty()) s.fields = default_fields;
-  if (s.fields != default_fields &&
-      !(default_fields.size() == 1 && s.fields.size() == 1 && s.fields[0].type == "float32")) {
-    // Frames are always encoded in the default layout; only the profile unit may be renamed.
+  const bool renamed_profile_field =
+      default_fields.size() == 1 && s.fields.size() == 1 && s.fields[0].type == "float32";
+  if (s.fields != default_fields && !renamed_profile_field) {
     throw std::invalid_argument("RecordingWriter writes the default field layout only");
   }
 }
@@ -129,8 +130,7 @@ void RecordingWriter::WriteCheckpoint(bool complete) {
     WriteFileAtomic(Join(Join(dir_, kLidarDir), kIndexFile), FormatIndex(lidar_index_, false));
   }
   if (header_.profiles.present) {
-    WriteFileAtomic(Join(Join(dir_, kProfilesDir), kIndexFile),
-                    FormatIndex(profile_index_, true));
+    WriteFileAtomic(Join(Join(dir_, kProfilesDir), kIndexFile), FormatIndex(profile_index_, true));
   }
   WriteFileAtomic(Join(dir_, kPosesTruthFile), FormatPoses(truth_));
   WriteFileAtomic(Join(dir_, kPosesOdomFile), FormatPoses(odom_));

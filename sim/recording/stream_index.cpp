@@ -52,8 +52,8 @@ std::vector<IndexEntry> ParseIndex(const std::string& text, const std::string& f
     entries.push_back(e);
   }
   if (entries.size() < min_entries || (exact && entries.size() != min_entries)) {
-    ThrowInputError(file, "lists " + std::to_string(entries.size()) +
-                              " frames, the header says " + std::to_string(min_entries));
+    ThrowInputError(file, "lists " + std::to_string(entries.size()) + " frames, the header says " +
+                              std::to_string(min_entries));
   }
   return entries;
 }

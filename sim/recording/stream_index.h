@@ -12,8 +12,8 @@
 namespace millimap {
 
 struct IndexEntry {
-  double time = 0;    // s
-  size_t records = 0; // points (radar, lidar) or bins (profiles)
+  double time = 0;                              // s
+  size_t records = 0;                           // points (radar, lidar) or bins (profiles)
   SemanticClass label = SemanticClass::kOther;  // profiles only
 };
 

@@ -1,8 +1,7 @@
 #include "sim/trajectory/clearance_map.h"
 
-#include <opencv2/imgproc.hpp>
-
 #include <cmath>
+#include <opencv2/imgproc.hpp>
 
 #include "sim/core/error.h"
 

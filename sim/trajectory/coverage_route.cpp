@@ -94,8 +94,8 @@ CoverageRoute PlanCoverageRoute(const RosMap& map, const CoverageOptions& option
     route.start = Pose2D{c.x(), c.y(), 0};
   }
   // Candidate lattice over the reachable cells: one per goal_spacing_m block of planner cells.
-  const int stride = std::max(1, static_cast<int>(std::lround(options.goal_spacing_m /
-                                                              planner.cell_size())));
+  const int stride =
+      std::max(1, static_cast<int>(std::lround(options.goal_spacing_m / planner.cell_size())));
   std::vector<int> reachable = planner.Reachable(start_cell);
   std::sort(reachable.begin(), reachable.end());
   std::vector<int> candidate_cells;
@@ -119,9 +119,8 @@ CoverageRoute PlanCoverageRoute(const RosMap& map, const CoverageOptions& option
   std::vector<Eigen::Vector2d> polyline{start_point};
   const double mark_step = 0.25;  // m between coverage marks along a leg
   while (true) {
-    const std::vector<int> cells = planner.PathToNearest(current, [&](int cell) {
-      return is_candidate[cell] && !covered[index_of[cell]];
-    });
+    const std::vector<int> cells = planner.PathToNearest(
+        current, [&](int cell) { return is_candidate[cell] && !covered[index_of[cell]]; });
     if (cells.empty()) break;  // everything reachable is covered
     std::vector<Eigen::Vector2d> leg = planner.ToPoints(cells);
     leg.front() = polyline.back();  // start exactly where the last leg ended
@@ -135,9 +134,8 @@ CoverageRoute PlanCoverageRoute(const RosMap& map, const CoverageOptions& option
     }
     covered[index_of[cells.back()]] = 1;
     route.goals.push_back(leg.back());
-    const std::vector<Eigen::Vector2d> shortcut =
-        ShortcutPath(clearance, leg, options.planner.clearance_m,
-                     options.smoothing.shortcut_lookahead);
+    const std::vector<Eigen::Vector2d> shortcut = ShortcutPath(
+        clearance, leg, options.planner.clearance_m, options.smoothing.shortcut_lookahead);
     polyline.insert(polyline.end(), shortcut.begin() + 1, shortcut.end());
     current = cells.back();
   }

@@ -11,7 +11,6 @@
 //     under the speed, acceleration and turn-rate limits (motion_profile.h).
 
 #include <Eigen/Core>
-
 #include <optional>
 #include <string>
 #include <vector>
@@ -25,26 +24,26 @@
 namespace millimap {
 
 struct CoverageOptions {
-  PlannerOptions planner;           // clearance and planning grid
-  SmoothingOptions smoothing;       // shortcuts and fillet arcs
-  MotionLimits motion;              // speed, acceleration, turn rate
-  double goal_spacing_m = 1.0;      // spacing of the candidate lattice, m
-  double coverage_radius_m = 1.5;   // a candidate is covered when seen within this range, m
-  double body_height_m = 0;         // z of the body frame (robot base on the floor: 0), m
-  std::optional<Pose2D> start;      // start pose; default: the most open reachable cell of the
-                                    // largest free region, heading +x
+  PlannerOptions planner;          // clearance and planning grid
+  SmoothingOptions smoothing;      // shortcuts and fillet arcs
+  MotionLimits motion;             // speed, acceleration, turn rate
+  double goal_spacing_m = 1.0;     // spacing of the candidate lattice, m
+  double coverage_radius_m = 1.5;  // a candidate is covered when seen within this range, m
+  double body_height_m = 0;        // z of the body frame (robot base on the floor: 0), m
+  std::optional<Pose2D> start;     // start pose; default: the most open reachable cell of the
+                                   // largest free region, heading +x
 
   bool IsValid(std::string* error) const;
 };
 
 struct CoverageRoute {
   Pose2D start;
-  std::vector<Eigen::Vector2d> goals;      // candidates chosen as goals, in visiting order
-  std::vector<Eigen::Vector2d> polyline;   // the shortcut route through all legs
-  std::vector<DrivePrimitive> drive;       // lines, arcs and turns
-  Trajectory trajectory;                   // body poses from t = 0
-  size_t candidates = 0;                   // lattice candidates reachable from the start
-  size_t covered = 0;                      // of which covered (all, unless the loop was cut)
+  std::vector<Eigen::Vector2d> goals;     // candidates chosen as goals, in visiting order
+  std::vector<Eigen::Vector2d> polyline;  // the shortcut route through all legs
+  std::vector<DrivePrimitive> drive;      // lines, arcs and turns
+  Trajectory trajectory;                  // body poses from t = 0
+  size_t candidates = 0;                  // lattice candidates reachable from the start
+  size_t covered = 0;                     // of which covered (all, unless the loop was cut)
 };
 
 // InputError when the map has no free space that keeps the clearance (no reachable room), or

@@ -29,8 +29,8 @@ std::string DrivePrimitive::ToString() const {
   std::ostringstream s;
   const char* names[] = {"line", "arc", "turn"};
   s << "DrivePrimitive(" << names[static_cast<int>(kind)] << " from (" << start.x() << ", "
-    << start.y() << ") heading " << heading << ", length " << length << ", curvature "
-    << curvature << ", turn " << turn << ")";
+    << start.y() << ") heading " << heading << ", length " << length << ", curvature " << curvature
+    << ", turn " << turn << ")";
   return s.str();
 }
 

@@ -7,7 +7,6 @@
 // min_radius_m, or turns by more than max_fillet_turn_rad, becomes a turn on the spot.
 
 #include <Eigen/Core>
-
 #include <string>
 #include <vector>
 
@@ -30,10 +29,10 @@ struct DrivePrimitive {
 };
 
 struct SmoothingOptions {
-  double max_radius_m = 0.6;                // largest fillet radius, m
-  double min_radius_m = 0.15;               // smaller corners turn on the spot, m
-  double max_fillet_turn_rad = 2.6;         // sharper corners (about 150 deg) turn on the spot
-  size_t shortcut_lookahead = 400;          // vertices tried ahead when shortcutting
+  double max_radius_m = 0.6;         // largest fillet radius, m
+  double min_radius_m = 0.15;        // smaller corners turn on the spot, m
+  double max_fillet_turn_rad = 2.6;  // sharper corners (about 150 deg) turn on the spot
+  size_t shortcut_lookahead = 400;   // vertices tried ahead when shortcutting
 
   bool IsValid(std::string* error) const;
 };

@@ -45,8 +45,7 @@ GridPlanner::GridPlanner(const ClearanceMap& map, const PlannerOptions& options)
       centres_[cell] = 0.5 * (a + b);
       const double clearance = least - point_margin;
       if (least > 0 && clearance >= options.clearance_m) {
-        const double shortfall =
-            std::max(0.0, 1.0 - clearance / options.preferred_clearance_m);
+        const double shortfall = std::max(0.0, 1.0 - clearance / options.preferred_clearance_m);
         cost_factor_[cell] = 1.0 + options.clearance_weight * shortfall;
       }
     }
@@ -92,8 +91,7 @@ std::vector<int> GridPlanner::Reachable(int start) const {
         if ((dr == 0 && dc == 0) || nr < 0 || nc < 0 || nr >= rows_ || nc >= cols_) continue;
         const int n = nr * cols_ + nc;
         if (seen[n] || !Traversable(n)) continue;
-        if (dr != 0 && dc != 0 &&
-            (!Traversable(r * cols_ + nc) || !Traversable(nr * cols_ + c))) {
+        if (dr != 0 && dc != 0 && (!Traversable(r * cols_ + nc) || !Traversable(nr * cols_ + c))) {
           continue;
         }
         seen[n] = 1;

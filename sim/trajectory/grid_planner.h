@@ -9,7 +9,6 @@
 // penalty is >= 1; Dijkstra for "nearest cell such that ...".
 
 #include <Eigen/Core>
-
 #include <functional>
 #include <string>
 #include <vector>

@@ -35,16 +35,16 @@ void CheckLimits(const MotionLimits& limits) {
 }
 
 // Lines and arcs between two turns on the spot: at rest at both ends.
-void AppendRun(const std::vector<const DrivePrimitive*>& run, const MotionLimits& limits,
-               double z, Trajectory* trajectory) {
+void AppendRun(const std::vector<const DrivePrimitive*>& run, const MotionLimits& limits, double z,
+               Trajectory* trajectory) {
   if (run.empty()) return;
   std::vector<Station> st;
   st.push_back(Station{run.front()->At(0), 0, 0, 0});
   for (const DrivePrimitive* p : run) {
-    const double cap = p->kind == DrivePrimitive::Kind::kArc
-                           ? std::min(limits.max_speed_mps,
-                                      limits.max_turn_rate_rps / std::abs(p->curvature))
-                           : limits.max_speed_mps;
+    const double cap =
+        p->kind == DrivePrimitive::Kind::kArc
+            ? std::min(limits.max_speed_mps, limits.max_turn_rate_rps / std::abs(p->curvature))
+            : limits.max_speed_mps;
     const int n = std::max(1, static_cast<int>(std::ceil(p->length / limits.sample_step_m)));
     for (int i = 1; i <= n; ++i) {
       st.push_back(Station{p->At(p->length * i / n), cap, p->length / n, 0});

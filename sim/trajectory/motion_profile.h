@@ -18,12 +18,12 @@
 namespace millimap {
 
 struct MotionLimits {
-  double max_speed_mps = 0.8;              // linear speed cap, m/s (a slow indoor robot; <= 1)
-  double max_accel_mps2 = 0.5;             // linear acceleration and braking, m/s^2
-  double max_turn_rate_rps = 0.8;          // yaw rate cap, rad/s (about 46 deg/s)
-  double max_angular_accel_rps2 = 1.5;     // yaw acceleration on turns on the spot, rad/s^2
-  double sample_step_m = 0.02;             // keyframe spacing along lines and arcs, m
-  double sample_step_s = 0.02;             // keyframe spacing in time on turns and dwells, s
+  double max_speed_mps = 0.8;           // linear speed cap, m/s (a slow indoor robot; <= 1)
+  double max_accel_mps2 = 0.5;          // linear acceleration and braking, m/s^2
+  double max_turn_rate_rps = 0.8;       // yaw rate cap, rad/s (about 46 deg/s)
+  double max_angular_accel_rps2 = 1.5;  // yaw acceleration on turns on the spot, rad/s^2
+  double sample_step_m = 0.02;          // keyframe spacing along lines and arcs, m
+  double sample_step_s = 0.02;          // keyframe spacing in time on turns and dwells, s
 
   bool IsValid(std::string* error) const;
 };

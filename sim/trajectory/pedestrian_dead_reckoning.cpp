@@ -46,9 +46,8 @@ Trajectory AddWalkingMotion(const Trajectory& planar, const HandheldOptions& o) 
     const double side = o.sway_amplitude_m * std::sin(M_PI * phase);
     const double z = o.chest_height_m + o.bob_amplitude_m * std::cos(2 * M_PI * phase);
     // Sideways is +90 degrees from the heading (REP-103: y left).
-    out.Append(MakePose(k[i].t,
-                        Pose2D{k[i].x - side * std::sin(yaw), k[i].y + side * std::cos(yaw), yaw},
-                        z));
+    out.Append(MakePose(
+        k[i].t, Pose2D{k[i].x - side * std::sin(yaw), k[i].y + side * std::cos(yaw), yaw}, z));
   }
   return out;
 }

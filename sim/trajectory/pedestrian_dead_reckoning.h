@@ -23,14 +23,14 @@
 namespace millimap {
 
 struct HandheldOptions {
-  CoverageOptions route = WalkingRoute();   // route planning with walking limits
-  double step_length_m = 0.7;               // true step length L, m
-  double chest_height_m = 1.3;              // rig height h, m
-  double bob_amplitude_m = 0.025;           // vertical bob A (about 5 cm peak to peak), m
-  double sway_amplitude_m = 0.02;           // sideways sway B, m
-  double step_length_bias = 0.0;            // relative bias of the estimated step length
-  double step_length_noise = 0.05;          // relative std of the estimated step length, per step
-  double heading_noise_rad = 0.02;          // heading noise per step, rad (std)
+  CoverageOptions route = WalkingRoute();  // route planning with walking limits
+  double step_length_m = 0.7;              // true step length L, m
+  double chest_height_m = 1.3;             // rig height h, m
+  double bob_amplitude_m = 0.025;          // vertical bob A (about 5 cm peak to peak), m
+  double sway_amplitude_m = 0.02;          // sideways sway B, m
+  double step_length_bias = 0.0;           // relative bias of the estimated step length
+  double step_length_noise = 0.05;         // relative std of the estimated step length, per step
+  double heading_noise_rad = 0.02;         // heading noise per step, rad (std)
   double heading_random_walk_rad_per_sqrt_s = 0.005;  // gyro bias random walk, rad/sqrt(s)
 
   // Pedestrian defaults for `route`: 1.26 m/s (1.8 steps/s of 0.7 m), brisk turns, 0.3 m
@@ -40,10 +40,10 @@ struct HandheldOptions {
 };
 
 struct HandheldRun {
-  Trajectory truth;                 // rig poses, with bob and sway
-  Trajectory pdr;                   // dead-reckoning estimate, keyframes at the step events
-  std::vector<double> step_times;   // s
-  CoverageRoute route;              // the planar route walked
+  Trajectory truth;                // rig poses, with bob and sway
+  Trajectory pdr;                  // dead-reckoning estimate, keyframes at the step events
+  std::vector<double> step_times;  // s
+  CoverageRoute route;             // the planar route walked
 };
 
 // InputError as PlanCoverageRoute for a map without reachable space.

@@ -34,8 +34,8 @@ bool SurveyOptions::IsValid(std::string* error) const {
 std::string SurveyStop::ToString() const {
   std::ostringstream s;
   s << "SurveyStop(target " << target << ", " << millimap::ToString(label) << ", "
-    << pose.ToString() << ", " << distance_m << " m, incidence " << incidence_rad
-    << " rad, dwell " << dwell_start << ".." << dwell_end << " s)";
+    << pose.ToString() << ", " << distance_m << " m, incidence " << incidence_rad << " rad, dwell "
+    << dwell_start << ".." << dwell_end << " s)";
   return s.str();
 }
 
@@ -61,8 +61,8 @@ SurveyRun PlanSurvey(const RosMap& map, const Pose2D& start,
     RequireInput(n2.norm() > 1e-6, what, "has a vertical normal: no horizontal stop faces it");
     const Eigen::Vector2d normal = n2.normalized();
     // The stop: along the normal at the jittered standoff, facing the surface, jittered.
-    const double distance = std::max(0.05, options.standoff_m +
-                                               random.Normal(0, options.standoff_jitter_m));
+    const double distance =
+        std::max(0.05, options.standoff_m + random.Normal(0, options.standoff_jitter_m));
     const double incidence = random.Normal(0, options.angle_jitter_rad);
     const Eigen::Vector2d stop_point = target.point.head<2>() + distance * normal;
     const double facing = std::atan2(-normal.y(), -normal.x());
@@ -81,8 +81,7 @@ SurveyRun PlanSurvey(const RosMap& map, const Pose2D& start,
     leg = ShortcutPath(clearance, leg, options.route.planner.clearance_m,
                        options.route.smoothing.shortcut_lookahead);
     const auto drive = BuildDrivePath(clearance, leg, YawOf(here),
-                                      options.route.planner.clearance_m,
-                                      options.route.smoothing);
+                                      options.route.planner.clearance_m, options.route.smoothing);
     AppendDrive(drive, limits, z, here.t, &run.trajectory);
     current = stop_cell;
 
@@ -91,9 +90,9 @@ SurveyRun PlanSurvey(const RosMap& map, const Pose2D& start,
     stop.label = target.label;
     // Sweep: to one edge of the field of view around the normal, across at the sweep rate,
     // then settle at the maximum (perpendicular, with jitter) and dwell.
-    AppendTurn(WrapAngle(facing - options.sweep_half_angle_rad -
-                         YawOf(run.trajectory.keyframes().back())),
-               limits, &run.trajectory);
+    AppendTurn(
+        WrapAngle(facing - options.sweep_half_angle_rad - YawOf(run.trajectory.keyframes().back())),
+        limits, &run.trajectory);
     stop.sweep_start = run.trajectory.end_time();
     MotionLimits sweep = limits;
     sweep.max_turn_rate_rps = std::min(limits.max_turn_rate_rps, options.sweep_rate_rps);

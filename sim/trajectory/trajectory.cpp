@@ -1,7 +1,6 @@
 #include "sim/trajectory/trajectory.h"
 
 #include <Eigen/Geometry>
-
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -91,8 +90,14 @@ PoseStamped Trajectory::PoseAt(double t) const {
   const double u = span > 0 ? (t - a.t) / span : 1.0;
   const Eigen::Quaterniond qa(a.qw, a.qx, a.qy, a.qz), qb(b.qw, b.qx, b.qy, b.qz);
   const Eigen::Quaterniond q = qa.slerp(u, qb).normalized();
-  return PoseStamped{t,      a.x + u * (b.x - a.x), a.y + u * (b.y - a.y), a.z + u * (b.z - a.z),
-                     q.x(), q.y(),                  q.z(),                  q.w()};
+  return PoseStamped{t,
+                     a.x + u * (b.x - a.x),
+                     a.y + u * (b.y - a.y),
+                     a.z + u * (b.z - a.z),
+                     q.x(),
+                     q.y(),
+                     q.z(),
+                     q.w()};
 }
 
 std::vector<PoseStamped> Trajectory::Sample(double rate_hz) const {

@@ -81,7 +81,8 @@ Trajectory SimulateWheelOdometry(const Trajectory& truth, const WheelOdometryOpt
     const bool due = moved + 1e-9 >= options.update_min_d || turned + 1e-9 >= options.update_min_a;
     if (!due && !last) continue;
     const Pose2D now = Planar(k[i]);
-    estimate = ApplyIncrement(estimate, Perturb(IncrementBetween(last_truth, now), options, random));
+    estimate =
+        ApplyIncrement(estimate, Perturb(IncrementBetween(last_truth, now), options, random));
     odom.Append(MakePose(k[i].t, estimate, k[i].z));
     last_truth = now;
     moved = turned = 0;

@@ -23,12 +23,12 @@ namespace millimap {
 struct WheelOdometryOptions {
   // AMCL defaults (FACTS.md section 5): odom_alpha1..4 = 0.2. They describe a pessimistic
   // filter; real wheel odometry on a good floor drifts less (lower the alphas for that).
-  double alpha1 = 0.2;  // rotation noise from rotation, rad^2/rad^2
-  double alpha2 = 0.2;  // rotation noise from translation, rad^2/m^2
-  double alpha3 = 0.2;  // translation noise from translation, m^2/m^2
-  double alpha4 = 0.2;  // translation noise from rotation, m^2/rad^2
-  double update_min_d = 0.2;        // m moved between increments (AMCL update_min_d)
-  double update_min_a = M_PI / 6;   // rad turned between increments (AMCL update_min_a)
+  double alpha1 = 0.2;             // rotation noise from rotation, rad^2/rad^2
+  double alpha2 = 0.2;             // rotation noise from translation, rad^2/m^2
+  double alpha3 = 0.2;             // translation noise from translation, m^2/m^2
+  double alpha4 = 0.2;             // translation noise from rotation, m^2/rad^2
+  double update_min_d = 0.2;       // m moved between increments (AMCL update_min_d)
+  double update_min_a = M_PI / 6;  // rad turned between increments (AMCL update_min_a)
 
   bool IsValid(std::string* error) const;
 };

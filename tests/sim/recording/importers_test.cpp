@@ -96,8 +96,9 @@ TEST(ImportersTest, KittiErrorsNameTheFile) {
 TEST(ImportersTest, CsvPointCloudsBecomeARecording) {
   const std::string in = FreshDir("csv_in"), out = FreshDir("csv_out");
   // Columns in any order, an extra column, spaces around cells; no ring column.
-  WriteFileAtomic(in + "/a.csv", "t, intensity, z, y, x, extra\n0.5, 0.25, 3, 2, 1, 9\n"
-                                 "0.5, 1, -3, -2, -1, 9\n");
+  WriteFileAtomic(in + "/a.csv",
+                  "t, intensity, z, y, x, extra\n0.5, 0.25, 3, 2, 1, 9\n"
+                  "0.5, 1, -3, -2, -1, 9\n");
   WriteFileAtomic(in + "/b.csv", "x,y,z,t\n4,5,6,0.6\n");
   WriteFileAtomic(in + "/poses.txt", "0.5 0 0 0 0 0 0 1\n0.6 1 0 0 0 0 0 1\n");
   CsvImportOptions options;

@@ -22,15 +22,19 @@ using testing_util::FreshDir;
 
 // One random edit of `bytes`: flip, insert, delete, truncate, or splice in a tricky token.
 std::string Mutate(std::string bytes, Random& random) {
-  static const char* tokens[] = {"nan", "-1", "1e309", "-0", "99999999999999999999", "\n", ":",
-                                 "[", "{", "}", "- ", "'", "\"", "#", " ", "\t", "0x10",
-                                 "4294967296", "1e15", "16777216", "true", "~", "&a", "*a"};
+  static const char* tokens[] = {"nan",  "-1",   "1e309",      "-0",   "99999999999999999999",
+                                 "\n",   ":",    "[",          "{",    "}",
+                                 "- ",   "'",    "\"",         "#",    " ",
+                                 "\t",   "0x10", "4294967296", "1e15", "16777216",
+                                 "true", "~",    "&a",         "*a"};
   const int edits = random.UniformInt(1, 4);
   for (int e = 0; e < edits; ++e) {
-    const size_t pos = bytes.empty() ? 0 : static_cast<size_t>(random.UniformInt(0, int(bytes.size()) - 1));
+    const size_t pos =
+        bytes.empty() ? 0 : static_cast<size_t>(random.UniformInt(0, int(bytes.size()) - 1));
     switch (random.UniformInt(0, 5)) {
       case 0:  // flip bits of one byte
-        if (!bytes.empty()) bytes[pos] = static_cast<char>(bytes[pos] ^ (1 << random.UniformInt(0, 7)));
+        if (!bytes.empty())
+          bytes[pos] = static_cast<char>(bytes[pos] ^ (1 << random.UniformInt(0, 7)));
         break;
       case 1:  // random byte
         if (!bytes.empty()) bytes[pos] = static_cast<char>(random.UniformInt(0, 255));

@@ -94,8 +94,9 @@ TEST(RecordingTest, HeaderNamesEveryField) {
   const std::string dir = FreshDir("header");
   WriteSmallRecording(dir, 1, 1);
   const std::string yaml = ReadWholeFile(dir + "/recording.yaml");
-  for (const char* needle : {"complete: true", "frames: 1", "{name: \"snr_db\", type: \"float32\", unit: \"dB\"}",
-                             "{name: \"ring\"", "rate_hz: 10", "seed: 1234567890123"}) {
+  for (const char* needle :
+       {"complete: true", "frames: 1", "{name: \"snr_db\", type: \"float32\", unit: \"dB\"}",
+        "{name: \"ring\"", "rate_hz: 10", "seed: 1234567890123"}) {
     EXPECT_NE(yaml.find(needle), std::string::npos) << needle << "\n" << yaml;
   }
 }
@@ -155,8 +156,8 @@ TEST(RecordingTest, BadLabelValuesAreInputErrors) {
 
 TEST(RecordingTest, ReaderMapsFieldsByName) {
   // A real-data layout: x y z only, in another order.
-  const std::vector<FieldSpec> fields = {{"z", "float32", "m"}, {"x", "float32", "m"},
-                                         {"y", "float32", "m"}};
+  const std::vector<FieldSpec> fields = {
+      {"z", "float32", "m"}, {"x", "float32", "m"}, {"y", "float32", "m"}};
   const std::string bytes = EncodeFloats({3, 1, 2});
   const auto points = DecodeLidarPoints(bytes, fields, 1, "f.bin");
   ASSERT_EQ(points.size(), 1u);

@@ -68,8 +68,8 @@ inline RangeProfile MakeProfile(Random& random, double time, int bins) {
 
 inline PoseStamped MakePose(Random& random, double t) {
   const double a = random.Uniform(-3.14, 3.14);
-  return PoseStamped{t, random.Normal(0, 5), random.Normal(0, 5), 0.3, 0, 0, std::sin(a / 2),
-                     std::cos(a / 2)};
+  return PoseStamped{t, random.Normal(0, 5), random.Normal(0, 5), 0.3, 0,
+                     0, std::sin(a / 2),     std::cos(a / 2)};
 }
 
 inline RecordingHeader MakeHeader() {

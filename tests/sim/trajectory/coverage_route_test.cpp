@@ -1,11 +1,12 @@
 // Robot mode: the coverage route keeps its clearance, enters every room, respects the limits.
 
+#include "sim/trajectory/coverage_route.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "sim/core/error.h"
-#include "sim/trajectory/coverage_route.h"
 #include "tests/sim/trajectory/test_maps.h"
 
 namespace millimap {
@@ -67,7 +68,8 @@ TEST(CoverageRouteTest, RespectsSpeedTurnRateAndAcceleration) {
     const double turn = std::abs(WrapAngle(YawOf(k[i]) - YawOf(k[i - 1]))) / dt;
     // Acceleration between the midpoints of consecutive intervals.
     const double mid = 0.5 * (k[i].t + k[i - 1].t);
-    if (i > 1) max_accel = std::max(max_accel, std::abs(speed - previous_speed) / (mid - previous_mid));
+    if (i > 1)
+      max_accel = std::max(max_accel, std::abs(speed - previous_speed) / (mid - previous_mid));
     previous_speed = speed;
     previous_mid = mid;
     max_speed = std::max(max_speed, speed);

@@ -1,11 +1,12 @@
 // Survey mode: stops perpendicular to each target at the standoff, sweeps, dwells, labels.
 
+#include "sim/trajectory/survey_route.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "sim/core/error.h"
-#include "sim/trajectory/survey_route.h"
 #include "tests/sim/trajectory/test_maps.h"
 
 namespace millimap {
@@ -41,8 +42,8 @@ TEST(SurveyRouteTest, StopsFacingEachTargetAtTheStandoff) {
     EXPECT_NEAR(WrapAngle(YawOf(a) - facing), stop.incidence_rad, 1e-9);
     EXPECT_EQ(StopAt(run, 0.5 * (stop.dwell_start + stop.dwell_end)), &stop);
     // The sweep covers the field of view at the sweep rate.
-    EXPECT_NEAR(stop.sweep_end - stop.sweep_start,
-                2 * o.sweep_half_angle_rad / o.sweep_rate_rps, 2.0);
+    EXPECT_NEAR(stop.sweep_end - stop.sweep_start, 2 * o.sweep_half_angle_rad / o.sweep_rate_rps,
+                2.0);
   }
   EXPECT_EQ(StopAt(run, 0.0), nullptr);
   // The whole survey keeps the clearance.

@@ -1,5 +1,7 @@
 // A robot run into a Recording: same seed, same bytes; poses read back exactly.
 
+#include "sim/trajectory/trajectory_recording.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -7,7 +9,6 @@
 #include "sim/recording/record_codec.h"
 #include "sim/recording/recording_reader.h"
 #include "sim/trajectory/coverage_route.h"
-#include "sim/trajectory/trajectory_recording.h"
 #include "sim/trajectory/wheel_odometry.h"
 #include "tests/sim/trajectory/test_maps.h"
 

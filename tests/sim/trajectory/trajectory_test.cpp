@@ -1,10 +1,10 @@
 // Trajectory interpolation and pose composition.
 
+#include "sim/trajectory/trajectory.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
-
-#include "sim/trajectory/trajectory.h"
 
 namespace millimap {
 namespace {

@@ -1,10 +1,10 @@
 // Wheel odometry: drift statistics against the analytic prediction of the alpha model.
 
+#include "sim/trajectory/wheel_odometry.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
-
-#include "sim/trajectory/wheel_odometry.h"
 
 namespace millimap {
 namespace {
