@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <algorithm>
 #include <fstream>
+#include <typeinfo>
 
 #include "sim/core/error.h"
 #include "sim/recording/pose_file.h"
