@@ -67,7 +67,7 @@ std::vector<CellDetection> RadarSignalChain::DetectCells(const DetectionMatrix& 
   return cells;
 }
 
-RadarFrame RadarSignalChain::Process(const AdcCube& adc, const std::vector<RadarPath>& paths) const {
+RadarDetections RadarSignalChain::Process(const AdcCube& adc, const std::vector<RadarPath>& paths) const {
   return ProcessRangeCube(range_doppler_.RangeFft(adc), paths);
 }
 
@@ -86,9 +86,9 @@ RangeDopplerCube RadarSignalChain::SynthesizeRangeCube(const std::vector<RadarPa
   return cube;
 }
 
-RadarFrame RadarSignalChain::ProcessRangeCube(RangeDopplerCube cube,
+RadarDetections RadarSignalChain::ProcessRangeCube(RangeDopplerCube cube,
                                               const std::vector<RadarPath>& paths) const {
-  RadarFrame frame;
+  RadarDetections frame;
   frame.range_profile = range_doppler_.RangeProfile(cube);
   range_doppler_.DopplerFft(&cube);
   const DetectionMatrix matrix = range_doppler_.NonCoherentSum(cube);
@@ -115,8 +115,7 @@ RadarFrame RadarSignalChain::ProcessRangeCube(RangeDopplerCube cube,
       p.velocity = static_cast<float>(nu * lambda_c / 2.0);
       p.snr_db = static_cast<float>((cell.log2_magnitude - cell.noise_log2) * db_per_log2 +
                                     10.0 * std::log10(angle.power_fraction));
-      p.range_bin = cell.range_bin;
-      p.doppler_bin = d_signed;
+      p.bounces = 0;  // until a path explains the cell
       // Label from the dominant path.
       double best = 0;
       for (const RadarPath& path : paths) {
@@ -135,12 +134,13 @@ RadarFrame RadarSignalChain::ProcessRangeCube(RangeDopplerCube cube,
         }
       }
       frame.points.push_back(p);
+      frame.cells.push_back({cell.range_bin, d_signed});
     }
   }
   return frame;
 }
 
-RadarFrame RadarSignalChain::ProcessFrame(const std::vector<RadarPath>& paths,
+RadarDetections RadarSignalChain::ProcessFrame(const std::vector<RadarPath>& paths,
                                           uint64_t seed) const {
   return ProcessRangeCube(SynthesizeRangeCube(paths, seed), paths);
 }

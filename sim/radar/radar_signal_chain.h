@@ -17,7 +17,7 @@
 #include "sim/radar/if_synthesis.h"
 #include "sim/radar/radar_config.h"
 #include "sim/radar/radar_path.h"
-#include "sim/radar/radar_point.h"
+#include "sim/radar/radar_detections.h"
 #include "sim/radar/range_doppler.h"
 
 namespace millimap {
@@ -38,15 +38,15 @@ class RadarSignalChain {
   // Synthesises the frame from `paths` with noise seeded by `seed` and processes it: the noise as
   // ADC samples (AddThermalNoise), range-transformed, plus the paths added straight into the
   // range bins (AddPathRangeSpectra); equal to Process(SynthesizeFrame(...)) to 1e-4.
-  RadarFrame ProcessFrame(const std::vector<RadarPath>& paths, uint64_t seed) const;
+  RadarDetections ProcessFrame(const std::vector<RadarPath>& paths, uint64_t seed) const;
   // Processes given ADC data; `paths` (may be empty) only labels the points.
-  RadarFrame Process(const AdcCube& adc, const std::vector<RadarPath>& paths) const;
+  RadarDetections Process(const AdcCube& adc, const std::vector<RadarPath>& paths) const;
   // The range profile alone (RangeDopplerProcessor::RangeProfile) of a synthesised frame.
   std::vector<float> RangeProfile(const std::vector<RadarPath>& paths, uint64_t seed) const;
   // The range-FFT cube of a synthesised frame, as ProcessFrame makes it.
   RangeDopplerCube SynthesizeRangeCube(const std::vector<RadarPath>& paths, uint64_t seed) const;
   // Doppler FFT, detection, angles and labels on a range-FFT cube.
-  RadarFrame ProcessRangeCube(RangeDopplerCube cube, const std::vector<RadarPath>& paths) const;
+  RadarDetections ProcessRangeCube(RangeDopplerCube cube, const std::vector<RadarPath>& paths) const;
 
   // CFAR (range, then Doppler) and peak grouping on a detection matrix.
   std::vector<CellDetection> DetectCells(const DetectionMatrix& matrix) const;

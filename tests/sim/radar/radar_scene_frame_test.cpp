@@ -34,7 +34,7 @@ TEST(RadarSceneFrame, CorridorGivesWallPointsAndGhostsBehindTheWalls) {
   const RadarSignalChain chain(config);
   timespec t0, t1;
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t0);
-  const RadarFrame frame = chain.ProcessFrame(paths, 3);
+  const RadarDetections frame = chain.ProcessFrame(paths, 3);
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t1);
   const double frame_ms = (t1.tv_sec - t0.tv_sec) * 1e3 + (t1.tv_nsec - t0.tv_nsec) * 1e-6;
   int on_walls = 0, direct = 0, ghosts = 0, ghosts_behind = 0;

@@ -26,7 +26,7 @@ TEST(RadarSignalChain, OnePointTargetGivesOneDetectionAtItsRangeAndAzimuth) {
   target.bounces = 1;
   target.last_element = 42;
   target.last_class = SemanticClass::kDoor;
-  const RadarFrame frame = chain.ProcessFrame({target}, 5);
+  const RadarDetections frame = chain.ProcessFrame({target}, 5);
   ASSERT_EQ(frame.points.size(), 1u) << frame.ToString();
   const RadarPoint& p = frame.points[0];
   EXPECT_NEAR(RangeOf(p), range, config.RangeResolution()) << p.ToString();
@@ -47,7 +47,7 @@ TEST(RadarSignalChain, MovingTargetHasItsRadialVelocityAndMultipathIsAGhost) {
   const double v = 2.0;
   target.doppler_hz = -2 * v / (kSpeedOfLight / config.CenterFrequencyHz());
   target.bounces = 2;
-  const RadarFrame frame = chain.ProcessFrame({target}, 9);
+  const RadarDetections frame = chain.ProcessFrame({target}, 9);
   ASSERT_EQ(frame.points.size(), 1u) << frame.ToString();
   EXPECT_NEAR(frame.points[0].velocity, v, config.VelocityResolution() / 2);
   EXPECT_TRUE(frame.points[0].is_ghost);
@@ -60,12 +60,12 @@ TEST(RadarSignalChain, TwoTargetsMergeWithinTheAngularResolutionAndSeparateBeyon
   const RadarConfig config;
   const RadarSignalChain chain(config);
   const double range = 3.0;
-  const RadarFrame apart = chain.ProcessFrame(
+  const RadarDetections apart = chain.ProcessFrame(
       {testing::PointTarget(config, range, 20 * kDeg), testing::PointTarget(config, range, -20 * kDeg)}, 1);
   ASSERT_EQ(apart.points.size(), 2u) << apart.ToString();
   EXPECT_NEAR(std::abs(AzimuthOf(apart.points[0])), 20 * kDeg, 2 * kDeg);
   EXPECT_NEAR(AzimuthOf(apart.points[0]) + AzimuthOf(apart.points[1]), 0.0, 3 * kDeg);
-  const RadarFrame close = chain.ProcessFrame(
+  const RadarDetections close = chain.ProcessFrame(
       {testing::PointTarget(config, range, 3 * kDeg), testing::PointTarget(config, range, -3 * kDeg)}, 1);
   ASSERT_EQ(close.points.size(), 1u) << close.ToString();
   EXPECT_NEAR(AzimuthOf(close.points[0]), 0.0, 3 * kDeg);
@@ -95,9 +95,9 @@ TEST(RadarSignalChain, FlatPlateSnrFollowsTheRadarEquationWithProcessingGain) {
   double mean_db = 0;
   const int seeds = 6;
   for (int seed = 0; seed < seeds; ++seed) {
-    const RadarFrame frame = chain.ProcessFrame({plate}, seed);
+    const RadarDetections frame = chain.ProcessFrame({plate}, seed);
     ASSERT_EQ(frame.points.size(), 1u) << frame.ToString();
-    EXPECT_EQ(frame.points[0].range_bin, bin);
+    EXPECT_EQ(frame.cells[0].range_bin, bin);
     mean_db += frame.points[0].snr_db / seeds;
   }
   EXPECT_GT(expected_db, 15);  // a plate that is clear of the noise, below any sidelobe trouble
@@ -107,7 +107,7 @@ TEST(RadarSignalChain, FlatPlateSnrFollowsTheRadarEquationWithProcessingGain) {
 TEST(RadarSignalChain, PointsBeyondTheSensingRadiusAreDropped) {
   const RadarConfig config;
   const RadarSignalChain chain(config);
-  const RadarFrame frame = chain.ProcessFrame(
+  const RadarDetections frame = chain.ProcessFrame(
       {testing::PointTarget(config, 7.0, 0, 0, 20.0), testing::PointTarget(config, 4.0, 0.3)}, 2);
   ASSERT_EQ(frame.points.size(), 1u) << frame.ToString();
   EXPECT_NEAR(RangeOf(frame.points[0]), 4.0, 0.05);
@@ -116,9 +116,9 @@ TEST(RadarSignalChain, PointsBeyondTheSensingRadiusAreDropped) {
 TEST(RadarSignalChain, NoiseAloneGivesFewFalseAlarmsAndTheSameSeedTheSameFrame) {
   const RadarConfig config;
   const RadarSignalChain chain(config);
-  const RadarFrame a = chain.ProcessFrame({}, 77);
+  const RadarDetections a = chain.ProcessFrame({}, 77);
   EXPECT_LE(a.points.size(), 2u) << a.ToString();
-  const RadarFrame b = chain.ProcessFrame({}, 77);
+  const RadarDetections b = chain.ProcessFrame({}, 77);
   EXPECT_EQ(a.range_profile, b.range_profile);
 }
 
@@ -127,8 +127,8 @@ TEST(RadarSignalChain, RangeDomainFrameEqualsTheTimeDomainFrame) {
   const RadarSignalChain chain(config);
   const std::vector<RadarPath> paths = {testing::PointTarget(config, 1.7, 0.4),
                                         testing::PointTarget(config, 3.3, -0.2, 0, 0.1)};
-  const RadarFrame fast = chain.ProcessFrame(paths, 21);
-  const RadarFrame slow = chain.Process(SynthesizeFrame(config, paths, 21), paths);
+  const RadarDetections fast = chain.ProcessFrame(paths, 21);
+  const RadarDetections slow = chain.Process(SynthesizeFrame(config, paths, 21), paths);
   ASSERT_EQ(fast.points.size(), slow.points.size());
   ASSERT_EQ(fast.points.size(), 2u);
   for (size_t i = 0; i < fast.points.size(); ++i) {
@@ -147,7 +147,7 @@ TEST(RadarSignalChain, ElevatedTxGivesElevation) {
   config.frame.tx_order = {0, 2, 1};
   config.channels.tx_mask = 7;
   const RadarSignalChain chain(config);
-  const RadarFrame frame = chain.ProcessFrame({testing::PointTarget(config, 3.0, 10 * kDeg, 15 * kDeg)}, 4);
+  const RadarDetections frame = chain.ProcessFrame({testing::PointTarget(config, 3.0, 10 * kDeg, 15 * kDeg)}, 4);
   ASSERT_EQ(frame.points.size(), 1u) << frame.ToString();
   EXPECT_NEAR(std::asin(frame.points[0].z / RangeOf(frame.points[0])), 15 * kDeg, 3 * kDeg);
 }
