@@ -29,6 +29,8 @@ int main(int argc, char** argv) {
 
   tools::CommandContext context;
   tools::AddSelfcheckCommand(app, context);
+  tools::AddMapCommand(app, context);
+  tools::AddDatasetCommand(app, context);
 
   try {
     app.parse(argc, argv);

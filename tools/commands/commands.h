@@ -19,5 +19,7 @@ CLI::App* CommandGroup(CLI::App& parent, const std::string& name, const std::str
 
 // One line per subcommand file; main.cpp calls each.
 void AddSelfcheckCommand(CLI::App& app, CommandContext& context);
+void AddMapCommand(CLI::App& app, CommandContext& context);
+void AddDatasetCommand(CLI::App& app, CommandContext& context);
 
 }  // namespace millimap::tools

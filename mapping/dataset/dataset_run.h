@@ -1,0 +1,47 @@
+#pragma once
+// One run's layers for the dataset, on one grid: the radar map and the sensor's trajectory
+// (input A), the lidar map (target B) and the true map (the third aligned image), plus what the
+// manifest says about the run.
+
+#include <opencv2/core.hpp>
+
+#include <cstdint>
+#include <string>
+
+#include "mapping/recording_mapper.h"
+#include "sim/core/ros_map.h"
+
+namespace millimap::mapping {
+
+struct DatasetRun {
+  std::string name;   // unique among the runs, used in file names ([A-Za-z0-9_.-] only)
+  std::string scene;  // the recording header's scene
+  int floor = 0;      // floor number within the building
+  double smoke_extinction_per_m = 0;  // the recording header's smoke extinction, 1/m
+  uint64_t seed = 0;  // the recording header's seed (of the simulation run)
+  RosMap radar;       // map_saver pixels (0 occupied, 254 free, 205 unknown)
+  RosMap lidar;       // the same grid
+  cv::Mat trajectory; // CV_8UC1 over the grid: 255 where the radar passed, 0 elsewhere
+  cv::Mat truth;      // CV_8UC1 map_saver pixels over the grid, or empty (no truth)
+  std::string ToString() const;
+};
+
+// The radar and lidar maps of one run on the grid spanning both (cells anchored at the world
+// origin, so both maps' cells coincide), and the trajectory channel from the radar's sensor
+// positions. Throws InputError when the resolutions differ. Header fields are left for the
+// caller.
+DatasetRun MakeDatasetRun(const std::string& name, const RecordingMap& radar,
+                          const RecordingMap& lidar);
+
+// `truth` resampled onto the run's grid (mapping/map_alignment.h), as map_saver pixels; throws
+// InputError naming `truth_name` when they do not overlap.
+void SetTruth(const RosMap& truth, const std::string& truth_name, DatasetRun* run);
+
+// A file-name-safe run name from a run directory: its last path component with every character
+// outside [A-Za-z0-9_.-] replaced by '_'.
+std::string RunNameFromPath(const std::string& dir);
+
+// The world pose (x, y m; yaw rad) of the centre of a window (col, row, size px; yaw) on `grid`.
+Eigen::Vector3d WindowCentrePose(const RosMap& grid, int col, int row, int size, double yaw);
+
+}  // namespace millimap::mapping
