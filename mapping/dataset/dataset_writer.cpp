@@ -50,7 +50,7 @@ std::string DatasetResult::ToString() const {
 
 std::string PairFileName(const std::string& run, size_t window, int augmentations) {
   const size_t per_tile = static_cast<size_t>(augmentations) + 1;
-  char suffix[48];
+  char suffix[96];
   std::snprintf(suffix, sizeof(suffix), "_t%05zu_a%03zu.png", window / per_tile, window % per_tile);
   return run + suffix;
 }

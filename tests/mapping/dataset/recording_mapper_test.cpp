@@ -28,6 +28,12 @@ TEST(RecordingMapper, LidarRunWithTruePosesMatchesTheRoom) {
   const RecordingMap map = MapRecording(RecordingReader::Open(dir), options);
   EXPECT_EQ(map.frames_inserted, 40u);
   EXPECT_EQ(map.frames_skipped, 0u);
+  // Every cell seen lies within the room's raster (walls at cells -50 and 49).
+  const CellBox box = map.grid.ObservedBox();
+  EXPECT_GE(box.min_x, -50);
+  EXPECT_LE(box.max_x, 49);
+  EXPECT_GE(box.min_y, -50);
+  EXPECT_LE(box.max_y, 49);
   const MapMetrics m = CompareMaps(map.grid.ToRosMap(), BoxRoomRaster(testing::SyntheticRunOptions().room, 0.1));
   EXPECT_GE(m.iou_occupied, 0.9) << m.ToString();
   EXPECT_GE(m.miou, 0.9) << m.ToString();
@@ -69,8 +75,8 @@ TEST(RecordingMapper, TrajectoryAppliesExtrinsicAndInterpolatesPoses) {
   const RecordingMap truth = MapRecording(RecordingReader::Open(dir), options);
   options.poses = PoseSource::kOdometry;
   const RecordingMap odom = MapRecording(RecordingReader::Open(dir), options);
-  // Frame 0 lies half-way between poses 0 and 2 of the loop's first side (heading +x): body at
-  // the loop's pose 1, radar 0.2 m ahead of it.
+  // Frame 0 lies half-way between poses 0 and 2 of the loop's first side (heading +x, 0.34 m
+  // apart): body at the loop's pose 1, radar 0.2 m ahead of it.
   const Eigen::Isometry3d body = BoxRoomLoop(o.room, o.poses, 1.5)[1];
   const Eigen::Vector2d expected = body.translation().head<2>() + Eigen::Vector2d(0.2, 0.0);
   ASSERT_FALSE(truth.trajectory.empty());

@@ -47,6 +47,18 @@ inline std::vector<double> ExtrinsicOf(const Eigen::Isometry3d& t) {
   return {t.translation().x(), t.translation().y(), t.translation().z(), q.x(), q.y(), q.z(), q.w()};
 }
 
+inline double Yaw(const Eigen::Isometry3d& pose) {
+  const Eigen::Vector3d heading = pose.linear() * Eigen::Vector3d::UnitX();
+  return std::atan2(heading.y(), heading.x());
+}
+
+// The planar pose half-way between two planar poses.
+inline Eigen::Isometry3d MidPose(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
+  const double turn = std::remainder(Yaw(b) - Yaw(a), 2 * M_PI);
+  const Eigen::Vector3d mid = 0.5 * (a.translation() + b.translation());
+  return PlanarPose(mid.x(), mid.y(), Yaw(a) + 0.5 * turn, mid.z());
+}
+
 // Writes the run to `dir` (replacing it).
 inline void WriteSyntheticRun(const std::string& dir, const SyntheticRunOptions& o = {}) {
   std::filesystem::remove_all(dir);
@@ -80,8 +92,9 @@ inline void WriteSyntheticRun(const std::string& dir, const SyntheticRunOptions&
       continue;
     }
     if (i + 1 >= o.poses) break;
+    const Eigen::Isometry3d body = MidPose(loop[i - 1], loop[i + 1]);
     if (o.lidar) {
-      const Scan scan = SimulateBoxRoomScan(o.room, loop[i] * lidar_extrinsic, o.rays, 40.0);
+      const Scan scan = SimulateBoxRoomScan(o.room, body * lidar_extrinsic, o.rays, 40.0);
       LidarScan lidar;
       lidar.time = t;
       for (size_t k = 0; k < scan.points.size(); ++k) {
@@ -95,7 +108,7 @@ inline void WriteSyntheticRun(const std::string& dir, const SyntheticRunOptions&
       writer.WriteLidar(lidar);
     }
     if (o.radar) {
-      const Scan scan = SimulateBoxRoomScan(o.room, loop[i] * radar_extrinsic, o.rays / 8, 40.0);
+      const Scan scan = SimulateBoxRoomScan(o.room, body * radar_extrinsic, o.rays / 8, 40.0);
       RadarFrame radar;
       radar.time = t;
       for (const Eigen::Vector3f& q : scan.points) {
