@@ -68,7 +68,7 @@ struct PairPlan {
 
 std::string NumberText(double value) {
   char text[40];
-  std::snprintf(text, sizeof(text), "%.17g", value);
+  std::snprintf(text, sizeof(text), "%.12g", value);
   return text;
 }
 

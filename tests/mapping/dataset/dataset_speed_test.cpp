@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <filesystem>
 
@@ -48,10 +49,14 @@ TEST(DatasetSpeedSlow, TwelveThousandPairsOnTwoThreads) {
   dataset.patches.augmentations = 20;
   dataset.threads = 2;
   const auto t3 = std::chrono::steady_clock::now();
+  const std::clock_t cpu0 = std::clock();
   const DatasetResult result = WriteDataset(runs, (root / "ds").string(), dataset);
+  const std::clock_t cpu1 = std::clock();
   const auto t4 = std::chrono::steady_clock::now();
   auto seconds = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };
   const double write_s = seconds(t3, t4);
+  std::printf("dataset writing: %.2f s of CPU time (user + system, both threads)\n",
+              static_cast<double>(cpu1 - cpu0) / CLOCKS_PER_SEC);
   std::printf("recording written %.2f s; radar + lidar mapping of one run (%zu + %zu frames) %.2f s;"
               " %zu pairs written in %.2f s on 2 threads: %.0f pairs/s; 12,000 pairs: %.1f s\n",
               seconds(t0, t1), radar.frames_inserted, lidar.frames_inserted, seconds(t1, t2),
