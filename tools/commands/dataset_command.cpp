@@ -3,7 +3,8 @@
 //
 //   millimap dataset --runs RUN... --out DS [--shard k/N] [--augment N] [--seed S]
 //                    [--test-fraction F] [--split-by tile|run] [--poses odom|truth]
-//                    [--truth MAP.yaml...] [--no-truth] [--resolution 0.1] [--threads 2]
+//                    [--truth MAP.yaml...] [--no-truth] [--resolution 0.1] [--radius 6]
+//                    [--threads 2]
 //                    [--max-pairs N]
 //   millimap dataset --merge DS       (after the N jobs of a sharded dataset)
 //
@@ -43,6 +44,7 @@ struct DatasetFlags {
   uint64_t seed = 1;
   double test_fraction = 0.1;
   double resolution = 0.1;
+  double radius = 6.0;
   int threads = 2;
   size_t max_pairs = 0;
   bool no_truth = false;
@@ -68,6 +70,7 @@ mapping::DatasetRun BuildRun(const std::string& dir, const DatasetFlags& flags, 
   mapping::RecordingMapOptions options;
   options.poses = mapping::ParsePoseSource(flags.poses, "--poses");
   options.resolution = flags.resolution;
+  options.radar_sensing_radius = flags.radius;
   options.sensor = mapping::MapSensor::kRadar;
   const mapping::RecordingMap radar = mapping::MapRecording(reader, options);
   options.sensor = mapping::MapSensor::kLidar;
@@ -166,6 +169,7 @@ void AddDatasetCommand(CLI::App& app, CommandContext& /*context*/) {
   cmd->add_option("--truth", flags->truth, "True map(s) (ROS map YAML) instead of the scenes");
   cmd->add_flag("--no-truth", flags->no_truth, "Write no truth images");
   cmd->add_option("--resolution", flags->resolution, "Cell size, m (default 0.1)");
+  cmd->add_option("--radius", flags->radius, "Radar sensing radius, m (default 6)");
   cmd->add_option("--threads", flags->threads, "Worker threads (default 2)");
   cmd->add_option("--max-pairs", flags->max_pairs, "Stop after writing this many pairs");
   cmd->callback([flags] { RunDataset(*flags); });

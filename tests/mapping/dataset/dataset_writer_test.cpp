@@ -4,8 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -133,6 +135,26 @@ TEST(DatasetWriter, WritesTheAlignedLayoutAndManifest) {
   EXPECT_EQ(line.substr(0, 11), "box_room,0,");
   EXPECT_NE(line.find(",0.000000,0.25,10,"), std::string::npos) << line;
   EXPECT_NE(line.find("millimap_dataset_test_run0_t00000_a000.png"), std::string::npos) << line;
+  // Its images are the top-left 64 x 64 px of the run's layers: R radar, G trajectory, B lidar.
+  const std::string split = line.find(",test,") != std::string::npos ? "test" : "train";
+  const std::string file = line.substr(line.rfind(',') + 1);
+  const cv::Mat a = cv::imread((fs::path(dir) / (split + "_A") / file).string(), cv::IMREAD_UNCHANGED);
+  const cv::Mat b = cv::imread((fs::path(dir) / (split + "_B") / file).string(), cv::IMREAD_UNCHANGED);
+  const cv::Mat t = cv::imread((fs::path(dir) / (split + "_truth") / file).string(), cv::IMREAD_UNCHANGED);
+  const DatasetRun& run = Runs()[0];
+  const cv::Rect tile(0, 0, 64, 64);
+  cv::Mat channels[3];
+  cv::split(a, channels);
+  EXPECT_EQ(cv::countNonZero(channels[2] != run.radar.image(tile)), 0);
+  EXPECT_EQ(cv::countNonZero(channels[1] != run.trajectory(tile)), 0);
+  EXPECT_EQ(cv::countNonZero(b != run.lidar.image(tile)), 0);
+  EXPECT_EQ(cv::countNonZero(t != run.truth(tile)), 0);
+  EXPECT_GT(cv::countNonZero(channels[1]), 0);  // the loop passes through the first tile
+  // The tile's centre: the grid's origin plus 32 px right and (height - 32) px up.
+  char centre[64];
+  std::snprintf(centre, sizeof(centre), ",%.3f,%.3f,", run.lidar.origin.x() + 3.2,
+                run.lidar.origin.y() + (run.lidar.height() - 32) * 0.1);
+  EXPECT_NE(line.find(centre), std::string::npos) << line << " vs " << centre;
 }
 
 TEST(DatasetWriter, ShardsUnionEqualsUnshardedByteForByte) {
