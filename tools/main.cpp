@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
 
   tools::CommandContext context;
   tools::AddSelfcheckCommand(app, context);
+  tools::AddSceneImportMeshCommand(app, context);
   tools::AddMapCommand(app, context);
   tools::AddDatasetCommand(app, context);
 
