@@ -9,9 +9,10 @@
 //   millimap dataset --merge DS       (after the N jobs of a sharded dataset)
 //
 // Per run: the radar map and the radar's trajectory (input A), the lidar map (target B), both
-// with the chosen poses, and the true map: the run's scene (recording.yaml `scene`, a floor-plan
-// file, looked up as given, then beside the run, then in the data folder) rasterised on the
-// run's grid, or --truth (one map for all runs, or one per run, in order).
+// with the chosen poses, and the true map: the run's scene (recording.yaml `scene`: a floor plan,
+// mesh scene or ROS map as sim/scene/scene_loader.h reads it, looked up as given, then beside
+// the run, then in the data folder) rasterised on the run's grid over the lidar's height slice,
+// or --truth (one map for all runs, or one per run, in order).
 
 #include <filesystem>
 #include <memory>
@@ -26,9 +27,9 @@
 #include "sim/core/progress.h"
 #include "sim/core/ros_map_io.h"
 #include "sim/recording/recording_reader.h"
-#include "sim/scene/extrude.h"
-#include "sim/scene/floor_plan_io.h"
+#include "sim/core/config_node.h"
 #include "sim/scene/ground_truth.h"
+#include "sim/scene/scene_loader.h"
 #include "tools/commands/commands.h"
 #include "tools/config/config_paths.h"
 #include "tools/config/construction_config.h"
@@ -87,12 +88,13 @@ mapping::DatasetRun BuildRun(const std::string& dir, const DatasetFlags& flags, 
     return run;
   }
   const std::string scene = FindScene(header.scene, dir);
-  const FloorPlan plan = LoadValidFloorPlan(scene, *library);
-  run.floor = plan.level;
+  // A floor plan's `level` is the floor number (scenes/README.md); other scenes are floor 0.
+  const ConfigNode root = ConfigNode::LoadFile(scene);
+  if (root.Has("level")) run.floor = root["level"].As<int>();
   GroundTruthOptions truth_options;
   truth_options.band_min_z = options.lidar_z_min;  // the slice the lidar map sees
   truth_options.band_max_z = options.lidar_z_max;
-  const GroundTruth truth = RasteriseGroundTruth(ExtrudeFloorPlan(plan, *library),
+  const GroundTruth truth = RasteriseGroundTruth(LoadSceneMesh(scene, *library),
                                                  OptionsOnGridOf(run.lidar, truth_options));
   run.truth = truth.occupancy.image;
   return run;
