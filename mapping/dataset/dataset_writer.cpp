@@ -187,6 +187,17 @@ size_t DatasetPairsInShard(const std::vector<DatasetRun>& runs, const DatasetOpt
   return total >= k ? (total - k + n) / n : 0;
 }
 
+int AugmentationsForPairs(const std::vector<DatasetRun>& runs, const DatasetOptions& options,
+                          size_t target_pairs) {
+  PatchOptions tiles_only = options.patches;
+  tiles_only.augmentations = 0;
+  size_t tiles = 0;
+  for (const DatasetRun& run : runs) tiles += TrainingWindows(run.lidar.image.size(), tiles_only).size();
+  RequireInput(tiles > 0, "dataset", "the runs give no tiles");
+  const size_t copies = (target_pairs + tiles - 1) / tiles;  // windows per tile
+  return static_cast<int>(copies > 0 ? copies - 1 : 0);
+}
+
 DatasetResult WriteDataset(const std::vector<DatasetRun>& runs, const std::string& dir_name,
                            const DatasetOptions& options, const ShardSpec& shard,
                            Progress* progress) {

@@ -71,6 +71,11 @@ std::string PairFileName(const std::string& run, size_t window, int augmentation
 size_t DatasetPairsInShard(const std::vector<DatasetRun>& runs, const DatasetOptions& options,
                            const ShardSpec& shard = {});
 
+// The fewest augmented copies per tile that give at least `target_pairs` pairs from `runs`
+// with options.patches (its augmentations ignored): ceil(target / tiles) - 1, at least 0.
+int AugmentationsForPairs(const std::vector<DatasetRun>& runs, const DatasetOptions& options,
+                          size_t target_pairs);
+
 // Writes (or continues) job `shard` of the dataset in `dir`. Throws InputError for invalid
 // options, no runs, duplicate or unsafe run names, layers of different sizes, or a `dir` holding
 // a dataset of other parameters. `progress`, when given, advances once per pair of the shard.

@@ -1,7 +1,7 @@
 // `millimap dataset`: a pix2pixHD aligned training set from recorded runs
 // (mapping/dataset/dataset_writer.h; layout and formats in mapping/dataset/README.md).
 //
-//   millimap dataset --runs RUN... --out DS [--shard k/N] [--augment N] [--seed S]
+//   millimap dataset --runs RUN... --out DS [--shard k/N] [--augment N | --target-pairs P] [--seed S]
 //                    [--test-fraction F] [--split-by tile|run] [--poses odom|truth]
 //                    [--truth MAP.yaml...] [--no-truth] [--resolution 0.1] [--radius 6]
 //                    [--threads 2]
@@ -14,8 +14,13 @@
 // the run, then in the data folder) rasterised on the run's grid over the lidar's height slice,
 // or --truth (one map for all runs, or one per run, in order).
 
+#include <algorithm>
+#include <atomic>
+#include <exception>
 #include <filesystem>
 #include <memory>
+#include <mutex>
+#include <thread>
 #include <string>
 #include <vector>
 
@@ -42,6 +47,7 @@ struct DatasetFlags {
   std::vector<std::string> runs, truth;
   std::string out, shard, merge, poses = "odom", split_by = "tile";
   int augment = 3;
+  size_t target_pairs = 0;
   uint64_t seed = 1;
   double test_fraction = 0.1;
   double resolution = 0.1;
@@ -131,13 +137,35 @@ void RunDataset(const DatasetFlags& flags) {
   if (!flags.no_truth && flags.truth.empty()) {
     library = std::make_unique<ConstructionLibrary>(config::LoadBundledConstructionLibrary());
   }
-  std::vector<mapping::DatasetRun> runs;
+  // Runs are mapped in parallel, each by one thread; the results go to their own slots.
+  std::vector<mapping::DatasetRun> runs(flags.runs.size());
   {
     Progress progress("dataset: mapping runs", flags.runs.size());
-    for (size_t i = 0; i < flags.runs.size(); ++i) {
-      runs.push_back(BuildRun(flags.runs[i], flags, i, library.get()));
-      progress.Advance();
+    std::atomic<size_t> next{0};
+    std::exception_ptr failure;
+    std::mutex failure_mutex;
+    auto work = [&] {
+      for (size_t i = next++; i < runs.size(); i = next++) {
+        try {
+          runs[i] = BuildRun(flags.runs[i], flags, i, library.get());
+        } catch (...) {
+          std::lock_guard<std::mutex> lock(failure_mutex);
+          if (!failure) failure = std::current_exception();
+        }
+        progress.Advance();
+      }
+    };
+    std::vector<std::thread> workers;
+    for (int t = 0; t < std::min<int>(flags.threads, static_cast<int>(runs.size())); ++t) {
+      workers.emplace_back(work);
     }
+    for (std::thread& w : workers) w.join();
+    if (failure) std::rethrow_exception(failure);
+  }
+  if (flags.target_pairs > 0) {
+    options.patches.augmentations = mapping::AugmentationsForPairs(runs, options, flags.target_pairs);
+    MM_LOG_INFO("--target-pairs {}: {} augmented copies per tile", flags.target_pairs,
+                options.patches.augmentations);
   }
   Progress progress("dataset " + shard.ToString() + ": pairs",
                     mapping::DatasetPairsInShard(runs, options, shard));
@@ -164,6 +192,8 @@ void AddDatasetCommand(CLI::App& app, CommandContext& /*context*/) {
   cmd->add_option("--shard", flags->shard, "Write only part k/N (1 <= k <= N) of the pairs");
   cmd->add_option("--merge", flags->merge, "Merge the shard manifests of dataset DS");
   cmd->add_option("--augment", flags->augment, "Augmented copies per tile (default 3)");
+  cmd->add_option("--target-pairs", flags->target_pairs,
+                  "Choose --augment to give at least this many pairs (e.g. 12000)");
   cmd->add_option("--seed", flags->seed, "Seed of augmentation and split (default 1)");
   cmd->add_option("--test-fraction", flags->test_fraction, "Fraction in the test split (0.1)");
   cmd->add_option("--split-by", flags->split_by, "Split unit: tile (default) or run");

@@ -257,6 +257,13 @@ TEST(DatasetWriter, RunByRunSplitKeepsEachRunOnOneSide) {
   for (const auto& [run, s] : splits) EXPECT_EQ(s.size(), 1u) << run;
 }
 
+TEST(DatasetWriter, AugmentationsForPairsReachesTheTarget) {
+  // 2 runs x 9 tiles = 18 tiles: 54 pairs need 3 windows per tile, 55 need 4.
+  EXPECT_EQ(AugmentationsForPairs(Runs(), SmallOptions(), 54), 2);
+  EXPECT_EQ(AugmentationsForPairs(Runs(), SmallOptions(), 55), 3);
+  EXPECT_EQ(AugmentationsForPairs(Runs(), SmallOptions(), 1), 0);
+}
+
 TEST(ShardSpec, ParsesAndRejects) {
   const ShardSpec s = ParseShardSpec("2/3", "--shard");
   EXPECT_EQ(s.index, 2);
