@@ -29,6 +29,14 @@ int main(int argc, char** argv) {
 
   tools::CommandContext context;
   tools::AddSelfcheckCommand(app, context);
+  tools::AddBenchMappingCommand(app, context);
+  tools::AddEvaluateCommand(app, context);
+  tools::AddSceneImportCommand(app, context);
+  tools::AddSceneRasterCommand(app, context);
+  tools::AddSceneShowCommand(app, context);
+  tools::AddSceneGenerateCommand(app, context);
+  tools::AddBenchLidarCommand(app, context);
+  tools::AddRadarImportCfgCommand(app, context);
   tools::AddSceneImportMeshCommand(app, context);
   tools::AddMapCommand(app, context);
   tools::AddDatasetCommand(app, context);

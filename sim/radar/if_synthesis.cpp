@@ -1,0 +1,183 @@
+#include "sim/radar/if_synthesis.h"
+
+#include <Eigen/Core>
+
+#include <cmath>
+#include <sstream>
+
+#include "sim/core/random.h"
+
+namespace millimap {
+namespace {
+
+using Complexd = std::complex<double>;
+
+// Per-path quantities shared by both syntheses.
+struct PathTerms {
+  Complexd amplitude;        // A, sqrt(W) at the ADC
+  double tau = 0;            // s
+  double sample_cycles = 0;  // (S tau - f_D) / fs: cycles per sample
+};
+
+PathTerms TermsOf(const RadarConfig& config, const RadarPath& path) {
+  PathTerms t;
+  const double rx_chain = std::pow(10.0, config.profile.rx_gain_db / 10.0);
+  t.amplitude = path.gain * std::sqrt(config.TxPowerW() * config.ElementGain(path.departure) *
+                                      config.ElementGain(path.arrival) * rx_chain);
+  t.tau = path.length_m / kSpeedOfLight;
+  t.sample_cycles = (config.SlopeHzPerS() * t.tau - path.doppler_hz) / config.SampleRateHz();
+  return t;
+}
+
+// Phase (cycles) of sample 0 of loop 0 on virtual channel `vc`.
+double ChannelCycles(const RadarConfig& config, const RadarPath& path, const PathTerms& t,
+                     const VirtualChannel& vc) {
+  const double t0 = config.profile.adc_start_time_us * 1e-6;
+  const double f_adc = config.profile.start_frequency_ghz * 1e9 + config.SlopeHzPerS() * t0;
+  const double offset = path.departure.dot(config.TxPosition(vc.tx)) +
+                        path.arrival.dot(config.RxPosition(vc.rx));
+  const double tau_v = t.tau - offset / kSpeedOfLight;
+  const double t_chirp = vc.slot * config.ChirpTime() + t0;
+  return f_adc * tau_v - path.doppler_hz * t_chirp;
+}
+
+Complexd Phasor(double cycles) {
+  const double angle = 2.0 * M_PI * (cycles - std::floor(cycles));
+  return {std::cos(angle), std::sin(angle)};
+}
+
+}  // namespace
+
+std::vector<VirtualChannel> VirtualChannels(const RadarConfig& config) {
+  std::vector<VirtualChannel> channels;
+  const std::vector<int> rx = config.RxIndices();
+  for (int slot = 0; slot < config.NumTx(); ++slot) {
+    for (int r : rx) {
+      VirtualChannel vc;
+      vc.tx = config.frame.tx_order[slot];
+      vc.rx = r;
+      vc.slot = slot;
+      vc.position_half_wavelengths = config.antenna.tx_positions_half_wavelengths[vc.tx] +
+                                     config.antenna.rx_positions_half_wavelengths[r];
+      channels.push_back(vc);
+    }
+  }
+  return channels;
+}
+
+std::string AdcCube::ToString() const {
+  std::ostringstream s;
+  s << "AdcCube{" << channels << " channels x " << chirps << " chirps x " << samples
+    << " samples}";
+  return s.str();
+}
+
+double ReceivedPower(const RadarConfig& config, const RadarPath& path) {
+  return config.TxPowerW() * config.ElementGain(path.departure) *
+         config.ElementGain(path.arrival) * std::norm(path.gain);
+}
+
+AdcCube SynthesizeDirect(const RadarConfig& config, const std::vector<RadarPath>& paths) {
+  const std::vector<VirtualChannel> vcs = VirtualChannels(config);
+  const int loops = config.frame.loops;
+  const int samples = config.profile.adc_samples;
+  const double loop_time = config.NumTx() * config.ChirpTime();
+  AdcCube cube(static_cast<int>(vcs.size()), loops, samples);
+  std::vector<Complexd> sum(cube.data.size(), Complexd(0, 0));
+  for (const RadarPath& path : paths) {
+    const PathTerms t = TermsOf(config, path);
+    for (size_t v = 0; v < vcs.size(); ++v) {
+      const double base = ChannelCycles(config, path, t, vcs[v]);
+      for (int l = 0; l < loops; ++l) {
+        const double loop_cycles = base - path.doppler_hz * l * loop_time;
+        for (int n = 0; n < samples; ++n) {
+          sum[(v * loops + l) * samples + n] += t.amplitude * Phasor(loop_cycles + t.sample_cycles * n);
+        }
+      }
+    }
+  }
+  for (size_t i = 0; i < sum.size(); ++i) cube.data[i] = std::complex<float>(sum[i]);
+  return cube;
+}
+
+double ComputePathPhasor(const RadarConfig& config, const std::vector<VirtualChannel>& vcs,
+                         const RadarPath& path, std::complex<float>* row) {
+  const int loops = config.frame.loops;
+  const double loop_time = config.NumTx() * config.ChirpTime();
+  const PathTerms t = TermsOf(config, path);
+  // Loop to loop by recurrence in double (the phase error after 255 steps is ~1e-13 rad).
+  const Complexd loop_step = Phasor(-path.doppler_hz * loop_time);
+  for (size_t v = 0; v < vcs.size(); ++v) {
+    Complexd value = t.amplitude * Phasor(ChannelCycles(config, path, t, vcs[v]));
+    for (int l = 0; l < loops; ++l) {
+      row[v * loops + l] = std::complex<float>(value);
+      value *= loop_step;
+    }
+  }
+  return t.sample_cycles;
+}
+
+PathPhasors ComputePathPhasors(const RadarConfig& config, const std::vector<RadarPath>& paths) {
+  const std::vector<VirtualChannel> vcs = VirtualChannels(config);
+  PathPhasors out;
+  out.rows = static_cast<int>(vcs.size()) * config.frame.loops;
+  out.channel.resize(paths.size() * out.rows);
+  out.sample_cycles.resize(paths.size());
+  for (size_t p = 0; p < paths.size(); ++p) {
+    out.sample_cycles[p] = ComputePathPhasor(config, vcs, paths[p], &out.channel[p * out.rows]);
+  }
+  return out;
+}
+
+AdcCube SynthesizeFast(const RadarConfig& config, const std::vector<RadarPath>& paths) {
+  using MatrixC = Eigen::Matrix<std::complex<float>, Eigen::Dynamic, Eigen::Dynamic,
+                                Eigen::RowMajor>;
+  using ColMatrixC = Eigen::Matrix<std::complex<float>, Eigen::Dynamic, Eigen::Dynamic>;
+  const int samples = config.profile.adc_samples;
+  const int num_paths = static_cast<int>(paths.size());
+  AdcCube cube(config.NumVirtual(), config.frame.loops, samples);
+  if (num_paths == 0) return cube;
+  const PathPhasors phasors = ComputePathPhasors(config, paths);
+  // C[row][p] (stored path by path, i.e. column-major) times E[p][n], the beat tones.
+  const Eigen::Map<const ColMatrixC> c(phasors.channel.data(), phasors.rows, num_paths);
+  MatrixC e(num_paths, samples);
+  for (int p = 0; p < num_paths; ++p) {
+    const Complexd step = Phasor(phasors.sample_cycles[p]);
+    Complexd value(1, 0);
+    for (int n = 0; n < samples; ++n) {
+      e(p, n) = std::complex<float>(value);
+      value *= step;
+    }
+  }
+  Eigen::Map<MatrixC> out(cube.data.data(), phasors.rows, samples);
+  out.noalias() = c * e;
+  return cube;
+}
+
+void AddThermalNoise(const RadarConfig& config, uint64_t seed, AdcCube* cube) {
+  const double rx_chain = std::pow(10.0, config.profile.rx_gain_db / 10.0);
+  // Each of the real and imaginary parts carries half the power.
+  const double sigma = std::sqrt(0.5 * config.NoisePowerW() * rx_chain);
+  // Marsaglia's polar method (1964): a pair of independent normals from a point drawn uniformly
+  // in the unit disc, with one log and one square root and no trigonometry.
+  Random random(seed, 0);
+  for (std::complex<float>& x : cube->data) {
+    double u, v, s;
+    do {
+      u = 2.0 * random.Uniform() - 1.0;
+      v = 2.0 * random.Uniform() - 1.0;
+      s = u * u + v * v;
+    } while (s >= 1.0 || s == 0.0);
+    const double scale = sigma * std::sqrt(-2.0 * std::log(s) / s);
+    x += std::complex<float>(static_cast<float>(u * scale), static_cast<float>(v * scale));
+  }
+}
+
+AdcCube SynthesizeFrame(const RadarConfig& config, const std::vector<RadarPath>& paths,
+                        uint64_t seed) {
+  AdcCube cube = SynthesizeFast(config, paths);
+  AddThermalNoise(config, seed, &cube);
+  return cube;
+}
+
+}  // namespace millimap
