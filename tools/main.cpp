@@ -37,6 +37,9 @@ int main(int argc, char** argv) {
   tools::AddSceneGenerateCommand(app, context);
   tools::AddBenchLidarCommand(app, context);
   tools::AddRadarImportCfgCommand(app, context);
+  tools::AddSceneImportMeshCommand(app, context);
+  tools::AddMapCommand(app, context);
+  tools::AddDatasetCommand(app, context);
 
   try {
     app.parse(argc, argv);
