@@ -1,0 +1,66 @@
+#include "sim/radar/radar_simulator.h"
+
+#include <gtest/gtest.h>
+
+#include "tests/sim/scene/embree/box_mesh.h"
+
+namespace millimap {
+namespace {
+
+// Distance from p to the solid box [lo, hi] (0 inside).
+double BoxDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+  return (lo - p).cwiseMax(p - hi).cwiseMax(0.0).norm();
+}
+
+TEST(RadarSimulator, GhostLabelIsDistanceToTheNearestSurface) {
+  // The corridor of radar_scene_frame_test: every point within 0.2 m of a wall is not a ghost,
+  // every other point is, whatever its path's bounce count.
+  TriangleMesh mesh;
+  testing::AddBox({-1, 1, -1}, {9, 1.2f, 2}, "rough_concrete", "left", SemanticClass::kWall, &mesh);
+  testing::AddBox({-1, -1.2f, -1}, {9, -1, 2}, "rough_concrete", "right", SemanticClass::kWall, &mesh);
+  testing::AddBox({5, -1.2f, -1}, {5.2f, 1.2f, 2}, "rough_concrete", "end", SemanticClass::kWall, &mesh);
+  const auto scene = EmbreeScene::Create(mesh);
+  ConstructionLibrary library;
+  library.Add({"rough_concrete", SemanticClass::kWall, {{"concrete", 0.2}}, {}, 0.001});
+  RadarSimulatorOptions options;
+  options.tracer.beam.spacing_deg = 1.0;
+  const RadarSimulator radar(*scene, library, RadarConfig{}, options);
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear() = Eigen::AngleAxisd(30 * M_PI / 180, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  RadarTiming timing;
+  const RadarDetections frame = radar.Simulate(pose, Eigen::Vector3d::Zero(), 3, &timing);
+  ASSERT_FALSE(frame.points.empty());
+  int ghosts = 0;
+  for (const RadarPoint& p : frame.points) {
+    const Eigen::Vector3d w = pose * Eigen::Vector3d(p.x, p.y, p.z);
+    // Distance to the nearest of the three axis-aligned boxes, by hand.
+    const double nearest = std::min({BoxDistance(w, {-1, 1, -1}, {9, 1.2, 2}),
+                                     BoxDistance(w, {-1, -1.2, -1}, {9, -1, 2}),
+                                     BoxDistance(w, {5, -1.2, -1}, {5.2, 1.2, 2})});
+    if (nearest > 0.25) {
+      EXPECT_TRUE(p.is_ghost) << p.ToString();
+    }
+    if (nearest < 0.15) {
+      EXPECT_FALSE(p.is_ghost) << p.ToString();
+    }
+    ghosts += p.is_ghost;
+  }
+  EXPECT_GT(ghosts, 0);
+  EXPECT_EQ(timing.frames, 1u);
+  EXPECT_GT(timing.paths, 0u);
+}
+
+TEST(RadarSimulator, SameSeedSameFrame) {
+  TriangleMesh mesh;
+  testing::AddBox({3, -2, -1}, {3.2f, 2, 2}, "rough_concrete", "wall", SemanticClass::kWall, &mesh);
+  const auto scene = EmbreeScene::Create(mesh);
+  ConstructionLibrary library;
+  library.Add({"rough_concrete", SemanticClass::kWall, {{"concrete", 0.2}}, {}, 0.001});
+  const RadarSimulator radar(*scene, library, RadarConfig{}, RadarSimulatorOptions{});
+  const auto a = radar.Simulate(Eigen::Isometry3d::Identity(), Eigen::Vector3d::Zero(), 11);
+  const auto b = radar.Simulate(Eigen::Isometry3d::Identity(), Eigen::Vector3d::Zero(), 11);
+  EXPECT_EQ(a.ToFrame(0), b.ToFrame(0));
+}
+
+}  // namespace
+}  // namespace millimap
