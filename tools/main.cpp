@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
 
   tools::CommandContext context;
   tools::AddSelfcheckCommand(app, context);
+  tools::AddSimulateCommand(app, context);
   tools::AddBenchMappingCommand(app, context);
   tools::AddEvaluateCommand(app, context);
   tools::AddSceneImportCommand(app, context);
@@ -37,7 +38,6 @@ int main(int argc, char** argv) {
   tools::AddSceneGenerateCommand(app, context);
   tools::AddBenchLidarCommand(app, context);
   tools::AddRadarImportCfgCommand(app, context);
-  tools::AddSceneImportMeshCommand(app, context);
   tools::AddMapCommand(app, context);
   tools::AddDatasetCommand(app, context);
 

@@ -160,7 +160,7 @@ LidarBenchResult BenchLidar(const LidarBenchOptions& options) {
     const auto start = std::chrono::steady_clock::now();
     const double cpu_start = thread_seconds();
     for (int i = 0; i < options.scans; ++i) {
-      const LidarScan scan = lidar.Scan(pose(i), field, 0.1 * i, options.seed + i);
+      const LidarSweep scan = lidar.Scan(pose(i), field, 0.1 * i, options.seed + i);
       n_points += scan.points.size();
       n_smoke += scan.smoke_returns;
       n_drop += scan.dropouts;

@@ -6,6 +6,8 @@
 #include <Eigen/Geometry>
 #include <string>
 
+#include "sim/core/physical_constants.h"
+
 namespace millimap {
 
 struct LidarConfig {
@@ -46,8 +48,5 @@ struct LidarConfig {
   // Normalised threshold power q_th = rho_th / (pi R_th^2), 1/(m^2 sr) (see lidar_beam.h).
   double ReceiverThreshold() const;
 };
-
-// Speed of light in vacuum, m/s.
-inline constexpr double kSpeedOfLight = 299792458.0;
 
 }  // namespace millimap

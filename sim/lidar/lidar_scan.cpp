@@ -9,9 +9,9 @@
 
 namespace millimap {
 
-std::string LidarScan::ToString() const {
+std::string LidarSweep::ToString() const {
   std::ostringstream s;
-  s << "LidarScan(" << beams << " beams: " << surface_returns << " surface, " << smoke_returns
+  s << "LidarSweep(" << beams << " beams: " << surface_returns << " surface, " << smoke_returns
     << " smoke, " << dropouts << " dropouts)";
   return s.str();
 }
@@ -38,7 +38,7 @@ LidarSimulator::LidarSimulator(const LidarConfig& config, const EmbreeScene& sce
   }
 }
 
-LidarScan LidarSimulator::Scan(const Eigen::Isometry3d& world_T_sensor, const SmokeField& smoke,
+LidarSweep LidarSimulator::Scan(const Eigen::Isometry3d& world_T_sensor, const SmokeField& smoke,
                                double time_s, uint64_t seed) const {
   const LidarConfig& config = model_.config();
   const int beams = static_cast<int>(directions_.size());
@@ -99,7 +99,8 @@ LidarScan LidarSimulator::Scan(const Eigen::Isometry3d& world_T_sensor, const Sm
     beam_of.resize(kept);
   }
 
-  LidarScan scan;
+  LidarSweep scan;
+  scan.time = time_s;
   scan.beams = beams;
   scan.points.reserve(beams);
   for (int b = 0; b < beams; ++b) {
@@ -120,9 +121,9 @@ LidarScan LidarSimulator::Scan(const Eigen::Isometry3d& world_T_sensor, const Sm
     point.y = static_cast<float>(p.y());
     point.z = static_cast<float>(p.z());
     point.intensity = static_cast<float>(r.intensity);
-    point.ring = static_cast<uint16_t>(b % config.ring_count);
-    point.kind = r.kind;
+    point.ring = b % config.ring_count;
     scan.points.push_back(point);
+    scan.kinds.push_back(r.kind);
   }
   return scan;
 }

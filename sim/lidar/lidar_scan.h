@@ -10,27 +10,22 @@
 
 #include "sim/lidar/lidar_beam.h"
 #include "sim/lidar/lidar_config.h"
+#include "sim/recording/recording.h"
 #include "sim/scene/construction.h"
 #include "sim/scene/embree_scene.h"
 #include "sim/smoke/smoke_field.h"
 
 namespace millimap {
 
-struct LidarPoint {
-  float x = 0, y = 0, z = 0;  // m, sensor frame
-  float intensity = 0;        // apparent reflectance (rho cos(theta) for a clear-air surface)
-  uint16_t ring = 0;          // 0 = lowest elevation
-  LidarReturnKind kind = LidarReturnKind::kSurface;  // surface or smoke (a false return)
-  uint8_t reserved = 0;  // explicit, so a point has no indeterminate padding bytes
-};
-static_assert(sizeof(LidarPoint) == 20, "LidarPoint must be 20 bytes without padding");
-
-struct LidarScan {
-  std::vector<LidarPoint> points;  // in firing order (azimuth column, then ring); no dropouts
-  int beams = 0;                   // beams fired
+// One simulated revolution: the scan as a Recording stores it (sim/recording/recording.h:
+// points x, y, z, intensity, ring in the sensor frame, in firing order, no dropouts) plus what
+// only the simulator knows about each return and the beam counts.
+struct LidarSweep : LidarScan {
+  std::vector<LidarReturnKind> kinds;  // per point: surface, or smoke (a false return)
+  int beams = 0;                       // beams fired
   int surface_returns = 0;
-  int smoke_returns = 0;  // false returns from the smoke's own echo
-  int dropouts = 0;       // beams that returned nothing
+  int smoke_returns = 0;               // false returns from the smoke's own echo
+  int dropouts = 0;                    // beams that returned nothing
   std::string ToString() const;
 };
 
@@ -50,7 +45,7 @@ class LidarSimulator {
   // One scan from the sensor pose `world_T_sensor` at `time_s` through `smoke`. Beam b draws
   // its range noise from Random(seed, b), so pass a different seed per scan; the result does not
   // depend on threads. Runs on the calling thread (parallelise over scans).
-  LidarScan Scan(const Eigen::Isometry3d& world_T_sensor, const SmokeField& smoke, double time_s,
+  LidarSweep Scan(const Eigen::Isometry3d& world_T_sensor, const SmokeField& smoke, double time_s,
                  uint64_t seed) const;
 
   const LidarConfig& config() const { return model_.config(); }

@@ -3,12 +3,12 @@
 #include <cmath>
 
 #include "sim/core/error.h"
+#include "sim/core/physical_constants.h"
 #include "sim/materials/itu_material.h"
 
 namespace millimap {
 namespace {
 
-constexpr double kSpeedOfLight = 299792458.0;  // m/s
 constexpr double kPi = 3.14159265358979323846;
 
 std::string LayerWhere(const Construction& construction, size_t index) {

@@ -4,12 +4,13 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "sim/core/physical_constants.h"
+
 namespace millimap {
 namespace {
 
 using Complex = std::complex<double>;
 
-constexpr double kSpeedOfLight = 299792458.0;  // m/s
 constexpr double kPi = 3.14159265358979323846;
 const Complex kJ(0, 1);
 

@@ -4,13 +4,13 @@
 #include <map>
 
 #include "sim/core/error.h"
+#include "sim/core/physical_constants.h"
 #include "sim/materials/construction_response.h"
 #include "sim/radar/directive_scattering.h"
 
 namespace millimap {
 namespace {
 
-constexpr double kSpeedOfLight = 299792458.0;  // m/s
 constexpr double kSurfaceOffset = 1e-4;        // m, new rays start this far off the surface
 
 // A ray in flight: where it starts, the unfolded length from the transmitter to there, and the

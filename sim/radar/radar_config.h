@@ -11,10 +11,9 @@
 #include <string>
 #include <vector>
 
-namespace millimap {
+#include "sim/core/physical_constants.h"
 
-constexpr double kSpeedOfLight = 299792458.0;  // m/s
-constexpr double kBoltzmann = 1.380649e-23;    // J/K
+namespace millimap {
 
 // profileCfg: one chirp profile.
 struct ChirpProfile {

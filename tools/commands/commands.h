@@ -19,6 +19,7 @@ CLI::App* CommandGroup(CLI::App& parent, const std::string& name, const std::str
 
 // One line per subcommand file; main.cpp calls each.
 void AddSelfcheckCommand(CLI::App& app, CommandContext& context);
+void AddSimulateCommand(CLI::App& app, CommandContext& context);
 void AddBenchMappingCommand(CLI::App& app, CommandContext& context);
 void AddEvaluateCommand(CLI::App& app, CommandContext& context);
 void AddSceneImportCommand(CLI::App& app, CommandContext& context);
@@ -27,7 +28,6 @@ void AddSceneShowCommand(CLI::App& app, CommandContext& context);
 void AddSceneGenerateCommand(CLI::App& app, CommandContext& context);
 void AddBenchLidarCommand(CLI::App& app, CommandContext& context);
 void AddRadarImportCfgCommand(CLI::App& app, CommandContext& context);
-void AddSceneImportMeshCommand(CLI::App& app, CommandContext& context);
 void AddMapCommand(CLI::App& app, CommandContext& context);
 void AddDatasetCommand(CLI::App& app, CommandContext& context);
 

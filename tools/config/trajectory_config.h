@@ -5,21 +5,11 @@
 
 #include <string>
 
-#include "sim/trajectory/coverage_route.h"
-#include "sim/trajectory/pedestrian_dead_reckoning.h"
-#include "sim/trajectory/survey_route.h"
-#include "sim/trajectory/wheel_odometry.h"
+#include "sim/trajectory/trajectory_options.h"
 
 namespace millimap::config {
 
-struct TrajectoryConfig {
-  std::string mode = "robot";     // robot, handheld or survey
-  double pose_rate_hz = 50;       // rate of poses_truth.txt / poses_odom.txt, Hz
-  CoverageOptions robot;          // robot mode route
-  WheelOdometryOptions odometry;  // robot and survey modes
-  HandheldOptions handheld;       // hand-held mode (route + PDR)
-  SurveyOptions survey;           // survey mode (its route options are robot's)
-};
+using millimap::TrajectoryConfig;
 
 // Parses a trajectory config; absent keys keep the defaults of the structs.
 TrajectoryConfig LoadTrajectoryConfig(const std::string& path);

@@ -44,7 +44,7 @@ Room MakeRoom(bool glass) {
 double Range(const LidarPoint& p) { return std::sqrt(p.x * p.x + p.y * p.y + p.z * p.z); }
 
 // Points whose beam hits the front wall x = 5 (inside |y| < 9, -1 < z < 4).
-std::vector<LidarPoint> FrontWallPoints(const LidarScan& scan, double x_min) {
+std::vector<LidarPoint> FrontWallPoints(const LidarSweep& scan, double x_min) {
   std::vector<LidarPoint> out;
   for (const LidarPoint& p : scan.points) {
     if (p.x > x_min && std::abs(p.y) < 9 && p.z > -0.9 && p.z < 3.9) out.push_back(p);
@@ -56,7 +56,7 @@ TEST(LidarScanTest, ClearAirWallPointsLieAtTheWallRangeWithinTheNoise) {
   const Room room = MakeRoom(false);
   const LidarConfig config;
   const LidarSimulator lidar(config, *room.scene, room.surfaces);
-  const LidarScan scan = lidar.Scan(Eigen::Isometry3d::Identity(), UniformSmoke(0.0), 0, 7);
+  const LidarSweep scan = lidar.Scan(Eigen::Isometry3d::Identity(), UniformSmoke(0.0), 0, 7);
   EXPECT_EQ(scan.beams, 16 * 1800);
   EXPECT_EQ(scan.smoke_returns, 0);
   // A closed room within 15 m: every beam returns.
@@ -105,7 +105,7 @@ TEST(LidarScanTest, WallReturnsInUniformSmokeAreThoseTheAttenuatedLidarEquationP
       if (q >= config.ReceiverThreshold()) ++predicted;
     }
   }
-  const LidarScan scan = lidar.Scan(Eigen::Isometry3d::Identity(), UniformSmoke(alpha), 0, 9);
+  const LidarSweep scan = lidar.Scan(Eigen::Isometry3d::Identity(), UniformSmoke(alpha), 0, 9);
   EXPECT_EQ(scan.smoke_returns, 0);
   int measured = 0;
   for (const LidarPoint& p : scan.points) measured += p.x > 4.8;
@@ -119,9 +119,9 @@ TEST(LidarScanTest, SameSeedSameBytesDifferentSeedDifferentNoise) {
   const Room room = MakeRoom(true);
   const LidarSimulator lidar(LidarConfig{}, *room.scene, room.surfaces);
   const UniformSmoke smoke(ExtinctionFromVisibility(8.0));
-  const LidarScan a = lidar.Scan(Eigen::Isometry3d::Identity(), smoke, 0, 11);
-  const LidarScan b = lidar.Scan(Eigen::Isometry3d::Identity(), smoke, 0, 11);
-  const LidarScan c = lidar.Scan(Eigen::Isometry3d::Identity(), smoke, 0, 12);
+  const LidarSweep a = lidar.Scan(Eigen::Isometry3d::Identity(), smoke, 0, 11);
+  const LidarSweep b = lidar.Scan(Eigen::Isometry3d::Identity(), smoke, 0, 11);
+  const LidarSweep c = lidar.Scan(Eigen::Isometry3d::Identity(), smoke, 0, 12);
   ASSERT_EQ(a.points.size(), b.points.size());
   EXPECT_EQ(0, std::memcmp(a.points.data(), b.points.data(), a.points.size() * sizeof(LidarPoint)));
   ASSERT_EQ(a.points.size(), c.points.size());
@@ -138,7 +138,7 @@ TEST(LidarScanTest, ScansInParallelThreadsGiveTheSameBytesAsInSequence) {
     return p;
   };
   const int n = 3;
-  std::vector<LidarScan> sequential(n), parallel(n);
+  std::vector<LidarSweep> sequential(n), parallel(n);
   for (int i = 0; i < n; ++i) sequential[i] = lidar.Scan(pose(i), smoke, 0.1 * i, 100 + i);
   tbb::parallel_for(0, n,
                     [&](int i) { parallel[i] = lidar.Scan(pose(i), smoke, 0.1 * i, 100 + i); });
@@ -152,7 +152,7 @@ TEST(LidarScanTest, ScansInParallelThreadsGiveTheSameBytesAsInSequence) {
 TEST(LidarScanTest, GlassWallIsMostlyInvisible) {
   const Room room = MakeRoom(true);
   const LidarSimulator lidar(LidarConfig{}, *room.scene, room.surfaces);
-  const LidarScan scan = lidar.Scan(Eigen::Isometry3d::Identity(), UniformSmoke(0.0), 0, 3);
+  const LidarSweep scan = lidar.Scan(Eigen::Isometry3d::Identity(), UniformSmoke(0.0), 0, 3);
   // Beams towards +x cross the pane at x = 3 and reach the concrete at x = 5, whose echo
   // (0.81 * 0.5 cos / (pi R^2)) beats the pane's (0.02 cos / (pi R^2)): strongest return wins.
   int on_glass = 0, beyond = 0;
@@ -164,11 +164,12 @@ TEST(LidarScanTest, GlassWallIsMostlyInvisible) {
 TEST(LidarScanTest, DenseSmokeGivesFalseReturnsInsideTheSmoke) {
   const Room room = MakeRoom(false);
   const LidarSimulator lidar(LidarConfig{}, *room.scene, room.surfaces);
-  const LidarScan scan =
+  const LidarSweep scan =
       lidar.Scan(Eigen::Isometry3d::Identity(), UniformSmoke(ExtinctionFromVisibility(3.0)), 0, 5);
   EXPECT_GT(scan.smoke_returns, scan.beams / 2) << scan.ToString();
-  for (const LidarPoint& p : scan.points) {
-    if (p.kind != LidarReturnKind::kSmoke) continue;
+  for (size_t i = 0; i < scan.points.size(); ++i) {
+    if (scan.kinds[i] != LidarReturnKind::kSmoke) continue;
+    const LidarPoint& p = scan.points[i];
     // Inside the room: short of the nearest wall along the beam.
     EXPECT_LT(p.x, 5.0);
     EXPECT_LT(Range(p), 5.0);
@@ -189,14 +190,14 @@ TEST(LidarScanTest, HotLayerHidesTheCeilingFirstThenTheWalls) {
   const HotLayerSmoke smoke(o);
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   pose.translation().z() = 1.0;
-  const LidarScan early = lidar.Scan(pose, smoke, 0.0, 1);
-  const LidarScan late = lidar.Scan(pose, smoke, 120.0, 1);  // interface at 1.1 m
+  const LidarSweep early = lidar.Scan(pose, smoke, 0.0, 1);
+  const LidarSweep late = lidar.Scan(pose, smoke, 120.0, 1);  // interface at 1.1 m
   EXPECT_GT(late.smoke_returns, early.smoke_returns + early.beams / 4)
       << early.ToString() << " / " << late.ToString();
-  for (const LidarPoint& p : early.points) {
+  for (size_t i = 0; i < early.points.size(); ++i) {
     // Below the layer (world z < 0.5 m), the beam never met smoke.
-    if (p.z < -0.5) {
-      EXPECT_EQ(p.kind, LidarReturnKind::kSurface);
+    if (early.points[i].z < -0.5) {
+      EXPECT_EQ(early.kinds[i], LidarReturnKind::kSurface);
     }
   }
 }

@@ -1,0 +1,243 @@
+#include "sim/simulation/simulation.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+#include <thread>
+
+#include "sim/core/error.h"
+#include "sim/core/progress.h"
+#include "sim/core/random.h"
+#include "sim/lidar/lidar_scan.h"
+#include "sim/recording/recording_writer.h"
+#include "sim/scene/ground_truth.h"
+#include "sim/smoke/smoke_field.h"
+#include "sim/trajectory/trajectory_recording.h"
+
+namespace millimap {
+namespace {
+
+// Seed streams: one per sensor, then one per frame within it.
+constexpr uint64_t kRadarStream = 1ull << 40;
+constexpr uint64_t kLidarStream = 2ull << 40;
+constexpr uint64_t kOdometryStream = 3;
+constexpr size_t kFramesPerBatch = 32;  // per thread; frames are written after each batch
+
+uint64_t FrameSeed(uint64_t seed, uint64_t stream, size_t frame) {
+  return Random(seed, stream + frame).NextU64();
+}
+
+std::vector<double> ExtrinsicOf(const Eigen::Isometry3d& mount) {
+  const Eigen::Quaterniond q(mount.linear());
+  const Eigen::Vector3d t = mount.translation();
+  return {t.x(), t.y(), t.z(), q.x(), q.y(), q.z(), q.w()};
+}
+
+struct Route {
+  Trajectory truth;
+  Trajectory odom;  // wheel odometry or pedestrian dead reckoning
+  double length_m = 0;
+};
+
+Route PlanRoute(const TriangleMesh& mesh, const SimulationOptions& options) {
+  GroundTruthOptions raster;
+  raster.resolution = options.ground_truth_resolution;
+  const RosMap map = RasteriseGroundTruth(mesh, raster).occupancy;
+  const TrajectoryConfig& config = options.trajectory;
+  Route route;
+  if (config.mode == "robot") {
+    route.truth = PlanCoverageRoute(map, config.robot).trajectory;
+    route.odom = SimulateWheelOdometry(route.truth, config.odometry, options.seed ^ kOdometryStream);
+  } else if (config.mode == "handheld") {
+    HandheldRun run = SimulateHandheld(map, config.handheld, options.seed);
+    route.truth = std::move(run.truth);
+    route.odom = std::move(run.pdr);
+  } else {
+    ThrowInputError("--mode", "'" + config.mode + "' is not simulated by `simulate` yet; expected "
+                              "robot or handheld");
+  }
+  route.length_m = route.truth.Length();
+  if (options.duration_s > 0 && route.truth.duration() > options.duration_s) {
+    std::vector<PoseStamped> kept;
+    for (const PoseStamped& p : route.truth.keyframes()) {
+      if (p.t <= route.truth.start_time() + options.duration_s) kept.push_back(p);
+    }
+    route.truth = Trajectory(std::move(kept));
+  }
+  return route;
+}
+
+// Sensor pose and world velocity at t (central difference over 10 ms).
+Eigen::Isometry3d SensorAt(const Trajectory& truth, const std::vector<double>& extrinsic, double t) {
+  return ToIsometry(SensorPose(truth.PoseAt(t), extrinsic));
+}
+
+Eigen::Vector3d VelocityAt(const Trajectory& truth, const std::vector<double>& extrinsic, double t) {
+  const double dt = 0.01;
+  return (SensorAt(truth, extrinsic, t + dt).translation() -
+          SensorAt(truth, extrinsic, t - dt).translation()) / (2 * dt);
+}
+
+// Runs work(i) for i in [begin, end) on `threads` threads.
+template <typename Work>
+void ParallelFor(size_t begin, size_t end, int threads, const Work& work) {
+  std::atomic<size_t> next{begin};
+  auto worker = [&] {
+    for (size_t i = next++; i < end; i = next++) work(i);
+  };
+  std::vector<std::thread> pool;
+  for (int k = 1; k < threads; ++k) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
+}
+
+std::vector<double> FrameTimes(double start, double end, double rate_hz) {
+  std::vector<double> times;
+  for (size_t k = 0;; ++k) {
+    const double t = start + static_cast<double>(k) / rate_hz;
+    if (t > end) break;
+    times.push_back(t);
+  }
+  return times;
+}
+
+}  // namespace
+
+bool SimulationOptions::IsValid(std::string* error) const {
+  auto fail = [error](const std::string& what) {
+    if (error != nullptr) *error = what;
+    return false;
+  };
+  if (!with_radar && !with_lidar) return fail("no sensor: enable the radar or the lidar");
+  if (with_radar && !radar.IsValid(error)) return false;
+  if (with_radar && !radar_simulator.IsValid(error)) return false;
+  if (radar_extrinsic.size() != 7) return fail("radar_extrinsic: expected x y z qx qy qz qw");
+  if (with_lidar && !lidar.IsValid(error)) return false;
+  if (!smoke.IsValid(error)) return false;
+  if (!(duration_s >= 0)) return fail("duration: expected >= 0 s");
+  if (!(ground_truth_resolution > 0)) return fail("ground_truth_resolution: expected > 0");
+  if (threads < 1) return fail("threads: expected >= 1");
+  return true;
+}
+
+std::string SimulationSummary::ToString() const {
+  std::ostringstream s;
+  s << radar_frames << " radar frames (" << radar_points << " points), " << lidar_scans
+    << " lidar scans (" << lidar_points << " points) over " << duration_s << " s and "
+    << route_length_m << " m of route, in " << wall_s << " s";
+  return s.str();
+}
+
+SimulationSummary RunSimulation(const TriangleMesh& mesh, const EmbreeScene& scene,
+                                const ConstructionLibrary& library, const SimulationOptions& options,
+                                const std::string& out_dir, Progress* progress) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  std::string error;
+  if (!options.IsValid(&error)) ThrowInputError("simulate", error);
+  const Route route = PlanRoute(mesh, options);
+  const Trajectory& truth = route.truth;
+  if (truth.empty()) ThrowInputError(options.scene_path, "no route could be planned");
+
+  RecordingHeader header;
+  header.scene = options.scene_path;
+  header.seed = options.seed;
+  header.smoke_extinction_per_m =
+      options.smoke.kind == SmokeOptions::Kind::kUniform ? options.smoke.uniform.Extinction() : 0;
+  header.smoke = options.smoke_description;
+  header.mode = options.trajectory.mode;
+  header.source = "millimap simulate";
+  const double radar_rate = 1000.0 / options.radar.frame.period_ms;
+  if (options.with_radar) {
+    header.radar.present = true;
+    header.radar.sensor = "TI AWR1443";
+    header.radar.config = options.radar_config_path;
+    header.radar.rate_hz = radar_rate;
+    header.radar.extrinsic = options.radar_extrinsic;
+  }
+  const std::vector<double> lidar_extrinsic = ExtrinsicOf(options.lidar.mount);
+  if (options.with_lidar) {
+    header.lidar.present = true;
+    header.lidar.sensor = "Velodyne VLP-16";
+    header.lidar.config = options.lidar_config_path;
+    header.lidar.rate_hz = options.lidar.rotation_hz;
+    header.lidar.extrinsic = lidar_extrinsic;
+  }
+  RecordingWriter writer(out_dir, header);
+  AddTrajectoryPoses(truth, route.odom, options.trajectory.pose_rate_hz, &writer);
+  writer.Checkpoint();
+
+  const std::vector<double> radar_times =
+      options.with_radar ? FrameTimes(truth.start_time(), truth.end_time(), radar_rate)
+                         : std::vector<double>{};
+  const std::vector<double> lidar_times =
+      options.with_lidar ? FrameTimes(truth.start_time(), truth.end_time(), options.lidar.rotation_hz)
+                         : std::vector<double>{};
+  if (progress != nullptr) {
+    // Progress counts frames of both sensors.
+  }
+
+  std::unique_ptr<RadarSimulator> radar;
+  if (options.with_radar) {
+    radar = std::make_unique<RadarSimulator>(scene, library, options.radar, options.radar_simulator);
+  }
+  std::unique_ptr<LidarSimulator> lidar;
+  if (options.with_lidar) {
+    lidar = std::make_unique<LidarSimulator>(options.lidar, scene, LidarSurfacesForMesh(mesh, library));
+  }
+  const std::unique_ptr<SmokeField> smoke = CreateSmokeField(options.smoke);
+
+  SimulationSummary summary;
+  summary.duration_s = truth.duration();
+  summary.route_length_m = route.length_m;
+  const size_t batch = kFramesPerBatch * static_cast<size_t>(options.threads);
+  // Radar and lidar frames go through the same batches, interleaved by time.
+  std::vector<RadarFrame> radar_out;
+  std::vector<LidarScan> lidar_out;
+  size_t next_radar = 0, next_lidar = 0;
+  while (next_radar < radar_times.size() || next_lidar < lidar_times.size()) {
+    const double horizon = std::min(
+        next_radar < radar_times.size() ? radar_times[std::min(next_radar + batch, radar_times.size()) - 1] : 1e300,
+        next_lidar < lidar_times.size() ? lidar_times[std::min(next_lidar + batch, lidar_times.size()) - 1] : 1e300);
+    size_t radar_end = next_radar, lidar_end = next_lidar;
+    while (radar_end < radar_times.size() && radar_times[radar_end] <= horizon) ++radar_end;
+    while (lidar_end < lidar_times.size() && lidar_times[lidar_end] <= horizon) ++lidar_end;
+    const size_t n_radar = radar_end - next_radar, n_lidar = lidar_end - next_lidar;
+    radar_out.assign(n_radar, {});
+    lidar_out.assign(n_lidar, {});
+    ParallelFor(0, n_radar + n_lidar, options.threads, [&](size_t job) {
+      if (job < n_radar) {
+        const size_t k = next_radar + job;
+        const double t = radar_times[k];
+        radar_out[job] = radar->Simulate(SensorAt(truth, options.radar_extrinsic, t),
+                                         VelocityAt(truth, options.radar_extrinsic, t),
+                                         FrameSeed(options.seed, kRadarStream, k))
+                             .ToFrame(t);
+      } else {
+        const size_t k = next_lidar + job - n_radar;
+        const double t = lidar_times[k];
+        lidar_out[job - n_radar] = lidar->Scan(SensorAt(truth, lidar_extrinsic, t), *smoke, t,
+                                               FrameSeed(options.seed, kLidarStream, k));
+      }
+      if (progress != nullptr) progress->Advance();
+    });
+    for (const RadarFrame& f : radar_out) {
+      writer.WriteRadar(f);
+      summary.radar_points += f.points.size();
+    }
+    for (const LidarScan& s : lidar_out) {
+      writer.WriteLidar(s);
+      summary.lidar_points += s.points.size();
+    }
+    summary.radar_frames += n_radar;
+    summary.lidar_scans += n_lidar;
+    next_radar = radar_end;
+    next_lidar = lidar_end;
+  }
+  writer.Finish();
+  summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return summary;
+}
+
+}  // namespace millimap

@@ -1,0 +1,68 @@
+#pragma once
+// A simulated run: a trajectory through a scene (robot, hand-held or survey mode), the radar and
+// the lidar sampled along it at their own rates, in smoke, written to a Recording.
+//
+// Frames are computed in parallel, `threads` at a time, each from its own seed stream
+// (Random(seed, stream + frame)), and written in order, so the bytes are the same whatever the
+// thread count, and an interrupted run leaves complete frames and a header that says how many
+// (RecordingWriter checkpoints).
+
+#include <Eigen/Geometry>
+
+#include <cstdint>
+#include <string>
+
+#include "sim/lidar/lidar_config.h"
+#include "sim/radar/radar_config.h"
+#include "sim/radar/radar_simulator.h"
+#include "sim/recording/recording.h"
+#include "sim/scene/construction.h"
+#include "sim/scene/embree_scene.h"
+#include "sim/smoke/smoke_options.h"
+#include "sim/trajectory/trajectory_options.h"
+
+namespace millimap {
+
+class Progress;
+
+struct SimulationOptions {
+  std::string scene_path;             // written into the Recording's header
+  TrajectoryConfig trajectory;        // mode, route, odometry, hand-held, survey
+  bool with_radar = true;
+  RadarConfig radar;
+  RadarSimulatorOptions radar_simulator;
+  std::string radar_config_path;      // for the header
+  // Radar pose in the body frame, x y z qx qy qz qw: on the robot, just below the lidar,
+  // looking forward (milliMap's rig: radar and lidar co-located). Hand-held: at the rig.
+  std::vector<double> radar_extrinsic{0.1, 0, 0.35, 0, 0, 0, 1};
+  bool with_lidar = true;
+  LidarConfig lidar;                  // its `mount` is the lidar's extrinsic
+  std::string lidar_config_path;
+  SmokeOptions smoke;
+  std::string smoke_description = "clear";
+  double duration_s = 0;              // s; 0: the whole route
+  double ground_truth_resolution = 0.05;  // m per cell of the raster the route is planned on
+  int threads = 2;                    // frames computed at once, >= 1
+  uint64_t seed = 0;
+
+  bool IsValid(std::string* error) const;
+};
+
+struct SimulationSummary {
+  size_t radar_frames = 0;
+  size_t lidar_scans = 0;
+  size_t radar_points = 0;
+  size_t lidar_points = 0;
+  double duration_s = 0;       // simulated time
+  double route_length_m = 0;
+  double wall_s = 0;
+  std::string ToString() const;
+};
+
+// Simulates the run into `out_dir` (a new Recording). InputError on bad options or a scene
+// with no reachable route.
+SimulationSummary RunSimulation(const TriangleMesh& mesh, const EmbreeScene& scene,
+                                const ConstructionLibrary& library, const SimulationOptions& options,
+                                const std::string& out_dir, Progress* progress = nullptr);
+
+}  // namespace millimap

@@ -1,0 +1,23 @@
+#pragma once
+// Which motion mode a run uses and the options of each mode (configs/trajectory/*.yaml, parsed
+// by tools/config/trajectory_config.h).
+
+#include <string>
+
+#include "sim/trajectory/coverage_route.h"
+#include "sim/trajectory/pedestrian_dead_reckoning.h"
+#include "sim/trajectory/survey_route.h"
+#include "sim/trajectory/wheel_odometry.h"
+
+namespace millimap {
+
+struct TrajectoryConfig {
+  std::string mode = "robot";     // robot, handheld or survey
+  double pose_rate_hz = 50;       // rate of poses_truth.txt / poses_odom.txt, Hz
+  CoverageOptions robot;          // robot mode route
+  WheelOdometryOptions odometry;  // robot and survey modes
+  HandheldOptions handheld;       // hand-held mode (route + PDR)
+  SurveyOptions survey;           // survey mode (its route options are robot's)
+};
+
+}  // namespace millimap

@@ -1,0 +1,102 @@
+// `millimap simulate --scene S [--radar R] [--lidar L] [--smoke K] [--mode robot|handheld]
+//   [--trajectory T] [--duration SECONDS] [--threads N] --seed N --out RUN`: a run through a
+// scene, radar and lidar along the route, in smoke, written as a Recording (sim/simulation).
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <thread>
+
+#include "sim/core/error.h"
+#include "sim/core/log.h"
+#include "sim/core/progress.h"
+#include "sim/scene/embree_scene.h"
+#include "sim/scene/scene_loader.h"
+#include "sim/simulation/simulation.h"
+#include "tools/commands/commands.h"
+#include "tools/commands/scene_inputs.h"
+#include "tools/config/config_paths.h"
+#include "tools/config/lidar_config.h"
+#include "tools/config/radar_config_loader.h"
+#include "tools/config/smoke_config.h"
+#include "tools/config/trajectory_config.h"
+
+namespace millimap::tools {
+namespace {
+
+struct SimulateFlags {
+  std::string scene, out, constructions;
+  std::string radar = config::BundledConfig("radar/awr1443.yaml");
+  std::string lidar = config::BundledConfig("lidar/vlp16.yaml");
+  std::string trajectory = config::BundledConfig("trajectory/default.yaml");
+  std::string smoke = "clear";
+  std::string mode;  // empty: the trajectory config's
+  double duration_s = 0;
+  int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  uint64_t seed = 0;
+  bool no_radar = false, no_lidar = false, force = false;
+};
+
+void RunSimulate(const SimulateFlags& flags) {
+  namespace fs = std::filesystem;
+  if (fs::exists(flags.out) && !fs::is_empty(flags.out) && !flags.force) {
+    throw InputError(flags.out + ": output folder exists and is not empty (use --force to replace it)");
+  }
+  SimulationOptions options;
+  options.scene_path = flags.scene;
+  options.trajectory = config::LoadTrajectoryConfig(flags.trajectory);
+  if (!flags.mode.empty()) options.trajectory.mode = flags.mode;
+  options.with_radar = !flags.no_radar;
+  options.with_lidar = !flags.no_lidar;
+  if (options.with_radar) options.radar = config::LoadRadarConfig(flags.radar);
+  options.radar_config_path = flags.radar;
+  if (options.with_lidar) options.lidar = config::LoadLidarConfig(flags.lidar);
+  options.lidar_config_path = flags.lidar;
+  options.smoke = config::LoadSmokeSpecOrConfig(flags.smoke);
+  options.smoke_description = flags.smoke;
+  options.duration_s = flags.duration_s;
+  options.threads = flags.threads;
+  options.seed = flags.seed;
+
+  const ConstructionLibrary library = SceneConstructionLibrary(flags.constructions);
+  const TriangleMesh mesh = LoadSceneMesh(flags.scene, library);
+  const auto scene = EmbreeScene::Create(mesh);
+  if (flags.force) fs::remove_all(flags.out);
+  Progress progress("simulate " + flags.out, 0);
+  const SimulationSummary summary = RunSimulation(mesh, *scene, library, options, flags.out, &progress);
+  progress.Finish();
+  MM_LOG_INFO("{}: {}", flags.out, summary.ToString());
+}
+
+}  // namespace
+
+void AddSimulateCommand(CLI::App& app, CommandContext& /*context*/) {
+  CLI::App* cmd = app.add_subcommand(
+      "simulate", "Simulate a run (radar, lidar, trajectory, smoke) through a scene into a Recording");
+  auto flags = std::make_shared<SimulateFlags>();
+  cmd->add_option("--scene", flags->scene, "Scene: floor-plan, mesh-scene or ROS-map YAML")->required();
+  cmd->add_option("--out", flags->out, "Recording folder to write")->required();
+  cmd->add_option("--seed", flags->seed, "Seed of every random draw of the run")->required();
+  cmd->add_option("--radar", flags->radar, "Radar config YAML")->capture_default_str();
+  cmd->add_option("--lidar", flags->lidar, "Lidar config YAML")->capture_default_str();
+  cmd->add_option("--trajectory", flags->trajectory, "Trajectory config YAML")->capture_default_str();
+  cmd->add_option("--smoke", flags->smoke,
+                  "Smoke config YAML, or a bare spec: clear, visibility=V (m), soot=RHO (g/m^3)")
+      ->capture_default_str();
+  cmd->add_option("--mode", flags->mode, "robot or handheld (default: the trajectory config's)")
+      ->check(CLI::IsMember({"robot", "handheld", "survey"}));
+  cmd->add_option("--duration", flags->duration_s, "Simulated seconds (0: the whole route)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_option("--threads", flags->threads, "Frames simulated at once (output is the same)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--constructions", flags->constructions,
+                  "Construction library YAML (default: the bundled configs/constructions.yaml)");
+  cmd->add_flag("--no-radar", flags->no_radar, "Do not simulate the radar");
+  cmd->add_flag("--no-lidar", flags->no_lidar, "Do not simulate the lidar");
+  cmd->add_flag("--force", flags->force, "Replace a non-empty output folder");
+  cmd->callback([flags] { RunSimulate(*flags); });
+}
+
+}  // namespace millimap::tools
