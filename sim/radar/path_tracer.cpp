@@ -25,6 +25,7 @@ struct Branch {
   size_t launch = 0;            // index into the beam grid
   uint32_t element = 0;         // last reflecting element
   SemanticClass semantic_class = SemanticClass::kOther;
+  PathReflection reflection;    // last reflection (for the chirp-wide spectrum)
   uint64_t surfaces = 0;        // hash of the sequence of surfaces met (dedupes captures)
   // Element whose solid the ray is crossing after a transmission: the transfer matrix already
   // covers the whole construction, so its far face is passed without a second interaction.
@@ -146,6 +147,7 @@ std::vector<RadarPath> RadarPathTracer::Trace(const Eigen::Isometry3d& sensor_to
             c.path.bounces = b.reflections;
             c.path.last_element = b.element;
             c.path.last_class = b.semantic_class;
+            c.path.last_reflection = b.reflection;
             finish_path(c.path, b, -b.direction);
             auto [it, inserted] = captures.emplace(b.surfaces, c);
             if (!inserted && miss < it->second.miss) it->second = c;
@@ -177,6 +179,8 @@ std::vector<RadarPath> RadarPathTracer::Trace(const Eigen::Isometry3d& sensor_to
       const double rho = RoughnessSpecularFactor(construction.roughness_rms_m, frequency_hz_, std::acos(cos_i));
       const double length = b.length + hit.distance;
       const Eigen::Vector3d reflected = b.direction - 2 * b.direction.dot(n) * n;
+      const PathReflection reflection{static_cast<int32_t>(hit.construction), std::acos(cos_i),
+                                      te, r};
 
       if (b.reflections < options_.max_bounces) {
         // Diffuse return toward the receiver, if it lies in front of the surface.
@@ -194,6 +198,7 @@ std::vector<RadarPath> RadarPathTracer::Trace(const Eigen::Isometry3d& sensor_to
             p.bounces = b.reflections + 1;
             p.last_element = hit.element;
             p.last_class = hit.semantic_class;
+            p.last_reflection = reflection;
             finish_path(p, b, -u_hat);
             diffuse.push_back(p);
             Ray shadow;
@@ -214,6 +219,7 @@ std::vector<RadarPath> RadarPathTracer::Trace(const Eigen::Isometry3d& sensor_to
           child.interactions = b.interactions + 1;
           child.element = hit.element;
           child.semantic_class = hit.semantic_class;
+          child.reflection = reflection;
           child.inside_element = -1;
           child.surfaces = MixSurface(b.surfaces, hit.element, n, x, false);
           next.push_back(child);

@@ -23,6 +23,16 @@
 
 namespace millimap {
 
+// The last reflection of a path at the carrier, so a consumer can re-evaluate the layered
+// construction's reflection at other frequencies of the chirp (range_profile_simulator.h):
+// r = te_share R_TE(theta) + (1 - te_share) R_TM(theta) is the factor the tracer put in `gain`.
+struct PathReflection {
+  int32_t construction = -1;           // TriangleMesh::construction_names index; -1: none known
+  double incidence_rad = 0;            // angle of incidence at that surface, rad
+  double te_share = 1;                 // share of the field in TE (s) polarisation, [0, 1]
+  std::complex<double> coefficient{1, 0};  // r at the carrier, as applied to `gain`
+};
+
 struct RadarPath {
   double length_m = 0;                       // total length TX -> ... -> RX, m
   Eigen::Vector3d departure{1, 0, 0};        // unit vector leaving the TX
@@ -32,6 +42,7 @@ struct RadarPath {
   int bounces = 1;                           // surface interactions on the way (1 = direct echo)
   uint32_t last_element = 0;                 // element index (TriangleMesh::element_ids) last touched
   SemanticClass last_class = SemanticClass::kOther;
+  PathReflection last_reflection;            // the last reflecting surface's coefficient
 
   std::string ToString() const;
 };

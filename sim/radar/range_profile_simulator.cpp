@@ -1,0 +1,130 @@
+#include "sim/radar/range_profile_simulator.h"
+
+#include <cmath>
+
+#include "sim/core/error.h"
+#include "sim/radar/if_synthesis.h"
+#include "sim/radar/range_doppler.h"
+
+namespace millimap {
+namespace {
+
+RadarConfig OneChirpPerChannel(RadarConfig config) {
+  config.frame.loops = 1;
+  return config;
+}
+
+std::vector<ConstructionResponse> ResponsesOf(const EmbreeScene& scene,
+                                              const ConstructionLibrary& library,
+                                              const std::vector<double>& frequencies) {
+  std::vector<ConstructionResponse> out;
+  for (const std::string& name : scene.mesh().construction_names) {
+    out.emplace_back(library.Require(name, "range profile"), frequencies);
+  }
+  return out;
+}
+
+}  // namespace
+
+bool RangeProfileOptions::IsValid(std::string* error) const {
+  if (!tracer.IsValid(error)) {
+    if (error != nullptr) *error = "tracer." + *error;
+    return false;
+  }
+  return true;
+}
+
+RangeProfileSimulator::RangeProfileSimulator(const EmbreeScene& scene,
+                                             const ConstructionLibrary& library,
+                                             const RadarConfig& config,
+                                             const RangeProfileOptions& options)
+    : config_(OneChirpPerChannel(config)),
+      options_(options),
+      tracer_(scene, library, config.CenterFrequencyHz(), options.tracer),
+      fft_(config.RangeFftSize()),
+      window_(HannWindow(config.profile.adc_samples)) {
+  std::string error;
+  if (!config.IsValid(&error)) ThrowInputError("radar config", error);
+  if (!options_.IsValid(&error)) ThrowInputError("range profile", error);
+  // f_n = f0 + S (t_adc_start + n / fs): the chirp's frequency when sample n is taken.
+  const int samples = config_.profile.adc_samples;
+  const double f0 = config_.profile.start_frequency_ghz * 1e9;
+  const double t0 = config_.profile.adc_start_time_us * 1e-6;
+  frequencies_.resize(samples);
+  for (int n = 0; n < samples; ++n) {
+    frequencies_[n] = f0 + config_.SlopeHzPerS() * (t0 + n / config_.SampleRateHz());
+  }
+  responses_ = ResponsesOf(scene, library, frequencies_);
+}
+
+bool RangeProfileSimulator::SpectralFactor(const RadarPath& path,
+                                           std::vector<std::complex<double>>* h,
+                                           std::vector<std::complex<double>>* scratch) const {
+  const PathReflection& last = path.last_reflection;
+  if (!options_.spectral || last.construction < 0 ||
+      static_cast<size_t>(last.construction) >= responses_.size()) {
+    return false;
+  }
+  // The tracer applied r(f_c); a coefficient this small carries no usable spectrum shape and
+  // its path no power worth a ratio.
+  if (std::abs(last.coefficient) < 1e-9) return false;
+  const ConstructionResponse& response = responses_[last.construction];
+  response.Reflection(last.incidence_rad, Polarization::kTE, h);
+  response.Reflection(last.incidence_rad, Polarization::kTM, scratch);
+  const std::complex<double> inverse = 1.0 / last.coefficient;
+  for (size_t n = 0; n < h->size(); ++n) {
+    (*h)[n] = (last.te_share * (*h)[n] + (1 - last.te_share) * (*scratch)[n]) * inverse;
+  }
+  return true;
+}
+
+std::vector<float> RangeProfileSimulator::ProfileOfPaths(const std::vector<RadarPath>& paths,
+                                                         uint64_t seed) const {
+  const std::vector<VirtualChannel> channels = VirtualChannels(config_);
+  const int num_channels = static_cast<int>(channels.size());
+  const int samples = config_.profile.adc_samples;
+  AdcCube adc(num_channels, 1, samples);
+  std::vector<std::complex<float>> phasors(num_channels);
+  std::vector<std::complex<double>> h, scratch, tone(samples);
+  for (const RadarPath& path : paths) {
+    // A_v (loops = 1: one value per channel) and the beat cycles per sample (if_synthesis.h).
+    const double cycles = ComputePathPhasor(config_, channels, path, phasors.data());
+    // exp(j 2 pi c n) by recurrence in double, times H(f_n) where the path has a spectrum.
+    const std::complex<double> step = std::polar(1.0, 2 * M_PI * cycles);
+    std::complex<double> z(1, 0);
+    for (int n = 0; n < samples; ++n, z *= step) tone[n] = z;
+    if (SpectralFactor(path, &h, &scratch)) {
+      for (int n = 0; n < samples; ++n) tone[n] *= h[n];
+    }
+    for (int v = 0; v < num_channels; ++v) {
+      const std::complex<double> a(phasors[v]);
+      std::complex<float>* x = &adc.at(v, 0, 0);
+      for (int n = 0; n < samples; ++n) x[n] += std::complex<float>(a * tone[n]);
+    }
+  }
+  if (options_.thermal_noise) AddThermalNoise(config_, seed, &adc);
+
+  // Windowed, zero-padded range FFT per channel; mean magnitude over the channels, in dB.
+  const int bins = fft_.size();
+  std::vector<double> sum(bins, 0.0);
+  std::vector<std::complex<float>> line(bins);
+  for (int v = 0; v < num_channels; ++v) {
+    std::fill(line.begin(), line.end(), std::complex<float>(0, 0));
+    const std::complex<float>* x = &adc.at(v, 0, 0);
+    for (int n = 0; n < samples; ++n) line[n] = x[n] * window_[n];
+    fft_.Forward(line.data());
+    for (int k = 0; k < bins; ++k) sum[k] += std::abs(line[k]);
+  }
+  std::vector<float> profile(bins);
+  for (int k = 0; k < bins; ++k) {
+    profile[k] = static_cast<float>(20 * std::log10(sum[k] / num_channels + 1e-30));
+  }
+  return profile;
+}
+
+std::vector<float> RangeProfileSimulator::Profile(const Eigen::Isometry3d& world_T_sensor,
+                                                  uint64_t seed) const {
+  return ProfileOfPaths(tracer_.Trace(world_T_sensor, Eigen::Vector3d::Zero()), seed);
+}
+
+}  // namespace millimap
