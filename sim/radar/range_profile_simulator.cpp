@@ -71,9 +71,13 @@ bool RangeProfileSimulator::SpectralFactor(const RadarPath& path,
   const ConstructionResponse& response = responses_[last.construction];
   response.Reflection(last.incidence_rad, Polarization::kTE, h);
   response.Reflection(last.incidence_rad, Polarization::kTM, scratch);
+  // layered_slab.h works in exp(+j omega t), where a delay dt is exp(-j 2 pi f dt); the beat
+  // signal is TX times the conjugate of RX (dechirp), where a delay turns the phase forward
+  // (+(f0 + S t0) tau in if_synthesis.h). So R enters the IF as its conjugate:
+  // H(f_n) = conj(R(f_n) / r(f_c)), which is 1 at the carrier.
   const std::complex<double> inverse = 1.0 / last.coefficient;
   for (size_t n = 0; n < h->size(); ++n) {
-    (*h)[n] = (last.te_share * (*h)[n] + (1 - last.te_share) * (*scratch)[n]) * inverse;
+    (*h)[n] = std::conj((last.te_share * (*h)[n] + (1 - last.te_share) * (*scratch)[n]) * inverse);
   }
   return true;
 }

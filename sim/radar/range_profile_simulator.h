@@ -9,11 +9,12 @@
 // instantaneous frequency of the chirp at that sample (TI, "Introduction to mmWave sensing")
 //   f_n = f0 + S (t_adc_start + n / fs),
 // a path's sample becomes
-//   x_v[n] = A_v exp(j 2 pi c n) H(f_n),   H(f_n) = R(f_n, theta) / R(f_c, theta),
+//   x_v[n] = A_v exp(j 2 pi c n) H(f_n),   H(f_n) = conj(R(f_n, theta) / R(f_c, theta)),
 // A_v and c the channel phasor and beat cycles per sample of ComputePathPhasor, R the
 // transfer-matrix reflection of the path's LAST reflecting construction (ConstructionResponse,
 // precomputed on the f_n grid once per construction), mixed over TE/TM as the tracer mixed it.
-// Approximations (documented): only the last reflecting surface's spectrum is applied (for the
+// (conj: the slab's exp(+j omega t) convention against the dechirped IF, where a delay turns the
+// phase forward; see SpectralFactor.) Approximations (documented): only the last reflecting surface's spectrum is applied (for the
 // direct echo that a surveyed surface gives, the only one); earlier reflections, transmissions
 // and the roughness factor keep their carrier values; the echo's extra group delay inside a
 // construction comes from R(f)'s phase slope, so it is exact for the last surface.
