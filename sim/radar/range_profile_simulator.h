@@ -45,6 +45,25 @@ struct RangeProfileOptions {
   PathTracerOptions tracer;    // how paths are found
   bool spectral = true;        // apply each path's reflection spectrum (false: carrier gain only)
   bool thermal_noise = true;   // add the receiver's thermal noise before the FFT
+  // Cost gates, relative to the thermal noise of one range bin (rms, after the window), on a
+  // path's peak bin amplitude |A| sum w (carrier gain):
+  // dB: paths below this get the carrier gain only: their internal echoes (weaker than the
+  // front echo unless R(f_c) sits in a notch) stay far under the floor.
+  double spectral_min_snr_db = -20.0;
+  // dB: paths below this are left out when thermal noise is on (as the signal chain does, 40 dB
+  // under the floor: nothing they add can be seen).
+  double min_path_snr_db = -40.0;
+  // dB: paths more than this below the frame's strongest path also get the carrier gain only
+  // (their internal echoes lie under the strongest echoes' sidelobes and skirts in most bins).
+  // The cost gate that matters in a room: most of its thousands of diffuse paths fall here.
+  double spectral_dynamic_range_db = 40.0;
+  // dB: paths within this of the strongest get R(f_n) computed exactly at their incidence; the
+  // weaker ones (thousands of diffuse returns) take it from a per-construction table at the
+  // nearest tabulated incidence angle (step below; the phase of a gap of depth d swings by
+  // 2 k d sin(theta) per rad, 0.15 rad per 0.05 deg of error for a 75 mm cavity at 45 deg,
+  // zero at normal incidence).
+  double exact_spectral_range_db = 10.0;
+  double spectral_table_step_deg = 0.1;  // deg; table memory 8 bytes x 2 pol x samples per step
 
   bool IsValid(std::string* error) const;
 };
@@ -73,7 +92,8 @@ class RangeProfileSimulator {
 
  private:
   // H(f_n) of `path` into `h` (num samples); false when the path carries no spectrum.
-  bool SpectralFactor(const RadarPath& path, std::vector<std::complex<double>>* h,
+  // `exact`: evaluate the transfer matrix at the path's incidence, else use the table.
+  bool SpectralFactor(const RadarPath& path, bool exact, std::vector<std::complex<double>>* h,
                       std::vector<std::complex<double>>* scratch) const;
 
   RadarConfig config_;         // frame.loops = 1: one chirp per channel
@@ -81,8 +101,13 @@ class RangeProfileSimulator {
   RadarPathTracer tracer_;
   std::vector<double> frequencies_;
   std::vector<ConstructionResponse> responses_;  // by TriangleMesh construction index
+  int table_angles_ = 0;
+  // [construction][angle][pol TE, TM][sample]: R(f_n) at angle i * step
+  std::vector<std::vector<std::complex<float>>> tables_;
   Fft fft_;
   std::vector<float> window_;
+  double window_sum_ = 0;          // sum w: a tone's peak bin gain
+  double bin_noise_amplitude_ = 0; // rms thermal noise of one bin, sqrt(W) at the ADC
 };
 
 }  // namespace millimap
