@@ -18,7 +18,7 @@ constexpr double kBin = 0.040854;
 // A sensor at the origin looking along +x at a slab whose front face is at x = `front`, 2 m wide
 // and high, built of `construction`. Returns the profile (noise from `seed`).
 std::vector<float> SlabProfile(const Construction& construction, float front, uint64_t seed,
-                               bool spectral = true) {
+                               bool spectral = true, double exact_range_db = 10) {
   TriangleMesh mesh;
   const float depth = std::max(0.01f, static_cast<float>(construction.TotalThickness()));
   testing::AddBox({front, -1, -1}, {front + depth, 1, 1}, construction.name, "slab",
@@ -29,6 +29,7 @@ std::vector<float> SlabProfile(const Construction& construction, float front, ui
   RangeProfileOptions options;
   options.tracer.beam.spacing_deg = 1.0;
   options.spectral = spectral;
+  options.exact_spectral_range_db = exact_range_db;
   const RangeProfileSimulator simulator(*scene, library, RadarConfig{}, options);
   EXPECT_NEAR(simulator.range_bin_m(), kBin, 1e-5);
   return simulator.Profile(Eigen::Isometry3d::Identity(), seed);
@@ -131,6 +132,25 @@ TEST(RangeProfileSimulator, GlassAndStudWallSoisDifferInShape) {
   // (Measured: noise 0.4 dB, in the SOI's first bin near the floor; shape 19.6 dB.)
   EXPECT_GT(shape, 3.0f);
   EXPECT_GT(shape, 5 * noise);
+}
+
+TEST(RangeProfileSimulator, TabulatedSpectraMatchExactOnesSlow) {
+  // A rough stud wall 0.6 m ahead, slightly turned: its many diffuse paths (incidence up to the
+  // beam's edge) take R(f_n) from the 0.1-degree table, or all exactly (range 300 dB). Where
+  // the profile stands 10 dB above the floor they agree to 1 dB. (3 s: every path exact.)
+  Construction stud = Make("stud_wall", SemanticClass::kWall,
+                           {{"plasterboard", 0.0125}, {"air", 0.075}, {"plasterboard", 0.0125}});
+  stud.roughness_rms_m = 0.0008;
+  const auto tabulated = SlabProfile(stud, 0.6f, 8, true, 0);
+  const auto exact = SlabProfile(stud, 0.6f, 8, true, 300);
+  const float floor = exact[200];  // 8.2 m: no path is that long, the thermal floor
+  int compared = 0;
+  for (int k = 0; k < 100; ++k) {
+    if (exact[k] < floor + 10) continue;
+    EXPECT_NEAR(tabulated[k], exact[k], 1.0) << "bin " << k;
+    ++compared;
+  }
+  EXPECT_GT(compared, 5);
 }
 
 TEST(RangeProfileSimulator, SameSeedSameProfile) {
