@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <unistd.h>
+
 #include <filesystem>
 #include <string>
 
@@ -20,7 +22,10 @@ namespace fs = std::filesystem;
 class DatasetCli : public ::testing::Test {
  protected:
   void SetUp() override {
-    root_ = fs::temp_directory_path() / "millimap_e2e_dataset";
+    // One folder per test and process: ctest runs these tests in parallel.
+    root_ = fs::temp_directory_path() /
+            ("millimap_e2e_dataset_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
+             "_" + std::to_string(::getpid()));
     fs::remove_all(root_);
     fs::create_directories(root_);
     run_ = (root_ / "run_a").string();
@@ -28,6 +33,7 @@ class DatasetCli : public ::testing::Test {
     SaveRosMap((root_ / "truth.yaml").string(),
                mapping::BoxRoomRaster(mapping::testing::SyntheticRunOptions().room, 0.1), "png");
   }
+  void TearDown() override { fs::remove_all(root_); }
   std::string Path(const std::string& name) const { return (root_ / name).string(); }
   fs::path root_;
   std::string run_;
