@@ -40,6 +40,9 @@ int main(int argc, char** argv) {
   tools::AddSceneImportMeshCommand(app, context);
   tools::AddMapCommand(app, context);
   tools::AddDatasetCommand(app, context);
+  tools::AddRadarFrameCommand(app, context);
+  tools::AddBenchRadarCommand(app, context);
+  tools::AddRadarStatsCommand(app, context);
 
   try {
     app.parse(argc, argv);

@@ -121,7 +121,10 @@ std::vector<RadarPath> RadarPathTracer::Trace(const Eigen::Isometry3d& sensor_to
       rays[i].t_far = static_cast<float>(options_.max_range_m);
     }
     scene_.Intersect(rays, &hits);
-    if (stats != nullptr) stats->rays_intersected += rays.size();
+    if (stats != nullptr) {
+      stats->rays_intersected += rays.size();
+      if (stats->ray_log != nullptr) stats->ray_log->intersect_batches.push_back(rays);
+    }
 
     next.clear();
     diffuse.clear();
@@ -235,7 +238,10 @@ std::vector<RadarPath> RadarPathTracer::Trace(const Eigen::Isometry3d& sensor_to
     }
     if (!shadow_rays.empty()) {
       scene_.Occluded(shadow_rays, &occluded);
-      if (stats != nullptr) stats->rays_occluded += shadow_rays.size();
+      if (stats != nullptr) {
+        stats->rays_occluded += shadow_rays.size();
+        if (stats->ray_log != nullptr) stats->ray_log->occluded_batches.push_back(shadow_rays);
+      }
       for (size_t i = 0; i < diffuse.size(); ++i) {
         if (!occluded[i]) paths.push_back(diffuse[i]);
       }

@@ -44,11 +44,19 @@ struct PathTracerOptions {
   bool IsValid(std::string* error) const;
 };
 
+// The Embree queries of a trace, batch by batch as the tracer issued them: the benchmark replays
+// them through bare EmbreeScene batch calls to weigh the tracer's own logic.
+struct RayLog {
+  std::vector<std::vector<Ray>> intersect_batches;  // closest-hit batches, in order
+  std::vector<std::vector<Ray>> occluded_batches;   // occlusion batches, in order
+};
+
 // How a frame's tracing went, for the benchmark's time split.
 struct PathTracerStats {
   size_t rays_intersected = 0;  // Embree closest-hit queries
   size_t rays_occluded = 0;     // Embree occlusion queries
   size_t paths = 0;
+  RayLog* ray_log = nullptr;    // when set, every batch is appended to it
 };
 
 class RadarPathTracer {

@@ -1,20 +1,11 @@
 #include "sim/radar/radar_simulator.h"
 
-#include <ctime>
+#include <cmath>
 
 #include "sim/core/error.h"
+#include "sim/core/thread_cpu_time.h"
 
 namespace millimap {
-namespace {
-
-double ThreadSeconds() {
-  timespec t;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
-
-}  // namespace
-
 bool RadarSimulatorOptions::IsValid(std::string* error) const {
   if (!tracer.IsValid(error)) return false;
   if (!(ghost_distance_m > 0)) {
@@ -36,18 +27,19 @@ RadarSimulator::RadarSimulator(const EmbreeScene& scene, const ConstructionLibra
 
 RadarDetections RadarSimulator::Simulate(const Eigen::Isometry3d& world_T_sensor,
                                          const Eigen::Vector3d& velocity_world, uint64_t seed,
-                                         RadarTiming* timing) const {
-  const double t0 = ThreadSeconds();
-  const std::vector<RadarPath> paths = tracer_.Trace(world_T_sensor, velocity_world);
-  const double t1 = ThreadSeconds();
+                                         RadarTiming* timing, double time_s) const {
+  const double t0 = ThreadCpuSeconds();
+  std::vector<RadarPath> paths = tracer_.Trace(world_T_sensor, velocity_world);
+  AttenuateInSmoke(world_T_sensor, time_s, &paths);
+  const double t1 = ThreadCpuSeconds();
   RadarDetections detections = chain_.ProcessFrame(paths, seed);
-  const double t2 = ThreadSeconds();
+  const double t2 = ThreadCpuSeconds();
   const float radius = static_cast<float>(options_.ghost_distance_m);
   for (RadarPoint& p : detections.points) {
     const Eigen::Vector3d world = world_T_sensor * Eigen::Vector3d(p.x, p.y, p.z);
     p.is_ghost = surfaces_.Distance(world.cast<float>(), radius) >= radius;
   }
-  const double t3 = ThreadSeconds();
+  const double t3 = ThreadCpuSeconds();
   if (timing != nullptr) {
     timing->tracing_s += t1 - t0;
     timing->signal_s += t2 - t1;
@@ -56,6 +48,26 @@ RadarDetections RadarSimulator::Simulate(const Eigen::Isometry3d& world_T_sensor
     timing->paths += paths.size();
   }
   return detections;
+}
+
+void RadarSimulator::SetSmoke(const SmokeField* smoke, const RadarSmokeOptions& options) {
+  std::string error;
+  if (!options.IsValid(&error)) ThrowInputError("radar smoke", error);
+  smoke_ = smoke;
+  radar_per_optical_ = RadarPerOpticalExtinction(tracer_.wavelength_m(), options);
+}
+
+void RadarSimulator::AttenuateInSmoke(const Eigen::Isometry3d& world_T_sensor, double time_s,
+                                      std::vector<RadarPath>* paths) const {
+  if (smoke_ == nullptr || smoke_->IsClear(time_s)) return;
+  const Eigen::Vector3d sensor = world_T_sensor.translation();
+  for (RadarPath& path : *paths) {
+    const Eigen::Vector3d far =
+        sensor + (0.5 * path.length_m) * (world_T_sensor.linear() * path.arrival);
+    // Out and back along the arrival leg: tau_radar = 2 ratio tau_opt; amplitude exp(-tau / 2).
+    const double tau_radar = 2 * radar_per_optical_ * smoke_->OpticalDepth(sensor, far, time_s);
+    path.gain *= std::exp(-0.5 * tau_radar);
+  }
 }
 
 }  // namespace millimap

@@ -3,6 +3,13 @@
 // (radar_signal_chain.h), with each point then labelled a ghost when no surface of the scene
 // lies within `ghost_distance_m` of it (sim/scene/surface_distance.h). Ghosts are never added:
 // they are the detections that multi-bounce paths leave where nothing is.
+// Smoke (SetSmoke): each path's amplitude gain is scaled by exp(-tau_radar / 2), tau_radar the
+// radar's power optical depth along the path (radar_smoke_attenuation.h: soot absorbs and
+// scatters at 77 GHz in the Rayleigh regime, ~1e-3 of its optical extinction per unit length or
+// less). The tracer does not keep each path's segments, so the path is approximated by its
+// arrival leg: out and back along the arrival direction to half the path length, i.e.
+// tau_radar = 2 * ratio * tau_optical(sensor, sensor + (L / 2) arrival). Exact for direct
+// echoes; for multipath it samples the smoke along the leg where the ghost appears.
 
 #include <Eigen/Geometry>
 
@@ -13,7 +20,9 @@
 #include "sim/radar/radar_config.h"
 #include "sim/radar/radar_detections.h"
 #include "sim/radar/radar_signal_chain.h"
+#include "sim/radar/radar_smoke_attenuation.h"
 #include "sim/scene/surface_distance.h"
+#include "sim/smoke/smoke_field.h"
 
 namespace millimap {
 
@@ -43,9 +52,17 @@ class RadarSimulator {
 
   // The detections of one frame of a radar at `world_T_sensor` moving at `velocity_world`;
   // thermal noise from `seed`. Thread-safe; `timing` (may be null) is not shared across threads.
+  // `time_s`: the time at which the smoke field (if any) is sampled.
   RadarDetections Simulate(const Eigen::Isometry3d& world_T_sensor,
                            const Eigen::Vector3d& velocity_world, uint64_t seed,
-                           RadarTiming* timing = nullptr) const;
+                           RadarTiming* timing = nullptr, double time_s = 0) const;
+
+  // Smoke the radar sees through (null: clear air, the default); must outlive the simulator.
+  // Throws InputError on invalid `options`.
+  void SetSmoke(const SmokeField* smoke, const RadarSmokeOptions& options = {});
+  // Scales each path's gain by its smoke transmission (see the top of this file).
+  void AttenuateInSmoke(const Eigen::Isometry3d& world_T_sensor, double time_s,
+                        std::vector<RadarPath>* paths) const;
 
   const RadarPathTracer& tracer() const { return tracer_; }
   const RadarSignalChain& chain() const { return chain_; }
@@ -55,6 +72,8 @@ class RadarSimulator {
   RadarPathTracer tracer_;
   RadarSignalChain chain_;
   SurfaceDistance surfaces_;
+  const SmokeField* smoke_ = nullptr;
+  double radar_per_optical_ = 0;  // alpha_radar / alpha_optical
 };
 
 }  // namespace millimap

@@ -30,5 +30,8 @@ void AddRadarImportCfgCommand(CLI::App& app, CommandContext& context);
 void AddSceneImportMeshCommand(CLI::App& app, CommandContext& context);
 void AddMapCommand(CLI::App& app, CommandContext& context);
 void AddDatasetCommand(CLI::App& app, CommandContext& context);
+void AddRadarFrameCommand(CLI::App& app, CommandContext& context);
+void AddBenchRadarCommand(CLI::App& app, CommandContext& context);
+void AddRadarStatsCommand(CLI::App& app, CommandContext& context);
 
 }  // namespace millimap::tools

@@ -1,0 +1,174 @@
+#include "sim/radar/radar_bench.h"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "sim/core/error.h"
+#include "sim/core/thread_cpu_time.h"
+#include "sim/scene/embree_scene.h"
+#include "sim/scene/extrude.h"
+#include "sim/scene/generator/building_generator.h"
+
+namespace millimap {
+
+bool RadarBenchOptions::IsValid(std::string* error) const {
+  auto fail = [error](const char* what) {
+    if (error != nullptr) *error = what;
+    return false;
+  };
+  if (!radar.IsValid(error)) return false;
+  if (!simulator.IsValid(error)) return false;
+  if (frames < 1) return fail("frames: expected >= 1");
+  if (tiles < 1 || tiles > 4) return fail("tiles: expected 1 to 4");
+  if (!(height_m > 0)) return fail("height_m: expected > 0");
+  return true;
+}
+
+TriangleMesh RadarBenchScene(const RadarBenchOptions& options, const ConstructionLibrary& library,
+                             int count, std::vector<Eigen::Isometry3d>* poses, double* area_m2) {
+  GeneratorOptions generator;
+  generator.style = BuildingStyle::kOffice;
+  generator.floors = options.tiles;
+  generator.seed = options.building_seed;
+  const std::vector<GeneratedFloor> floors = GenerateBuildingFloors(generator);
+  TriangleMesh scene;
+  std::vector<CmRect> corridors;  // in the scene frame, cm
+  std::vector<Eigen::Vector2d> offsets;
+  double area = 0;
+  for (size_t i = 0; i < floors.size(); ++i) {
+    const CmRect& interior = floors[i].layout.interior;
+    // 2 x 2 grid; 1 m between the outer walls' centre lines and the next tile.
+    const int dx = (i % 2 == 1) ? interior.Width() + 100 : 0;
+    const int dy = (i >= 2) ? interior.Height() + 100 : 0;
+    TriangleMesh mesh = ExtrudeFloorPlan(floors[i].plan, library);
+    const Eigen::Vector3f shift(Metres(dx), Metres(dy), 0);
+    for (Eigen::Vector3f& v : mesh.vertices) v += shift;
+    scene.Append(mesh);
+    area += floors[i].layout.SpaceAreaM2();
+    for (const Space& space : floors[i].layout.spaces) {
+      if (space.kind != SpaceKind::kCorridor) continue;
+      CmRect r = space.rect;
+      r.x0 += dx, r.x1 += dx, r.y0 += dy, r.y1 += dy;
+      corridors.push_back(r);
+    }
+  }
+  if (area_m2 != nullptr) *area_m2 = area;
+  if (poses != nullptr) {
+    RequireInput(!corridors.empty(), "radar bench", "the generated office has no corridors");
+    poses->clear();
+    const int per_corridor = (count + static_cast<int>(corridors.size()) - 1) /
+                             static_cast<int>(corridors.size());
+    for (int i = 0; i < count; ++i) {
+      const CmRect& r = corridors[i % corridors.size()];
+      const int k = i / static_cast<int>(corridors.size());
+      const double f = 0.15 + 0.7 * (k + 0.5) / per_corridor;  // along the corridor
+      const bool along_x = r.Width() >= r.Height();
+      const double x = along_x ? Metres(r.x0) + f * Metres(r.Width()) : 0.5 * Metres(r.x0 + r.x1);
+      const double y = along_x ? 0.5 * Metres(r.y0 + r.y1) : Metres(r.y0) + f * Metres(r.Height());
+      const double yaw = (along_x ? 0.0 : M_PI / 2) + (i % 2 == 1 ? M_PI : 0.0);
+      Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+      pose.translation() = Eigen::Vector3d(x, y, options.height_m);
+      pose.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      poses->push_back(pose);
+    }
+  }
+  return scene;
+}
+
+RadarBenchResult BenchRadar(const RadarBenchOptions& options, const ConstructionLibrary& library) {
+  std::string error;
+  RequireInput(options.IsValid(&error), "radar bench options", error);
+  RadarBenchResult result;
+  std::vector<Eigen::Isometry3d> poses;
+  const TriangleMesh mesh =
+      RadarBenchScene(options, library, options.frames, &poses, &result.floor_area_m2);
+  result.triangles = mesh.num_triangles();
+  const auto scene = EmbreeScene::Create(mesh);
+  const RadarSimulator simulator(*scene, library, options.radar, options.simulator);
+  const double speed = 1.0;  // m/s along the sensor's x axis
+
+  // Pass 1, the figure: whole frames as the simulator runs them.
+  RadarTiming timing;
+  size_t points = 0;
+  for (size_t i = 0; i < poses.size(); ++i) {
+    const Eigen::Vector3d velocity = poses[i].linear() * Eigen::Vector3d(speed, 0, 0);
+    points += simulator.Simulate(poses[i], velocity, options.seed + i, &timing).points.size();
+  }
+  const double frame_s = timing.tracing_s + timing.signal_s + timing.labelling_s;
+
+  // Pass 2, the split of the signal chain and the rays the tracer issued.
+  double synthesis_s = 0, process_s = 0, bare_s = 0;
+  PathTracerStats stats;
+  for (size_t i = 0; i < poses.size(); ++i) {
+    const Eigen::Vector3d velocity = poses[i].linear() * Eigen::Vector3d(speed, 0, 0);
+    RayLog log;
+    stats.ray_log = &log;
+    const std::vector<RadarPath> paths = simulator.tracer().Trace(poses[i], velocity, &stats);
+    const double t0 = ThreadCpuSeconds();
+    RangeDopplerCube cube = simulator.chain().SynthesizeRangeCube(paths, options.seed + i);
+    const double t1 = ThreadCpuSeconds();
+    const RadarDetections detections = simulator.chain().ProcessRangeCube(std::move(cube), paths);
+    const double t2 = ThreadCpuSeconds();
+    synthesis_s += t1 - t0;
+    process_s += t2 - t1;
+    // Bare Embree: the same batches, nothing else.
+    std::vector<RayHit> hits;
+    std::vector<uint8_t> occluded;
+    const double t3 = ThreadCpuSeconds();
+    for (const std::vector<Ray>& batch : log.intersect_batches) scene->Intersect(batch, &hits);
+    for (const std::vector<Ray>& batch : log.occluded_batches) scene->Occluded(batch, &occluded);
+    bare_s += ThreadCpuSeconds() - t3;
+    (void)detections;
+  }
+
+  const double n = static_cast<double>(poses.size());
+  result.frames = static_cast<int>(poses.size());
+  result.frames_per_s_one_core = frame_s > 0 ? n / frame_s : 0;
+  result.tracing_ms = 1e3 * timing.tracing_s / n;
+  // The simulator times synthesis and processing together; pass 2 apportions that total.
+  const double chain_s = synthesis_s + process_s;
+  const double share = chain_s > 0 ? synthesis_s / chain_s : 0;
+  result.synthesis_ms = 1e3 * timing.signal_s * share / n;
+  result.fft_cfar_ms = 1e3 * timing.signal_s * (1 - share) / n;
+  result.labelling_ms = 1e3 * timing.labelling_s / n;
+  result.bare_embree_ms = 1e3 * bare_s / n;
+  result.ratio_to_bare_embree = bare_s > 0 ? frame_s / bare_s : 0;
+  result.rays_intersected_per_frame = static_cast<double>(stats.rays_intersected) / n;
+  result.rays_occluded_per_frame = static_cast<double>(stats.rays_occluded) / n;
+  result.paths_per_frame = static_cast<double>(timing.paths) / n;
+  result.points_per_frame = static_cast<double>(points) / n;
+  return result;
+}
+
+std::string RadarBenchResult::ToString() const {
+  std::ostringstream s;
+  s << "radar bench: " << frames << " frames in a generated office of " << floor_area_m2
+    << " m^2 (" << triangles << " triangles)\n"
+    << "frames/s (one core) " << frames_per_s_one_core << "\n"
+    << "per frame, ms: tracing " << tracing_ms << ", synthesis " << synthesis_ms
+    << ", FFT+CFAR+angles " << fft_cfar_ms << ", ghost labels " << labelling_ms << "\n"
+    << "bare Embree " << bare_embree_ms << " ms/frame; ratio frame / bare Embree "
+    << ratio_to_bare_embree << "\n"
+    << "per frame: " << rays_intersected_per_frame << " intersect + " << rays_occluded_per_frame
+    << " occluded rays, " << paths_per_frame << " paths, " << points_per_frame << " points";
+  return s.str();
+}
+
+std::string RadarBenchResult::ToJson() const {
+  char buffer[1024];
+  std::snprintf(buffer, sizeof(buffer),
+                "{\"frames\": %d, \"floor_area_m2\": %.1f, \"triangles\": %zu, "
+                "\"frames_per_s_one_core\": %.3f, \"tracing_ms\": %.4f, \"synthesis_ms\": %.4f, "
+                "\"fft_cfar_ms\": %.4f, \"labelling_ms\": %.4f, \"bare_embree_ms\": %.4f, "
+                "\"ratio_to_bare_embree\": %.3f, \"rays_intersected_per_frame\": %.1f, "
+                "\"rays_occluded_per_frame\": %.1f, \"paths_per_frame\": %.1f, "
+                "\"points_per_frame\": %.2f}",
+                frames, floor_area_m2, triangles, frames_per_s_one_core, tracing_ms, synthesis_ms,
+                fft_cfar_ms, labelling_ms, bare_embree_ms, ratio_to_bare_embree,
+                rays_intersected_per_frame, rays_occluded_per_frame, paths_per_frame,
+                points_per_frame);
+  return buffer;
+}
+
+}  // namespace millimap

@@ -1,0 +1,95 @@
+// `millimap radar frame`: one simulated radar frame at a pose, written as an ASCII PCD file
+// (sim/recording/pcd_writer.h), e.g. for a look in CloudCompare or Open3D.
+//
+//   millimap radar frame --scene S --pose x,y,yaw_deg [--radar awr1443.yaml] [--height 0.3]
+//                        [--seed 1] [--smoke clear|visibility=<m>|soot=<g/m^3>|smoke.yaml]
+//                        --out frame.pcd
+//
+// The sensor stands still at (x, y, height) in the scene frame looking along yaw (degrees from
+// +x toward +y); the points are in the radar frame (x forward, y left, z up).
+
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "sim/core/error.h"
+#include "sim/core/log.h"
+#include "sim/radar/radar_simulator.h"
+#include "sim/recording/number_text.h"
+#include "sim/recording/pcd_writer.h"
+#include "sim/scene/embree_scene.h"
+#include "sim/scene/scene_loader.h"
+#include "sim/smoke/smoke_field.h"
+#include "tools/commands/commands.h"
+#include "tools/config/config_paths.h"
+#include "tools/config/construction_config.h"
+#include "tools/config/radar_config_loader.h"
+#include "tools/config/smoke_config.h"
+
+namespace millimap::tools {
+namespace {
+
+// "x,y,yaw" (m, m, degrees) as a sensor pose at `height`; InputError naming --pose otherwise.
+Eigen::Isometry3d ParsePose(const std::string& text, double height) {
+  std::vector<double> values;
+  std::stringstream stream(text);
+  std::string token;
+  while (std::getline(stream, token, ',')) {
+    const std::optional<double> v = ParseNumber(token);
+    RequireInput(v.has_value(), "--pose", "'" + text + "': expected x,y,yaw (m, m, degrees)");
+    values.push_back(*v);
+  }
+  RequireInput(values.size() == 3, "--pose", "'" + text + "': expected x,y,yaw (m, m, degrees)");
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() = Eigen::Vector3d(values[0], values[1], height);
+  pose.linear() =
+      Eigen::AngleAxisd(values[2] * M_PI / 180.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  return pose;
+}
+
+}  // namespace
+
+void AddRadarFrameCommand(CLI::App& app, CommandContext& context) {
+  CLI::App* radar = CommandGroup(app, "radar", "Radar model: configurations and signal chain");
+  CLI::App* cmd = radar->add_subcommand("frame", "Simulate one radar frame and write it as PCD");
+  struct Flags {
+    std::string scene, pose, out;
+    std::string radar = config::BundledConfig("radar/awr1443.yaml");
+    std::string smoke = "clear";
+    double height = 0.3;
+    uint64_t seed = 1;
+  };
+  auto flags = std::make_shared<Flags>();
+  cmd->add_option("--scene", flags->scene, "Scene: floor plan, mesh scene or ROS map YAML")
+      ->required();
+  cmd->add_option("--pose", flags->pose, "Sensor pose x,y,yaw (m, m, degrees)")->required();
+  cmd->add_option("--radar", flags->radar, "Radar config YAML")->capture_default_str();
+  cmd->add_option("--height", flags->height, "Sensor height, m")->capture_default_str();
+  cmd->add_option("--seed", flags->seed, "Thermal-noise seed")->capture_default_str();
+  cmd->add_option("--smoke", flags->smoke,
+                  "Smoke: clear, visibility=<m>, soot=<g/m^3> or a smoke YAML")
+      ->capture_default_str();
+  cmd->add_option("--out", flags->out, "Output PCD file")->required();
+  cmd->callback([flags, &context] {
+    const Eigen::Isometry3d pose = ParsePose(flags->pose, flags->height);
+    const RadarConfig radar = config::LoadRadarConfig(flags->radar);
+    const ConstructionLibrary library = config::LoadBundledConstructionLibrary();
+    const TriangleMesh mesh = LoadSceneMesh(flags->scene, library);
+    const auto scene = EmbreeScene::Create(mesh);
+    RadarSimulator simulator(*scene, library, radar, RadarSimulatorOptions{});
+    const std::unique_ptr<SmokeField> smoke =
+        CreateSmokeField(config::LoadSmokeSpecOrConfig(flags->smoke));
+    simulator.SetSmoke(smoke.get());
+    const RadarDetections detections =
+        simulator.Simulate(pose, Eigen::Vector3d::Zero(), flags->seed);
+    WriteRadarPcd(flags->out, detections.points);
+    MM_LOG_INFO("wrote {}: {} points", flags->out, detections.points.size());
+    context.exit_code = 0;
+  });
+}
+
+}  // namespace millimap::tools
