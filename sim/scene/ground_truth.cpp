@@ -40,8 +40,13 @@ std::vector<Segment> SliceSegments(const TriangleMesh& mesh, SemanticClass c, do
     std::array<Eigen::Vector2d, 2> cut;
     int found = 0;
     for (int k = 0; k < 3 && found < 2; ++k) {
-      const Eigen::Vector3d& a = v[k];
-      const Eigen::Vector3d& b = v[(k + 1) % 3];
+      // Interpolate from the edge's lower end, whichever way the triangle runs: an edge shared
+      // by two triangles (a face's diagonal) then gives both the same point to the last bit.
+      // From opposite ends the two points can differ by an ulp, and a row centre between them
+      // would see neither segment (half-open rule in FillInterior) and fill the whole row.
+      const bool rising = v[k].z() < v[(k + 1) % 3].z();
+      const Eigen::Vector3d& a = rising ? v[k] : v[(k + 1) % 3];
+      const Eigen::Vector3d& b = rising ? v[(k + 1) % 3] : v[k];
       if ((a.z() >= level) == (b.z() >= level)) continue;
       const double s = (level - a.z()) / (b.z() - a.z());
       const Eigen::Vector3d x = a + s * (b - a);

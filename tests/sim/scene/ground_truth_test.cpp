@@ -133,5 +133,55 @@ TEST(GroundTruth, CorridorHasEveryClassAndAnInside) {
   EXPECT_EQ(gt.labels.at<uint8_t>(pillar.y(), pillar.x()), static_cast<int>(SemanticClass::kWall));
 }
 
+// Regression: a cross-section vertex exactly on a row centre gives each crossing once. A prism's
+// side face is two triangles sharing a diagonal whose cut is a vertex of the cross-section; the
+// two used to compute it from opposite ends, an ulp apart, and a row centre between the two
+// values saw no crossing and filled to the grid's edge. Found on a generated floor: the outer
+// face x = 16.8 m, y 0 .. 11.25 m, of a 2.5 m wall cut at z = 0.75 m, where the diagonal meets
+// y = 0.3 * 11.25 = 3.375 m, a row centre of the 5 cm grid from -0.5 m (12.33e-15 apart).
+TEST(GroundTruth, CutOnARowCentreFillsNoRow) {
+  TriangleMesh mesh;
+  TriangleTag tag;
+  tag.construction = mesh.ConstructionIndex("c");
+  tag.element = mesh.AddElement("w");
+  tag.semantic_class = SemanticClass::kWall;
+  AddPrism({{16.5, 0}, {16.8, 0}, {16.8, 11.25}, {16.5, 11.25}}, 0, 2.5, tag, &mesh);
+  AddPrism({{10.0, 0}, {10.3, 0}, {10.3, 11.25}, {10.0, 11.25}}, 0, 2.5, tag, &mesh);
+  GroundTruthOptions options;
+  options.band_max_z = 1.3;  // the one slice level: (0.2 + 1.3) / 2 = 0.75 m
+  const GroundTruth gt = RasteriseGroundTruth(mesh, options);
+  const RosMap& map = gt.occupancy;
+  ASSERT_NEAR(map.origin.y(), -0.5, 1e-12);
+  // Every row through the walls (centres y = 0.025 .. 11.225 m) has exactly 6 + 6 occupied
+  // cells, x 10.0 .. 10.3 and 16.5 .. 16.8 m.
+  for (int j = 10; j < 235; ++j) {
+    const int r = map.height() - 1 - j;
+    int occupied = 0;
+    for (int c = 0; c < map.width(); ++c) occupied += map.Cell(c, r) == CellState::kOccupied;
+    ASSERT_EQ(occupied, 12) << "row at y = " << map.origin.y() + (j + 0.5) * map.resolution;
+  }
+}
+
+// Regression: with the default 0.5 m margin and 1 m gap sealing, everything outside the walls
+// is unknown, the margin band included (the closing used to seal the band in: free outside).
+TEST(GroundTruth, DefaultMarginStaysOutside) {
+  const ConstructionLibrary lib = testing::TestLibrary();
+  const GroundTruth gt = RasteriseGroundTruth(ExtrudeFloorPlan(Room(false), lib), {});
+  const RosMap& map = gt.occupancy;
+  ASSERT_GE(map.width(), 104);  // (4.2 + 2 * 0.5) m / 5 cm
+  ASSERT_GE(map.height(), 84);
+  for (int r = 0; r < map.height(); ++r) {
+    for (int c = 0; c < map.width(); ++c) {
+      // Outer faces at x = 0.9, 5.1 m and y = 0.9, 4.1 m.
+      const double x = map.origin.x() + (c + 0.5) * map.resolution;
+      const double y = map.origin.y() + (map.height() - 1 - r + 0.5) * map.resolution;
+      if (x > 0.9 && x < 5.1 && y > 0.9 && y < 4.1) continue;
+      ASSERT_EQ(map.Cell(c, r), CellState::kUnknown) << "x " << x << " y " << y;
+    }
+  }
+  const Eigen::Vector2i centre = map.WorldToPixel({3.0, 2.5});
+  EXPECT_EQ(map.Cell(centre.x(), centre.y()), CellState::kFree);
+}
+
 }  // namespace
 }  // namespace millimap

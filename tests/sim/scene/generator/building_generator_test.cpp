@@ -53,7 +53,7 @@ std::string CheckFloor(const GeneratedFloor& floor, const ConstructionLibrary& l
   } catch (const InputError& e) {
     return e.what();
   }
-  testing::Reachability reach(floor.plan, layout.interior, library);
+  testing::Reachability reach(floor.plan, library);
   const auto first_room = std::find_if(layout.spaces.begin(), layout.spaces.end(),
                                        [](const Space& s) { return s.kind == SpaceKind::kRoom; });
   if (first_room == layout.spaces.end()) return floor.plan.name + ": no room";

@@ -4,7 +4,6 @@
 // state in the plan). Windows, glass panes, handrails, pillars and furniture block.
 
 #include <algorithm>
-#include <cmath>
 #include <opencv2/core.hpp>
 #include <vector>
 
@@ -17,23 +16,14 @@ namespace millimap::testing {
 
 class Reachability {
  public:
-  Reachability(const FloorPlan& plan, const CmRect& interior, const ConstructionLibrary& library) {
+  Reachability(const FloorPlan& plan, const ConstructionLibrary& library) {
     FloorPlan passable = plan;
     for (Opening& o : passable.openings) {
       if (o.kind == OpeningKind::kDoor || o.kind == OpeningKind::kLift) o.open = true;
     }
-    // The grid: 2 m of border (more than the gap sealing's reach, which would otherwise fill a
-    // narrower border band and leave no outside), shifted by 1.23 cm so that no row or column
-    // centre falls on the half-centimetre lattice the generator's vertices lie on; with a vertex
-    // exactly on a row centre, ground_truth can drop a crossing and fill a whole row.
-    GroundTruthOptions options;
-    const double border = 2.0 + 0.0123;
-    options.grid_origin = {Metres(interior.x0) - border, Metres(interior.y0) - border};
-    options.grid_width =
-        static_cast<int>(std::ceil((Metres(interior.Width()) + 2 * border) / options.resolution));
-    options.grid_height =
-        static_cast<int>(std::ceil((Metres(interior.Height()) + 2 * border) / options.resolution));
-    map_ = RasteriseGroundTruth(ExtrudeFloorPlan(passable, library), options).occupancy;
+    // The default grid: the mesh's bounds plus the 0.5 m margin.
+    map_ = RasteriseGroundTruth(ExtrudeFloorPlan(passable, library), GroundTruthOptions{})
+               .occupancy;
     // 0: free, 1: occupied or unknown (outside); the flood paints 2.
     cells_ = cv::Mat(map_.image.size(), CV_8UC1);
     for (int r = 0; r < cells_.rows; ++r) {
