@@ -9,74 +9,40 @@
 
 #include "sim/lidar/lidar_scan.h"
 #include "sim/scene/embree_scene.h"
+#include "sim/scene/extrude.h"
 #include "sim/smoke/smoke_fields.h"
 
 namespace millimap {
-
-void AddAxisAlignedBox(const Eigen::Vector3f& lo, const Eigen::Vector3f& hi,
-                       const std::string& construction, const std::string& element_id,
-                       SemanticClass semantic_class, TriangleMesh* mesh) {
-  TriangleTag tag;
-  tag.construction = mesh->ConstructionIndex(construction);
-  tag.element = mesh->AddElement(element_id);
-  tag.semantic_class = semantic_class;
-  for (int axis = 0; axis < 3; ++axis) {
-    const int u = (axis + 1) % 3, v = (axis + 2) % 3;
-    for (int side = 0; side < 2; ++side) {
-      const int base = static_cast<int>(mesh->vertices.size());
-      // Corners in the (u, v) plane, counter-clockwise about +axis; reversed on the low side so
-      // the face turns outward.
-      const float uu[4] = {lo[u], hi[u], hi[u], lo[u]};
-      const float vv[4] = {lo[v], lo[v], hi[v], hi[v]};
-      for (int c = 0; c < 4; ++c) {
-        Eigen::Vector3f p;
-        p[axis] = side ? hi[axis] : lo[axis];
-        p[u] = uu[c];
-        p[v] = vv[c];
-        mesh->vertices.push_back(p);
-      }
-      if (side) {
-        mesh->triangles.emplace_back(base, base + 1, base + 2);
-        mesh->triangles.emplace_back(base, base + 2, base + 3);
-      } else {
-        mesh->triangles.emplace_back(base, base + 2, base + 1);
-        mesh->triangles.emplace_back(base, base + 3, base + 2);
-      }
-      mesh->tags.push_back(tag);
-      mesh->tags.push_back(tag);
-    }
-  }
-}
 
 TriangleMesh BenchRoomMesh() {
   TriangleMesh m;
   const auto wall = SemanticClass::kWall;
   // Shell: floor, ceiling and four 0.2 m concrete walls around [0, 12] x [0, 8] x [0, 3].
-  AddAxisAlignedBox({-0.2f, -0.2f, -0.2f}, {12.2f, 8.2f, 0.0f}, "concrete", "floor",
+  AddBox({-0.2f, -0.2f, -0.2f}, {12.2f, 8.2f, 0.0f}, "concrete", "floor",
                     SemanticClass::kOther, &m);
-  AddAxisAlignedBox({-0.2f, -0.2f, 3.0f}, {12.2f, 8.2f, 3.2f}, "concrete", "ceiling",
+  AddBox({-0.2f, -0.2f, 3.0f}, {12.2f, 8.2f, 3.2f}, "concrete", "ceiling",
                     SemanticClass::kOther, &m);
-  AddAxisAlignedBox({-0.2f, -0.2f, 0.0f}, {0.0f, 8.2f, 3.0f}, "concrete", "w_west", wall, &m);
-  AddAxisAlignedBox({12.0f, -0.2f, 0.0f}, {12.2f, 8.2f, 3.0f}, "concrete", "w_east", wall, &m);
-  AddAxisAlignedBox({0.0f, -0.2f, 0.0f}, {12.0f, 0.0f, 3.0f}, "concrete", "w_south", wall, &m);
-  AddAxisAlignedBox({0.0f, 8.0f, 0.0f}, {12.0f, 8.2f, 3.0f}, "concrete", "w_north", wall, &m);
+  AddBox({-0.2f, -0.2f, 0.0f}, {0.0f, 8.2f, 3.0f}, "concrete", "w_west", wall, &m);
+  AddBox({12.0f, -0.2f, 0.0f}, {12.2f, 8.2f, 3.0f}, "concrete", "w_east", wall, &m);
+  AddBox({0.0f, -0.2f, 0.0f}, {12.0f, 0.0f, 3.0f}, "concrete", "w_south", wall, &m);
+  AddBox({0.0f, 8.0f, 0.0f}, {12.0f, 8.2f, 3.0f}, "concrete", "w_north", wall, &m);
   // Plasterboard partition at x = 8 with a 1 m doorway, and a glass wall closing a meeting room.
-  AddAxisAlignedBox({8.0f, 0.0f, 0.0f}, {8.1f, 3.0f, 3.0f}, "plasterboard", "partition_a", wall,
+  AddBox({8.0f, 0.0f, 0.0f}, {8.1f, 3.0f, 3.0f}, "plasterboard", "partition_a", wall,
                     &m);
-  AddAxisAlignedBox({8.0f, 4.0f, 0.0f}, {8.1f, 8.0f, 3.0f}, "plasterboard", "partition_b", wall,
+  AddBox({8.0f, 4.0f, 0.0f}, {8.1f, 8.0f, 3.0f}, "plasterboard", "partition_b", wall,
                     &m);
-  AddAxisAlignedBox({8.1f, 4.5f, 0.0f}, {12.0f, 4.51f, 3.0f}, "glass", "glass_wall",
+  AddBox({8.1f, 4.5f, 0.0f}, {12.0f, 4.51f, 3.0f}, "glass", "glass_wall",
                     SemanticClass::kGlass, &m);
   // Furniture and pillars.
   for (int i = 0; i < 4; ++i) {
     const float x = 1.0f + 1.8f * i;
-    AddAxisAlignedBox({x, 0.5f, 0.0f}, {x + 1.4f, 1.3f, 0.75f}, "wood", "desk" + std::to_string(i),
+    AddBox({x, 0.5f, 0.0f}, {x + 1.4f, 1.3f, 0.75f}, "wood", "desk" + std::to_string(i),
                       SemanticClass::kOther, &m);
   }
-  AddAxisAlignedBox({0.2f, 6.0f, 0.0f}, {0.7f, 7.8f, 2.0f}, "wood", "cabinet",
+  AddBox({0.2f, 6.0f, 0.0f}, {0.7f, 7.8f, 2.0f}, "wood", "cabinet",
                     SemanticClass::kOther, &m);
-  AddAxisAlignedBox({4.0f, 4.0f, 0.0f}, {4.4f, 4.4f, 3.0f}, "concrete", "pillar1", wall, &m);
-  AddAxisAlignedBox({6.0f, 6.5f, 0.0f}, {6.4f, 6.9f, 3.0f}, "concrete", "pillar2", wall, &m);
+  AddBox({4.0f, 4.0f, 0.0f}, {4.4f, 4.4f, 3.0f}, "concrete", "pillar1", wall, &m);
+  AddBox({6.0f, 6.5f, 0.0f}, {6.4f, 6.9f, 3.0f}, "concrete", "pillar2", wall, &m);
   return m;
 }
 

@@ -13,12 +13,6 @@
 
 namespace millimap {
 
-// Appends the 12 triangles of the axis-aligned box [lo, hi] (counter-clockwise seen from
-// outside) as a new element `element_id` of `construction`.
-void AddAxisAlignedBox(const Eigen::Vector3f& lo, const Eigen::Vector3f& hi,
-                       const std::string& construction, const std::string& element_id,
-                       SemanticClass semantic_class, TriangleMesh* mesh);
-
 // A 12 m x 8 m x 3 m office: concrete shell, a plasterboard partition with a doorway, a glass
 // wall, desks, cabinets and two pillars. Constructions: concrete, plasterboard, glass, wood.
 TriangleMesh BenchRoomMesh();

@@ -132,6 +132,40 @@ void AddPrism(const std::vector<Eigen::Vector2d>& footprint, double z0, double z
   }
 }
 
+void AddBox(const Eigen::Vector3f& lo, const Eigen::Vector3f& hi, const std::string& construction,
+            const std::string& element_id, SemanticClass semantic_class, TriangleMesh* mesh) {
+  TriangleTag tag;
+  tag.construction = mesh->ConstructionIndex(construction);
+  tag.element = mesh->AddElement(element_id);
+  tag.semantic_class = semantic_class;
+  for (int axis = 0; axis < 3; ++axis) {
+    const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+    for (int side = 0; side < 2; ++side) {
+      const int base = static_cast<int>(mesh->vertices.size());
+      // Corners in the (u, v) plane, counter-clockwise about +axis (e_u x e_v = e_axis); the
+      // triangles are reversed on the low side so that every face turns outward.
+      const float uu[4] = {lo[u], hi[u], hi[u], lo[u]};
+      const float vv[4] = {lo[v], lo[v], hi[v], hi[v]};
+      for (int c = 0; c < 4; ++c) {
+        Eigen::Vector3f p;
+        p[axis] = side ? hi[axis] : lo[axis];
+        p[u] = uu[c];
+        p[v] = vv[c];
+        mesh->vertices.push_back(p);
+      }
+      if (side) {
+        mesh->triangles.emplace_back(base, base + 1, base + 2);
+        mesh->triangles.emplace_back(base, base + 2, base + 3);
+      } else {
+        mesh->triangles.emplace_back(base, base + 2, base + 1);
+        mesh->triangles.emplace_back(base, base + 3, base + 2);
+      }
+      mesh->tags.push_back(tag);
+      mesh->tags.push_back(tag);
+    }
+  }
+}
+
 TriangleMesh ExtrudeFloorPlan(const FloorPlan& plan, const ConstructionLibrary& library,
                               const ExtrudeOptions& options) {
   TriangleMesh mesh;

@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 
+#include <string>
 #include <vector>
 
 #include "sim/scene/construction.h"
@@ -31,5 +32,12 @@ TriangleMesh ExtrudeFloorPlan(const FloorPlan& plan, const ConstructionLibrary& 
 // (z1 > z0), every triangle tagged `tag`.
 void AddPrism(const std::vector<Eigen::Vector2d>& footprint, double z0, double z1,
               const TriangleTag& tag, TriangleMesh* mesh);
+
+// Appends the 12 triangles of the axis-aligned box [lo, hi] (4 vertices a face, faces in the
+// order -x, +x, -y, +y, -z, +z; counter-clockwise seen from outside) as a new element
+// `element_id` of `construction` with class `semantic_class`. For hand-built scenes (benchmarks,
+// tests) whose constructions need no library.
+void AddBox(const Eigen::Vector3f& lo, const Eigen::Vector3f& hi, const std::string& construction,
+            const std::string& element_id, SemanticClass semantic_class, TriangleMesh* mesh);
 
 }  // namespace millimap

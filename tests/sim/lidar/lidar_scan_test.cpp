@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "sim/lidar/lidar_bench.h"
+#include "sim/scene/extrude.h"
 #include "sim/smoke/smoke_fields.h"
 
 namespace millimap {
@@ -23,15 +24,15 @@ struct Room {
 Room MakeRoom(bool glass) {
   Room room;
   const auto wall = SemanticClass::kWall;
-  AddAxisAlignedBox({-10.2f, -10.2f, -1.2f}, {-10, 10.2f, 4.2f}, "concrete", "back", wall,
+  AddBox({-10.2f, -10.2f, -1.2f}, {-10, 10.2f, 4.2f}, "concrete", "back", wall,
                     &room.mesh);
-  AddAxisAlignedBox({5, -10.2f, -1.2f}, {5.2f, 10.2f, 4.2f}, "concrete", "front", wall, &room.mesh);
-  AddAxisAlignedBox({-10, -10.2f, -1.2f}, {5, -10, 4.2f}, "concrete", "right", wall, &room.mesh);
-  AddAxisAlignedBox({-10, 10, -1.2f}, {5, 10.2f, 4.2f}, "concrete", "left", wall, &room.mesh);
-  AddAxisAlignedBox({-10, -10, -1.2f}, {5, 10, -1}, "concrete", "floor", wall, &room.mesh);
-  AddAxisAlignedBox({-10, -10, 4}, {5, 10, 4.2f}, "concrete", "ceiling", wall, &room.mesh);
+  AddBox({5, -10.2f, -1.2f}, {5.2f, 10.2f, 4.2f}, "concrete", "front", wall, &room.mesh);
+  AddBox({-10, -10.2f, -1.2f}, {5, -10, 4.2f}, "concrete", "right", wall, &room.mesh);
+  AddBox({-10, 10, -1.2f}, {5, 10.2f, 4.2f}, "concrete", "left", wall, &room.mesh);
+  AddBox({-10, -10, -1.2f}, {5, 10, -1}, "concrete", "floor", wall, &room.mesh);
+  AddBox({-10, -10, 4}, {5, 10, 4.2f}, "concrete", "ceiling", wall, &room.mesh);
   if (glass) {
-    AddAxisAlignedBox({3, -10, -1}, {3.01f, 10, 4}, "glass", "pane", SemanticClass::kGlass,
+    AddBox({3, -10, -1}, {3.01f, 10, 4}, "glass", "pane", SemanticClass::kGlass,
                       &room.mesh);
   }
   room.scene = EmbreeScene::Create(room.mesh);

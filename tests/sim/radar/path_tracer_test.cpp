@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "sim/materials/construction_response.h"
-#include "tests/sim/scene/embree/box_mesh.h"
+#include "sim/scene/extrude.h"
 
 namespace millimap {
 namespace {
@@ -43,7 +43,7 @@ TEST(RadarPathTracer, FlatPlateAtNormalIncidenceFollowsTheImageMethod) {
   // A smooth metal plate 3 m ahead, 4 m x 4 m: the coherent echo has length 2R = 6 m and, by
   // the image method (Friis over 2R), |gain| = |Gamma| lambda / (4 pi 2R).
   TriangleMesh mesh;
-  testing::AddBox({3, -2, -2}, {3.002f, 2, 2}, "smooth_metal", "plate", SemanticClass::kOther, &mesh);
+  AddBox({3, -2, -2}, {3.002f, 2, 2}, "smooth_metal", "plate", SemanticClass::kOther, &mesh);
   const auto scene = EmbreeScene::Create(mesh);
   const ConstructionLibrary library = TestLibrary();
   PathTracerOptions options = Options();
@@ -65,7 +65,7 @@ TEST(RadarPathTracer, FlatPlateAtNormalIncidenceFollowsTheImageMethod) {
 
 TEST(RadarPathTracer, DopplerOfApproachingSensorIsTwoVOverLambda) {
   TriangleMesh mesh;
-  testing::AddBox({3, -2, -2}, {3.002f, 2, 2}, "smooth_metal", "plate", SemanticClass::kOther, &mesh);
+  AddBox({3, -2, -2}, {3.002f, 2, 2}, "smooth_metal", "plate", SemanticClass::kOther, &mesh);
   const auto scene = EmbreeScene::Create(mesh);
   const ConstructionLibrary library = TestLibrary();
   const RadarPathTracer tracer(*scene, library, kFrequency, Options());
@@ -79,7 +79,7 @@ TEST(RadarPathTracer, SmoothSurfacesScatterNoDiffusePowerRoughOnesDo) {
   // rho = 1 for zero roughness: every diffuse path has zero weight and is dropped.
   for (const char* name : {"smooth_concrete", "rough_concrete"}) {
     TriangleMesh mesh;
-    testing::AddBox({3, -2, -2}, {3.2f, 2, 2}, name, "wall", SemanticClass::kWall, &mesh);
+    AddBox({3, -2, -2}, {3.2f, 2, 2}, name, "wall", SemanticClass::kWall, &mesh);
     const auto scene = EmbreeScene::Create(mesh);
     const ConstructionLibrary library = TestLibrary();
     PathTracerOptions options = Options();
@@ -102,7 +102,7 @@ TEST(RadarPathTracer, DiffusePowerMatchesTheLobeIntegral) {
   // direct numerical integral over the hemisphere (the wall spans +-80 degrees).
   const double R = 2.0;
   TriangleMesh mesh;
-  testing::AddBox({R, -12, -12}, {R + 0.2, 12, 12}, "rough_concrete", "wall", SemanticClass::kWall, &mesh);
+  AddBox({R, -12, -12}, {R + 0.2, 12, 12}, "rough_concrete", "wall", SemanticClass::kWall, &mesh);
   const auto scene = EmbreeScene::Create(mesh);
   const ConstructionLibrary library = TestLibrary();
   PathTracerOptions options = Options();
@@ -149,9 +149,9 @@ TEST(RadarPathTracer, CorridorGivesMultibounceGhostsBehindTheWalls) {
   // centre looking 30 degrees toward the left wall. Paths with two or more reflections land, at
   // half their length along their arrival direction, beyond the surface they arrive from.
   TriangleMesh mesh;
-  testing::AddBox({-1, 1, -1}, {9, 1.2f, 2}, "smooth_concrete", "left", SemanticClass::kWall, &mesh);
-  testing::AddBox({-1, -1.2f, -1}, {9, -1, 2}, "smooth_concrete", "right", SemanticClass::kWall, &mesh);
-  testing::AddBox({8, -1.2f, -1}, {8.2f, 1.2f, 2}, "smooth_concrete", "end", SemanticClass::kWall, &mesh);
+  AddBox({-1, 1, -1}, {9, 1.2f, 2}, "smooth_concrete", "left", SemanticClass::kWall, &mesh);
+  AddBox({-1, -1.2f, -1}, {9, -1, 2}, "smooth_concrete", "right", SemanticClass::kWall, &mesh);
+  AddBox({8, -1.2f, -1}, {8.2f, 1.2f, 2}, "smooth_concrete", "end", SemanticClass::kWall, &mesh);
   const auto scene = EmbreeScene::Create(mesh);
   const ConstructionLibrary library = TestLibrary();
   const RadarPathTracer tracer(*scene, library, kFrequency, Options());
@@ -176,8 +176,8 @@ TEST(RadarPathTracer, TransmissionThroughStudWallReachesThePlateBehind) {
   // captured ray's incidence angle (within a degree of normal; the stud wall's resonant air gap
   // makes T vary by about 1 % per degree there).
   TriangleMesh mesh;
-  testing::AddBox({2, -3, -3}, {2.1f, 3, 3}, "stud_wall", "stud", SemanticClass::kWall, &mesh);
-  testing::AddBox({4, -3, -3}, {4.002f, 3, 3}, "smooth_metal", "plate", SemanticClass::kOther, &mesh);
+  AddBox({2, -3, -3}, {2.1f, 3, 3}, "stud_wall", "stud", SemanticClass::kWall, &mesh);
+  AddBox({4, -3, -3}, {4.002f, 3, 3}, "smooth_metal", "plate", SemanticClass::kOther, &mesh);
   const auto scene = EmbreeScene::Create(mesh);
   const ConstructionLibrary library = TestLibrary();
   PathTracerOptions options = Options();

@@ -9,7 +9,7 @@
 #include "sim/materials/construction_response.h"
 #include "sim/radar/path_tracer.h"
 #include "sim/radar/radar_signal_chain.h"
-#include "tests/sim/scene/embree/box_mesh.h"
+#include "sim/scene/extrude.h"
 
 namespace millimap {
 namespace {
@@ -18,9 +18,9 @@ TEST(RadarSceneFrame, CorridorGivesWallPointsAndGhostsBehindTheWalls) {
   // A corridor 2 m wide along x (rough concrete walls at y = +-1, an end wall 5 m ahead), the
   // radar at the centre looking 30 degrees toward the left wall.
   TriangleMesh mesh;
-  testing::AddBox({-1, 1, -1}, {9, 1.2f, 2}, "rough_concrete", "left", SemanticClass::kWall, &mesh);
-  testing::AddBox({-1, -1.2f, -1}, {9, -1, 2}, "rough_concrete", "right", SemanticClass::kWall, &mesh);
-  testing::AddBox({5, -1.2f, -1}, {5.2f, 1.2f, 2}, "rough_concrete", "end", SemanticClass::kWall, &mesh);
+  AddBox({-1, 1, -1}, {9, 1.2f, 2}, "rough_concrete", "left", SemanticClass::kWall, &mesh);
+  AddBox({-1, -1.2f, -1}, {9, -1, 2}, "rough_concrete", "right", SemanticClass::kWall, &mesh);
+  AddBox({5, -1.2f, -1}, {5.2f, 1.2f, 2}, "rough_concrete", "end", SemanticClass::kWall, &mesh);
   const auto scene = EmbreeScene::Create(mesh);
   ConstructionLibrary library;
   library.Add({"rough_concrete", SemanticClass::kWall, {{"concrete", 0.2}}, {}, 0.001});

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "tests/sim/scene/embree/box_mesh.h"
+#include "sim/scene/extrude.h"
 
 namespace millimap {
 namespace {
@@ -16,9 +16,9 @@ TEST(RadarSimulator, GhostLabelIsDistanceToTheNearestSurface) {
   // The corridor of radar_scene_frame_test: every point within 0.2 m of a wall is not a ghost,
   // every other point is, whatever its path's bounce count.
   TriangleMesh mesh;
-  testing::AddBox({-1, 1, -1}, {9, 1.2f, 2}, "rough_concrete", "left", SemanticClass::kWall, &mesh);
-  testing::AddBox({-1, -1.2f, -1}, {9, -1, 2}, "rough_concrete", "right", SemanticClass::kWall, &mesh);
-  testing::AddBox({5, -1.2f, -1}, {5.2f, 1.2f, 2}, "rough_concrete", "end", SemanticClass::kWall, &mesh);
+  AddBox({-1, 1, -1}, {9, 1.2f, 2}, "rough_concrete", "left", SemanticClass::kWall, &mesh);
+  AddBox({-1, -1.2f, -1}, {9, -1, 2}, "rough_concrete", "right", SemanticClass::kWall, &mesh);
+  AddBox({5, -1.2f, -1}, {5.2f, 1.2f, 2}, "rough_concrete", "end", SemanticClass::kWall, &mesh);
   const auto scene = EmbreeScene::Create(mesh);
   ConstructionLibrary library;
   library.Add({"rough_concrete", SemanticClass::kWall, {{"concrete", 0.2}}, {}, 0.001});
@@ -52,7 +52,7 @@ TEST(RadarSimulator, GhostLabelIsDistanceToTheNearestSurface) {
 
 TEST(RadarSimulator, SameSeedSameFrame) {
   TriangleMesh mesh;
-  testing::AddBox({3, -2, -1}, {3.2f, 2, 2}, "rough_concrete", "wall", SemanticClass::kWall, &mesh);
+  AddBox({3, -2, -1}, {3.2f, 2, 2}, "rough_concrete", "wall", SemanticClass::kWall, &mesh);
   const auto scene = EmbreeScene::Create(mesh);
   ConstructionLibrary library;
   library.Add({"rough_concrete", SemanticClass::kWall, {{"concrete", 0.2}}, {}, 0.001});

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "sim/core/random.h"
-#include "tests/sim/scene/embree/box_mesh.h"
+#include "sim/scene/extrude.h"
 
 namespace millimap {
 namespace {
@@ -20,8 +20,8 @@ TEST(ClosestPointOnTriangle, RegionsOfTheTriangle) {
 
 TEST(SurfaceDistance, EqualsBruteForceAndHonoursTheRadius) {
   TriangleMesh mesh;
-  testing::AddBox({0, 0, 0}, {4, 0.1f, 3}, "c", "w1", SemanticClass::kWall, &mesh);
-  testing::AddBox({2, 2, 0}, {2.1f, 6, 3}, "c", "w2", SemanticClass::kWall, &mesh);
+  AddBox({0, 0, 0}, {4, 0.1f, 3}, "c", "w1", SemanticClass::kWall, &mesh);
+  AddBox({2, 2, 0}, {2.1f, 6, 3}, "c", "w2", SemanticClass::kWall, &mesh);
   const SurfaceDistance distance(mesh, 0.5f);
   Random random(5);
   for (int i = 0; i < 500; ++i) {

@@ -10,12 +10,11 @@
 
 #include "sim/core/random.h"
 #include "sim/scene/embree_device.h"
-#include "tests/sim/scene/embree/box_mesh.h"
+#include "sim/scene/extrude.h"
 
 namespace millimap {
 namespace {
 
-using testing::AddBox;
 
 constexpr float kTol = 1e-5f;  // m
 
