@@ -50,15 +50,8 @@ int CsvTable::Column(const std::string& name) const {
 
 CsvTable ParseCsv(const std::string& text, const std::string& file) {
   CsvTable table;
-  size_t start = 0;
-  int number = 0;
-  while (start < text.size()) {
-    size_t end = text.find('\n', start);
-    if (end == std::string::npos) end = text.size();
-    const std::string_view line(text.data() + start, end - start);
-    start = end + 1;
-    ++number;
-    if (Trim(line).empty()) continue;
+  ForEachLine(text, [&](std::string_view line, int number) {
+    if (Trim(line).empty()) return;
     const std::string where = file + ":" + std::to_string(number);
     std::vector<std::string> cells = SplitCells(line);
     if (table.columns.empty()) {
@@ -68,7 +61,7 @@ CsvTable ParseCsv(const std::string& text, const std::string& file) {
                      "the first line must name the columns, got the number '" + c + "'");
       }
       table.columns = cells;
-      continue;
+      return;
     }
     RequireInput(cells.size() == table.columns.size(), where,
                  "expected " + std::to_string(table.columns.size()) + " cells, got " +
@@ -81,7 +74,7 @@ CsvTable ParseCsv(const std::string& text, const std::string& file) {
       row.push_back(*v);
     }
     table.rows.push_back(std::move(row));
-  }
+  });
   RequireInput(!table.columns.empty(), file, "no header line naming the columns");
   RequireInput(table.Column("x") >= 0 && table.Column("y") >= 0 && table.Column("z") >= 0, file,
                "the header line must name columns x, y and z");

@@ -16,6 +16,20 @@ std::string FormatNumber(double value);
 // `allow_non_finite`.
 std::optional<double> ParseNumber(std::string_view token, bool allow_non_finite = false);
 
+// Calls line_fn(line, line_number) for each line of `text`, numbered from 1, without its '\n'
+// (a last line without one counts too).
+template <typename LineFn>
+void ForEachLine(std::string_view text, LineFn&& line_fn) {
+  size_t start = 0;
+  int line_number = 0;
+  while (start < text.size()) {
+    size_t end = text.find('\n', start);
+    if (end == std::string_view::npos) end = text.size();
+    line_fn(text.substr(start, end - start), ++line_number);
+    start = end + 1;
+  }
+}
+
 // Splits a line at spaces and tabs, dropping empty tokens.
 std::vector<std::string_view> SplitWhitespace(std::string_view line);
 

@@ -26,16 +26,9 @@ std::string FormatPoses(const std::vector<PoseStamped>& poses) {
 std::vector<PoseStamped> ParsePoses(const std::string& text, const std::string& file,
                                     long expected_count) {
   std::vector<PoseStamped> poses;
-  size_t start = 0;
-  int line_number = 0;
-  while (start < text.size()) {
-    size_t end = text.find('\n', start);
-    if (end == std::string::npos) end = text.size();
-    const std::string_view line(text.data() + start, end - start);
-    start = end + 1;
-    ++line_number;
+  ForEachLine(text, [&](std::string_view line, int line_number) {
     const auto tokens = SplitWhitespace(line);
-    if (tokens.empty() || tokens[0].front() == '#') continue;
+    if (tokens.empty() || tokens[0].front() == '#') return;
     const std::string where = file + ":" + std::to_string(line_number);
     RequireInput(tokens.size() == 8, where,
                  "expected 8 numbers 't x y z qx qy qz qw', got " + std::to_string(tokens.size()) +
@@ -55,7 +48,7 @@ std::vector<PoseStamped> ParsePoses(const std::string& text, const std::string& 
     RequireInput(poses.empty() || p.t >= poses.back().t, where,
                  "time " + FormatNumber(p.t) + " is earlier than the line before");
     poses.push_back(p);
-  }
+  });
   if (expected_count >= 0 && poses.size() != static_cast<size_t>(expected_count)) {
     ThrowInputError(file, "holds " + std::to_string(poses.size()) + " poses, the header says " +
                               std::to_string(expected_count));

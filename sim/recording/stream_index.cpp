@@ -21,16 +21,9 @@ std::vector<IndexEntry> ParseIndex(const std::string& text, const std::string& f
                                    bool with_label, size_t min_entries, bool exact) {
   std::vector<IndexEntry> entries;
   const size_t columns = with_label ? 3 : 2;
-  size_t start = 0;
-  int line_number = 0;
-  while (start < text.size()) {
-    size_t end = text.find('\n', start);
-    if (end == std::string::npos) end = text.size();
-    const std::string_view line(text.data() + start, end - start);
-    start = end + 1;
-    ++line_number;
+  ForEachLine(text, [&](std::string_view line, int line_number) {
     const auto tokens = SplitWhitespace(line);
-    if (tokens.empty()) continue;
+    if (tokens.empty()) return;
     const std::string where = file + ":" + std::to_string(line_number);
     RequireInput(tokens.size() == columns, where,
                  with_label ? "expected 'time bins label'" : "expected 'time records'");
@@ -50,7 +43,7 @@ std::vector<IndexEntry> ParseIndex(const std::string& text, const std::string& f
     RequireInput(entries.empty() || e.time >= entries.back().time, where,
                  "time goes back from the line before");
     entries.push_back(e);
-  }
+  });
   if (entries.size() < min_entries || (exact && entries.size() != min_entries)) {
     ThrowInputError(file, "lists " + std::to_string(entries.size()) + " frames, the header says " +
                               std::to_string(min_entries));
