@@ -37,7 +37,6 @@ int main(int argc, char** argv) {
   tools::AddSceneGenerateCommand(app, context);
   tools::AddBenchLidarCommand(app, context);
   tools::AddRadarImportCfgCommand(app, context);
-  tools::AddSceneImportMeshCommand(app, context);
   tools::AddMapCommand(app, context);
   tools::AddDatasetCommand(app, context);
 

@@ -27,7 +27,6 @@ void AddSceneShowCommand(CLI::App& app, CommandContext& context);
 void AddSceneGenerateCommand(CLI::App& app, CommandContext& context);
 void AddBenchLidarCommand(CLI::App& app, CommandContext& context);
 void AddRadarImportCfgCommand(CLI::App& app, CommandContext& context);
-void AddSceneImportMeshCommand(CLI::App& app, CommandContext& context);
 void AddMapCommand(CLI::App& app, CommandContext& context);
 void AddDatasetCommand(CLI::App& app, CommandContext& context);
 
