@@ -6,7 +6,7 @@
 #include "sim/radar/radar_simulator.h"
 #include "sim/radar/radar_smoke_attenuation.h"
 #include "sim/smoke/smoke_fields.h"
-#include "tests/sim/scene/embree/box_mesh.h"
+#include "sim/scene/extrude.h"
 
 namespace millimap {
 namespace {
@@ -45,8 +45,8 @@ TEST(RadarSmokeAttenuation, BoundCoversEveryPermittivityWithRealPartAboveOne) {
 
 struct WallScene {
   WallScene() {
-    testing::AddBox({3, -2, -1}, {3.2f, 2, 2}, "rough_concrete", "wall", SemanticClass::kWall, &mesh);
-    testing::AddBox({-1, 1.5f, -1}, {6, 1.7f, 2}, "rough_concrete", "side", SemanticClass::kWall, &mesh);
+    AddBox({3, -2, -1}, {3.2f, 2, 2}, "rough_concrete", "wall", SemanticClass::kWall, &mesh);
+    AddBox({-1, 1.5f, -1}, {6, 1.7f, 2}, "rough_concrete", "side", SemanticClass::kWall, &mesh);
     scene = EmbreeScene::Create(mesh);
     library.Add({"rough_concrete", SemanticClass::kWall, {{"concrete", 0.2}}, {}, 0.001});
   }

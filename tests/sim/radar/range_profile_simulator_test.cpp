@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "sim/radar/survey_profiles.h"
-#include "tests/sim/scene/embree/box_mesh.h"
+#include "sim/scene/extrude.h"
 
 namespace millimap {
 namespace {
@@ -21,7 +21,7 @@ std::vector<float> SlabProfile(const Construction& construction, float front, ui
                                bool spectral = true, double exact_range_db = 10) {
   TriangleMesh mesh;
   const float depth = std::max(0.01f, static_cast<float>(construction.TotalThickness()));
-  testing::AddBox({front, -1, -1}, {front + depth, 1, 1}, construction.name, "slab",
+  AddBox({front, -1, -1}, {front + depth, 1, 1}, construction.name, "slab",
                   construction.semantic_class, &mesh);
   const auto scene = EmbreeScene::Create(mesh);
   ConstructionLibrary library;

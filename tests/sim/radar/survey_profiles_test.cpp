@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "tests/sim/scene/embree/box_mesh.h"
+#include "sim/scene/extrude.h"
 
 namespace millimap {
 namespace {
@@ -44,7 +44,7 @@ TEST(SurveyProfiles, TenHertzInTheDwellLabelledWithTheStop) {
   // SOI starting just before the face's echo at 1 / 0.040854 = 24.5 bins: the Hann main lobe
   // rises over the two bins before the peak, so the start is in [21, 24].
   TriangleMesh mesh;
-  testing::AddBox({1, -1, -1}, {1.2f, 1, 1}, "slab", "wall", SemanticClass::kWall, &mesh);
+  AddBox({1, -1, -1}, {1.2f, 1, 1}, "slab", "wall", SemanticClass::kWall, &mesh);
   const auto scene = EmbreeScene::Create(mesh);
   ConstructionLibrary library;
   library.Add({"slab", SemanticClass::kWall, {{"concrete", 0.2}}, {}, 0.0});
