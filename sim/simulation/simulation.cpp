@@ -174,19 +174,17 @@ SimulationSummary RunSimulation(const TriangleMesh& mesh, const EmbreeScene& sce
   const std::vector<double> lidar_times =
       options.with_lidar ? FrameTimes(truth.start_time(), truth.end_time(), options.lidar.rotation_hz)
                          : std::vector<double>{};
-  if (progress != nullptr) {
-    // Progress counts frames of both sensors.
-  }
-
+  // The smoke acts on both sensors through their own physics (radar: Rayleigh attenuation).
+  const std::unique_ptr<SmokeField> smoke = CreateSmokeField(options.smoke);
   std::unique_ptr<RadarSimulator> radar;
   if (options.with_radar) {
     radar = std::make_unique<RadarSimulator>(scene, library, options.radar, options.radar_simulator);
+    radar->SetSmoke(smoke.get());
   }
   std::unique_ptr<LidarSimulator> lidar;
   if (options.with_lidar) {
     lidar = std::make_unique<LidarSimulator>(options.lidar, scene, LidarSurfacesForMesh(mesh, library));
   }
-  const std::unique_ptr<SmokeField> smoke = CreateSmokeField(options.smoke);
 
   SimulationSummary summary;
   summary.duration_s = truth.duration();
@@ -212,7 +210,7 @@ SimulationSummary RunSimulation(const TriangleMesh& mesh, const EmbreeScene& sce
         const double t = radar_times[k];
         radar_out[job] = radar->Simulate(SensorAt(truth, options.radar_extrinsic, t),
                                          VelocityAt(truth, options.radar_extrinsic, t),
-                                         FrameSeed(options.seed, kRadarStream, k))
+                                         FrameSeed(options.seed, kRadarStream, k), nullptr, t)
                              .ToFrame(t);
       } else {
         const size_t k = next_lidar + job - n_radar;
