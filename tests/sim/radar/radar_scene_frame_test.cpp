@@ -9,7 +9,7 @@
 #include "sim/materials/construction_response.h"
 #include "sim/radar/path_tracer.h"
 #include "sim/radar/radar_signal_chain.h"
-#include "sim/scene/extrude.h"
+#include "tests/sim/radar/corridor_fixture.h"
 
 namespace millimap {
 namespace {
@@ -17,19 +17,13 @@ namespace {
 TEST(RadarSceneFrame, CorridorGivesWallPointsAndGhostsBehindTheWalls) {
   // A corridor 2 m wide along x (rough concrete walls at y = +-1, an end wall 5 m ahead), the
   // radar at the centre looking 30 degrees toward the left wall.
-  TriangleMesh mesh;
-  AddBox({-1, 1, -1}, {9, 1.2f, 2}, "rough_concrete", "left", SemanticClass::kWall, &mesh);
-  AddBox({-1, -1.2f, -1}, {9, -1, 2}, "rough_concrete", "right", SemanticClass::kWall, &mesh);
-  AddBox({5, -1.2f, -1}, {5.2f, 1.2f, 2}, "rough_concrete", "end", SemanticClass::kWall, &mesh);
-  const auto scene = EmbreeScene::Create(mesh);
-  ConstructionLibrary library;
-  library.Add({"rough_concrete", SemanticClass::kWall, {{"concrete", 0.2}}, {}, 0.001});
+  const auto scene = EmbreeScene::Create(testing::CorridorMesh());
+  const ConstructionLibrary library = testing::RoughConcreteLibrary();
   const RadarConfig config;
   PathTracerOptions options;
   options.beam.spacing_deg = 1.0;
   const RadarPathTracer tracer(*scene, library, config.CenterFrequencyHz(), options);
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.linear() = Eigen::AngleAxisd(30 * M_PI / 180, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Isometry3d pose = testing::CorridorRadarPose();
   const std::vector<RadarPath> paths = tracer.Trace(pose, Eigen::Vector3d::Zero());
   const RadarSignalChain chain(config);
   timespec t0, t1;

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/scene/extrude.h"
+#include "tests/sim/radar/corridor_fixture.h"
 
 namespace millimap {
 namespace {
@@ -15,18 +15,12 @@ double BoxDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& lo, const Ei
 TEST(RadarSimulator, GhostLabelIsDistanceToTheNearestSurface) {
   // The corridor of radar_scene_frame_test: every point within 0.2 m of a wall is not a ghost,
   // every other point is, whatever its path's bounce count.
-  TriangleMesh mesh;
-  AddBox({-1, 1, -1}, {9, 1.2f, 2}, "rough_concrete", "left", SemanticClass::kWall, &mesh);
-  AddBox({-1, -1.2f, -1}, {9, -1, 2}, "rough_concrete", "right", SemanticClass::kWall, &mesh);
-  AddBox({5, -1.2f, -1}, {5.2f, 1.2f, 2}, "rough_concrete", "end", SemanticClass::kWall, &mesh);
-  const auto scene = EmbreeScene::Create(mesh);
-  ConstructionLibrary library;
-  library.Add({"rough_concrete", SemanticClass::kWall, {{"concrete", 0.2}}, {}, 0.001});
+  const auto scene = EmbreeScene::Create(testing::CorridorMesh());
+  const ConstructionLibrary library = testing::RoughConcreteLibrary();
   RadarSimulatorOptions options;
   options.tracer.beam.spacing_deg = 1.0;
   const RadarSimulator radar(*scene, library, RadarConfig{}, options);
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.linear() = Eigen::AngleAxisd(30 * M_PI / 180, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Isometry3d pose = testing::CorridorRadarPose();
   RadarTiming timing;
   const RadarDetections frame = radar.Simulate(pose, Eigen::Vector3d::Zero(), 3, &timing);
   ASSERT_FALSE(frame.points.empty());
