@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "sim/materials/construction_response.h"
 #include "sim/scene/extrude.h"
@@ -39,21 +41,37 @@ const RadarPath* Strongest(const std::vector<RadarPath>& paths, int bounces) {
   return best;
 }
 
+// Paths of a radar at the origin looking along +x, moving at `velocity`, in `mesh` built of
+// TestLibrary's constructions.
+std::vector<RadarPath> TraceFromOrigin(const TriangleMesh& mesh, const PathTracerOptions& options,
+                                       const Eigen::Vector3d& velocity = Eigen::Vector3d::Zero()) {
+  const auto scene = EmbreeScene::Create(mesh);
+  const ConstructionLibrary library = TestLibrary();
+  const RadarPathTracer tracer(*scene, library, kFrequency, options);
+  return tracer.Trace(Eigen::Isometry3d::Identity(), velocity);
+}
+
+// TE coefficients of TestLibrary's construction `name` at incidence `theta`.
+SlabCoefficients Coefficients(const std::string& name, double theta) {
+  return ConstructionCoefficients(*TestLibrary().Find(name), kFrequency, theta, Polarization::kTE);
+}
+
+// A 4 m x 4 m smooth metal plate 3 m ahead.
+TriangleMesh PlateMesh() {
+  TriangleMesh mesh;
+  AddBox({3, -2, -2}, {3.002f, 2, 2}, "smooth_metal", "plate", SemanticClass::kOther, &mesh);
+  return mesh;
+}
+
 TEST(RadarPathTracer, FlatPlateAtNormalIncidenceFollowsTheImageMethod) {
   // A smooth metal plate 3 m ahead, 4 m x 4 m: the coherent echo has length 2R = 6 m and, by
   // the image method (Friis over 2R), |gain| = |Gamma| lambda / (4 pi 2R).
-  TriangleMesh mesh;
-  AddBox({3, -2, -2}, {3.002f, 2, 2}, "smooth_metal", "plate", SemanticClass::kOther, &mesh);
-  const auto scene = EmbreeScene::Create(mesh);
-  const ConstructionLibrary library = TestLibrary();
   PathTracerOptions options = Options();
   options.diffuse = false;
-  const RadarPathTracer tracer(*scene, library, kFrequency, options);
-  const auto paths = tracer.Trace(Eigen::Isometry3d::Identity(), Eigen::Vector3d::Zero());
+  const auto paths = TraceFromOrigin(PlateMesh(), options);
   const RadarPath* echo = Strongest(paths, 1);
   ASSERT_NE(echo, nullptr);
-  const double gamma = std::abs(ConstructionCoefficients(*library.Find("smooth_metal"), kFrequency,
-                                                         0.0, Polarization::kTE).reflection);
+  const double gamma = std::abs(Coefficients("smooth_metal", 0.0).reflection);
   EXPECT_NEAR(echo->length_m, 6.0, 0.005);
   EXPECT_NEAR(std::abs(echo->gain), gamma * kLambda / (4 * M_PI * 6.0), 1e-3 * kLambda / (4 * M_PI * 6.0));
   EXPECT_NEAR(echo->arrival.x(), 1.0, 1e-3);
@@ -64,12 +82,7 @@ TEST(RadarPathTracer, FlatPlateAtNormalIncidenceFollowsTheImageMethod) {
 }
 
 TEST(RadarPathTracer, DopplerOfApproachingSensorIsTwoVOverLambda) {
-  TriangleMesh mesh;
-  AddBox({3, -2, -2}, {3.002f, 2, 2}, "smooth_metal", "plate", SemanticClass::kOther, &mesh);
-  const auto scene = EmbreeScene::Create(mesh);
-  const ConstructionLibrary library = TestLibrary();
-  const RadarPathTracer tracer(*scene, library, kFrequency, Options());
-  const auto paths = tracer.Trace(Eigen::Isometry3d::Identity(), Eigen::Vector3d(0.5, 0, 0));
+  const auto paths = TraceFromOrigin(PlateMesh(), Options(), Eigen::Vector3d(0.5, 0, 0));
   const RadarPath* echo = Strongest(paths, 1);
   ASSERT_NE(echo, nullptr);
   EXPECT_NEAR(echo->doppler_hz, 2 * 0.5 / kLambda, 0.01 * 2 * 0.5 / kLambda);
@@ -80,12 +93,9 @@ TEST(RadarPathTracer, SmoothSurfacesScatterNoDiffusePowerRoughOnesDo) {
   for (const char* name : {"smooth_concrete", "rough_concrete"}) {
     TriangleMesh mesh;
     AddBox({3, -2, -2}, {3.2f, 2, 2}, name, "wall", SemanticClass::kWall, &mesh);
-    const auto scene = EmbreeScene::Create(mesh);
-    const ConstructionLibrary library = TestLibrary();
     PathTracerOptions options = Options();
     options.specular = false;
-    const RadarPathTracer tracer(*scene, library, kFrequency, options);
-    const auto paths = tracer.Trace(Eigen::Isometry3d::Identity(), Eigen::Vector3d::Zero());
+    const auto paths = TraceFromOrigin(mesh, options);
     if (std::string(name) == "smooth_concrete") {
       EXPECT_TRUE(paths.empty());
     } else {
@@ -178,22 +188,17 @@ TEST(RadarPathTracer, TransmissionThroughStudWallReachesThePlateBehind) {
   TriangleMesh mesh;
   AddBox({2, -3, -3}, {2.1f, 3, 3}, "stud_wall", "stud", SemanticClass::kWall, &mesh);
   AddBox({4, -3, -3}, {4.002f, 3, 3}, "smooth_metal", "plate", SemanticClass::kOther, &mesh);
-  const auto scene = EmbreeScene::Create(mesh);
-  const ConstructionLibrary library = TestLibrary();
   PathTracerOptions options = Options();
   options.diffuse = false;
-  const RadarPathTracer tracer(*scene, library, kFrequency, options);
-  const auto paths = tracer.Trace(Eigen::Isometry3d::Identity(), Eigen::Vector3d::Zero());
+  const auto paths = TraceFromOrigin(mesh, options);
   int found = 0;
   for (const RadarPath& p : paths) {
     if (p.bounces != 1 || std::abs(p.length_m - 8.0) > 0.01) continue;
     ++found;
     const double theta = std::acos(p.arrival.x());
     EXPECT_LT(theta, 1.0 * M_PI / 180);
-    const double t = std::abs(ConstructionCoefficients(*library.Find("stud_wall"), kFrequency, theta,
-                                                       Polarization::kTE).transmission);
-    const double g = std::abs(ConstructionCoefficients(*library.Find("smooth_metal"), kFrequency,
-                                                       theta, Polarization::kTE).reflection);
+    const double t = std::abs(Coefficients("stud_wall", theta).transmission);
+    const double g = std::abs(Coefficients("smooth_metal", theta).reflection);
     EXPECT_NEAR(std::abs(p.gain) / (t * t * g * kLambda / (4 * M_PI * p.length_m)), 1.0, 2e-3);
     EXPECT_EQ(p.last_class, SemanticClass::kOther);
   }
