@@ -18,3 +18,8 @@ target_link_libraries(millimap_sim
   PUBLIC millimap_core embree TBB::tbb opencv_core opencv_imgproc opencv_imgcodecs
   PRIVATE assimp::assimp)
 millimap_configure_target(millimap_sim)
+
+# The radar's per-path synthesis loops are the simulator's hottest arithmetic: -O3 lets GCC
+# vectorise them (its -O2 cost model leaves loops of run-time length scalar).
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/radar/range_domain_synthesis.cpp
+  PROPERTIES COMPILE_OPTIONS -O3)

@@ -100,31 +100,57 @@ AdcCube SynthesizeDirect(const RadarConfig& config, const std::vector<RadarPath>
   return cube;
 }
 
-double ComputePathPhasor(const RadarConfig& config, const std::vector<VirtualChannel>& vcs,
-                         const RadarPath& path, std::complex<float>* row) {
-  const int loops = config.frame.loops;
-  const double loop_time = config.NumTx() * config.ChirpTime();
-  const PathTerms t = TermsOf(config, path);
+PathPhasorModel::PathPhasorModel(const RadarConfig& config)
+    : channels_(VirtualChannels(config)),
+      loops_(config.frame.loops),
+      rows_(static_cast<int>(channels_.size()) * config.frame.loops),
+      pattern_exponent_(config.antenna.pattern_exponent),
+      t0_(config.profile.adc_start_time_us * 1e-6),
+      chirp_time_(config.ChirpTime()),
+      loop_time_(config.NumTx() * config.ChirpTime()),
+      slope_(config.SlopeHzPerS()),
+      sample_rate_(config.SampleRateHz()) {
+  const double g0 = std::pow(10.0, config.antenna.boresight_gain_dbi / 10.0);
+  const double rx_chain = std::pow(10.0, config.profile.rx_gain_db / 10.0);
+  amplitude_scale_ = std::sqrt(config.TxPowerW() * g0 * g0 * rx_chain);
+  f_adc_ = config.profile.start_frequency_ghz * 1e9 + slope_ * t0_;
+  for (const VirtualChannel& vc : channels_) {
+    tx_positions_.push_back(config.TxPosition(vc.tx));
+    rx_positions_.push_back(config.RxPosition(vc.rx));
+  }
+}
+
+double PathPhasorModel::Compute(const RadarPath& path, std::complex<float>* row) const {
+  // The terms of TermsOf and ChannelCycles above, with the constants hoisted.
+  const double cos_dep = path.departure.x() / path.departure.norm();
+  const double cos_arr = path.arrival.x() / path.arrival.norm();
+  const double pattern = cos_dep > 0 && cos_arr > 0
+                             ? std::pow(cos_dep * cos_arr, 0.5 * pattern_exponent_)
+                             : 0.0;
+  const Complexd amplitude = path.gain * (amplitude_scale_ * pattern);
+  const double tau = path.length_m / kSpeedOfLight;
   // Loop to loop by recurrence in double (the phase error after 255 steps is ~1e-13 rad).
-  const Complexd loop_step = Phasor(-path.doppler_hz * loop_time);
-  for (size_t v = 0; v < vcs.size(); ++v) {
-    Complexd value = t.amplitude * Phasor(ChannelCycles(config, path, t, vcs[v]));
-    for (int l = 0; l < loops; ++l) {
-      row[v * loops + l] = std::complex<float>(value);
+  const Complexd loop_step = Phasor(-path.doppler_hz * loop_time_);
+  for (size_t v = 0; v < channels_.size(); ++v) {
+    const double offset = path.departure.dot(tx_positions_[v]) + path.arrival.dot(rx_positions_[v]);
+    const double t_chirp = channels_[v].slot * chirp_time_ + t0_;
+    Complexd value = amplitude * Phasor(f_adc_ * (tau - offset / kSpeedOfLight) - path.doppler_hz * t_chirp);
+    for (int l = 0; l < loops_; ++l) {
+      row[v * loops_ + l] = std::complex<float>(value);
       value *= loop_step;
     }
   }
-  return t.sample_cycles;
+  return (slope_ * tau - path.doppler_hz) / sample_rate_;
 }
 
 PathPhasors ComputePathPhasors(const RadarConfig& config, const std::vector<RadarPath>& paths) {
-  const std::vector<VirtualChannel> vcs = VirtualChannels(config);
+  const PathPhasorModel model(config);
   PathPhasors out;
-  out.rows = static_cast<int>(vcs.size()) * config.frame.loops;
+  out.rows = model.rows();
   out.channel.resize(paths.size() * out.rows);
   out.sample_cycles.resize(paths.size());
   for (size_t p = 0; p < paths.size(); ++p) {
-    out.sample_cycles[p] = ComputePathPhasor(config, vcs, paths[p], &out.channel[p * out.rows]);
+    out.sample_cycles[p] = model.Compute(paths[p], &out.channel[p * out.rows]);
   }
   return out;
 }

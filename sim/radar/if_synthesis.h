@@ -71,9 +71,31 @@ struct PathPhasors {
   std::vector<double> sample_cycles;            // [p], beat cycles per ADC sample
 };
 PathPhasors ComputePathPhasors(const RadarConfig& config, const std::vector<RadarPath>& paths);
-// The same for one path: writes channels * loops values to `channel` and returns sample_cycles.
-double ComputePathPhasor(const RadarConfig& config, const std::vector<VirtualChannel>& channels,
-                         const RadarPath& path, std::complex<float>* channel);
+
+// The per-path factors one path at a time, with the config's constants (virtual channels, gains,
+// frequencies) worked out once: the fast syntheses call it for every path of every frame.
+class PathPhasorModel {
+ public:
+  explicit PathPhasorModel(const RadarConfig& config);
+  int rows() const { return rows_; }  // channels * loops
+  const std::vector<VirtualChannel>& channels() const { return channels_; }
+  // Writes rows() values to `channel` ([v * loops + l]) and returns sample_cycles.
+  double Compute(const RadarPath& path, std::complex<float>* channel) const;
+
+ private:
+  std::vector<VirtualChannel> channels_;
+  int loops_ = 0;
+  int rows_ = 0;
+  double amplitude_scale_ = 0;  // sqrt(P_tx G0^2 G_rxchain)
+  double pattern_exponent_ = 0; // n of the cos^n element pattern
+  double f_adc_ = 0;            // f0 + S t0, Hz
+  double t0_ = 0;               // ADC start time, s
+  double chirp_time_ = 0;       // s
+  double loop_time_ = 0;        // s
+  double slope_ = 0;            // S, Hz/s
+  double sample_rate_ = 0;      // fs, Hz
+  std::vector<Eigen::Vector3d> tx_positions_, rx_positions_;  // of each channel, m
+};
 
 // Adds thermal noise drawn from Random(seed, 0): the same seed gives the same bytes.
 void AddThermalNoise(const RadarConfig& config, uint64_t seed, AdcCube* cube);

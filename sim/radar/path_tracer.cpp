@@ -49,6 +49,16 @@ struct Capture {
   double miss = 0;
 };
 
+// Buffers of one Trace call, kept per thread so their capacity is reused frame after frame
+// (allocating them anew cost more than the tracer's arithmetic).
+struct TraceScratch {
+  std::vector<Branch> wave, next;
+  std::vector<Ray> rays, shadow_rays;
+  std::vector<RayHit> hits;
+  std::vector<uint8_t> occluded;
+  std::vector<RadarPath> diffuse;
+};
+
 }  // namespace
 
 bool PathTracerOptions::IsValid(std::string* error) const {
@@ -98,8 +108,15 @@ std::vector<RadarPath> RadarPathTracer::Trace(const Eigen::Isometry3d& sensor_to
     path.doppler_hz = velocity.dot(path.departure + path.arrival) / wavelength_;
   };
 
-  std::vector<Branch> wave;
-  wave.reserve(beam_.size());
+  thread_local TraceScratch scratch;
+  std::vector<Branch>& wave = scratch.wave;
+  std::vector<Branch>& next = scratch.next;
+  std::vector<Ray>& rays = scratch.rays;
+  std::vector<Ray>& shadow_rays = scratch.shadow_rays;
+  std::vector<RayHit>& hits = scratch.hits;
+  std::vector<uint8_t>& occluded = scratch.occluded;
+  std::vector<RadarPath>& diffuse = scratch.diffuse;
+  wave.clear();
   for (size_t i = 0; i < beam_.size(); ++i) {
     Branch b;
     b.origin = rx;
@@ -108,11 +125,6 @@ std::vector<RadarPath> RadarPathTracer::Trace(const Eigen::Isometry3d& sensor_to
     wave.push_back(b);
   }
 
-  std::vector<Ray> rays, shadow_rays;
-  std::vector<RayHit> hits;
-  std::vector<uint8_t> occluded;
-  std::vector<RadarPath> diffuse;
-  std::vector<Branch> next;
   while (!wave.empty()) {
     rays.resize(wave.size());
     for (size_t i = 0; i < wave.size(); ++i) {
@@ -171,19 +183,23 @@ std::vector<RadarPath> RadarPathTracer::Trace(const Eigen::Isometry3d& sensor_to
       const Eigen::Vector3d x = b.origin + hit.distance * b.direction;
       const Eigen::Vector3d n = hit.normal.cast<double>();
       const double cos_i = std::min(1.0, std::abs(n.dot(b.direction)));
-      const SurfaceCoefficients k = surfaces_.At(hit.construction, cos_i);
+      const double incidence = std::acos(cos_i);
+      const SurfaceCoefficients k = surfaces_.At(hit.construction, incidence);
       // Share of the E-field perpendicular to the plane of incidence (TE); the field's
       // orientation is kept along the path (no depolarisation).
       const Eigen::Vector3d s = b.direction.cross(n);
-      const double te = s.norm() < 1e-9 ? 1.0 : std::pow(e_field.dot(s.normalized()), 2);
+      const double s_norm2 = s.squaredNorm();
+      const double e_s = e_field.dot(s);
+      const double te = s_norm2 < 1e-18 ? 1.0 : e_s * e_s / s_norm2;
       const std::complex<double> r = te * k.r_te + (1 - te) * k.r_tm;
       const std::complex<double> tr = te * k.t_te + (1 - te) * k.t_tm;
       const Construction& construction = surfaces_.construction(hit.construction);
-      const double rho = RoughnessSpecularFactor(construction.roughness_rms_m, frequency_hz_, std::acos(cos_i));
+      const double rho = construction.roughness_rms_m > 0
+                             ? RoughnessSpecularFactor(construction.roughness_rms_m, frequency_hz_, incidence)
+                             : 1.0;
       const double length = b.length + hit.distance;
       const Eigen::Vector3d reflected = b.direction - 2 * b.direction.dot(n) * n;
-      const PathReflection reflection{static_cast<int32_t>(hit.construction), std::acos(cos_i),
-                                      te, r};
+      const PathReflection reflection{static_cast<int32_t>(hit.construction), incidence, te, r};
 
       if (b.reflections < options_.max_bounces) {
         // Diffuse return toward the receiver, if it lies in front of the surface.

@@ -16,6 +16,9 @@
 // The signal chain sets it 40 dB below the thermal noise of a bin, where leaving the rest out
 // changes nothing that can be detected; the many weak diffuse paths of a traced scene then cost
 // a few bins each.
+// The spectra are summed bin-major into split real and imaginary planes, so the per-bin update
+// of all rows is one contiguous multiply-add that the compiler vectorises, and added into the
+// cube at the end.
 
 #include <vector>
 

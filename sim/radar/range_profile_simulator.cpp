@@ -52,6 +52,7 @@ RangeProfileSimulator::RangeProfileSimulator(const EmbreeScene& scene,
                                              const RadarConfig& config,
                                              const RangeProfileOptions& options)
     : config_(OneChirpPerChannel(config)),
+      phasors_(config_),
       options_(options),
       tracer_(scene, library, config.CenterFrequencyHz(), options.tracer),
       fft_(config.RangeFftSize()),
@@ -133,8 +134,7 @@ bool RangeProfileSimulator::SpectralFactor(const RadarPath& path, bool exact,
 
 std::vector<float> RangeProfileSimulator::ProfileOfPaths(const std::vector<RadarPath>& paths,
                                                          uint64_t seed) const {
-  const std::vector<VirtualChannel> channels = VirtualChannels(config_);
-  const int num_channels = static_cast<int>(channels.size());
+  const int num_channels = phasors_.rows();
   const int samples = config_.profile.adc_samples;
   AdcCube adc(num_channels, 1, samples);
   // A_v (loops = 1: one value per channel) and the beat cycles per sample (if_synthesis.h) of
@@ -144,7 +144,7 @@ std::vector<float> RangeProfileSimulator::ProfileOfPaths(const std::vector<Radar
   double strongest = 0;
   for (size_t p = 0; p < paths.size(); ++p) {
     std::complex<float>* a = &phasors[p * num_channels];
-    cycles[p] = ComputePathPhasor(config_, channels, paths[p], a);
+    cycles[p] = phasors_.Compute(paths[p], a);
     for (int v = 0; v < num_channels; ++v) {
       amplitude[p] = std::max(amplitude[p], double(std::abs(a[v])) * window_sum_);
     }

@@ -35,6 +35,7 @@
 
 #include "sim/materials/construction_response.h"
 #include "sim/radar/fft.h"
+#include "sim/radar/if_synthesis.h"
 #include "sim/radar/path_tracer.h"
 #include "sim/radar/radar_config.h"
 #include "sim/scene/embree_scene.h"
@@ -97,6 +98,7 @@ class RangeProfileSimulator {
                       std::vector<std::complex<double>>* scratch) const;
 
   RadarConfig config_;         // frame.loops = 1: one chirp per channel
+  PathPhasorModel phasors_;    // of config_
   RangeProfileOptions options_;
   RadarPathTracer tracer_;
   std::vector<double> frequencies_;

@@ -23,8 +23,8 @@ SurfaceResponseTable::SurfaceResponseTable(const std::vector<std::string>& const
   }
 }
 
-SurfaceCoefficients SurfaceResponseTable::At(uint16_t index, double cos_incidence) const {
-  const double x = std::acos(std::clamp(cos_incidence, 0.0, 1.0)) / (0.5 * M_PI) * (samples_ - 1);
+SurfaceCoefficients SurfaceResponseTable::At(uint16_t index, double incidence_rad) const {
+  const double x = std::clamp(incidence_rad, 0.0, 0.5 * M_PI) / (0.5 * M_PI) * (samples_ - 1);
   const int i = std::min(static_cast<int>(x), samples_ - 2);
   const double w = x - i;
   const SurfaceCoefficients& a = table_[static_cast<size_t>(index) * samples_ + i];

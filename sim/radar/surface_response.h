@@ -25,8 +25,9 @@ class SurfaceResponseTable {
   SurfaceResponseTable(const std::vector<std::string>& construction_names,
                        const ConstructionLibrary& library, double frequency_hz, int samples = 1024);
 
-  // Coefficients of construction `index` at |cos theta_i| (linear interpolation).
-  SurfaceCoefficients At(uint16_t index, double cos_incidence) const;
+  // Coefficients of construction `index` at incidence angle theta_i in [0, pi/2] rad (linear
+  // interpolation).
+  SurfaceCoefficients At(uint16_t index, double incidence_rad) const;
   // The construction itself (roughness, lobe), by the same index.
   const Construction& construction(uint16_t index) const { return *constructions_.at(index); }
 
