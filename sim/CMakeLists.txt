@@ -20,6 +20,10 @@ target_link_libraries(millimap_sim
 millimap_configure_target(millimap_sim)
 
 # The radar's per-path synthesis loops are the simulator's hottest arithmetic: -O3 lets GCC
-# vectorise them (its -O2 cost model leaves loops of run-time length scalar).
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/radar/range_domain_synthesis.cpp
-  PROPERTIES COMPILE_OPTIONS -O3)
+# vectorise them (its -O2 cost model leaves loops of run-time length scalar), and
+# -fcx-limited-range drops the NaN/infinity recovery of complex products and quotients (every
+# value there is finite), which otherwise serialises each product behind a branch.
+set_source_files_properties(
+  ${CMAKE_CURRENT_SOURCE_DIR}/radar/range_domain_synthesis.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/radar/if_synthesis.cpp
+  PROPERTIES COMPILE_OPTIONS "-O3;-fcx-limited-range")

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include "sim/core/random.h"
 
@@ -114,6 +115,9 @@ PathPhasorModel::PathPhasorModel(const RadarConfig& config)
   const double rx_chain = std::pow(10.0, config.profile.rx_gain_db / 10.0);
   amplitude_scale_ = std::sqrt(config.TxPowerW() * g0 * g0 * rx_chain);
   f_adc_ = config.profile.start_frequency_ghz * 1e9 + slope_ * t0_;
+  if (channels_.size() > kMaxChannels) {
+    throw std::invalid_argument("PathPhasorModel: more than 12 virtual channels");
+  }
   for (const VirtualChannel& vc : channels_) {
     tx_positions_.push_back(config.TxPosition(vc.tx));
     rx_positions_.push_back(config.RxPosition(vc.rx));
@@ -124,20 +128,37 @@ double PathPhasorModel::Compute(const RadarPath& path, std::complex<float>* row)
   // The terms of TermsOf and ChannelCycles above, with the constants hoisted.
   const double cos_dep = path.departure.x() / path.departure.norm();
   const double cos_arr = path.arrival.x() / path.arrival.norm();
-  const double pattern = cos_dep > 0 && cos_arr > 0
-                             ? std::pow(cos_dep * cos_arr, 0.5 * pattern_exponent_)
-                             : 0.0;
+  const double product = cos_dep * cos_arr;
+  const double pattern = cos_dep <= 0 || cos_arr <= 0 ? 0.0
+                         : pattern_exponent_ == 2   ? product  // the default, without pow
+                                                    : std::pow(product, 0.5 * pattern_exponent_);
   const Complexd amplitude = path.gain * (amplitude_scale_ * pattern);
   const double tau = path.length_m / kSpeedOfLight;
-  // Loop to loop by recurrence in double (the phase error after 255 steps is ~1e-13 rad).
-  const Complexd loop_step = Phasor(-path.doppler_hz * loop_time_);
-  for (size_t v = 0; v < channels_.size(); ++v) {
+  // Loop to loop by recurrence in double (the phase error after 255 steps is ~1e-13 rad), all
+  // channels side by side so the products do not wait on each other; written out, since
+  // std::complex products check for NaN at every step.
+  double re[kMaxChannels], im[kMaxChannels];
+  const int num_channels = static_cast<int>(channels_.size());
+  for (int v = 0; v < num_channels; ++v) {
     const double offset = path.departure.dot(tx_positions_[v]) + path.arrival.dot(rx_positions_[v]);
     const double t_chirp = channels_[v].slot * chirp_time_ + t0_;
-    Complexd value = amplitude * Phasor(f_adc_ * (tau - offset / kSpeedOfLight) - path.doppler_hz * t_chirp);
-    for (int l = 0; l < loops_; ++l) {
-      row[v * loops_ + l] = std::complex<float>(value);
-      value *= loop_step;
+    // The phase reduced to one cycle in double, then its sine and cosine in float: the values
+    // are stored as floats anyway.
+    const double cycles = f_adc_ * (tau - offset / kSpeedOfLight) - path.doppler_hz * t_chirp;
+    float sine, cosine;
+    sincosf(static_cast<float>(2.0 * M_PI * (cycles - std::floor(cycles))), &sine, &cosine);
+    const Complexd value = amplitude * Complexd(cosine, sine);
+    re[v] = value.real();
+    im[v] = value.imag();
+  }
+  const Complexd loop_step = Phasor(-path.doppler_hz * loop_time_);
+  const double step_re = loop_step.real(), step_im = loop_step.imag();
+  for (int l = 0; l < loops_; ++l) {
+    for (int v = 0; v < num_channels; ++v) {
+      row[v * loops_ + l] = std::complex<float>(static_cast<float>(re[v]), static_cast<float>(im[v]));
+      const double next_re = re[v] * step_re - im[v] * step_im;
+      im[v] = re[v] * step_im + im[v] * step_re;
+      re[v] = next_re;
     }
   }
   return (slope_ * tau - path.doppler_hz) / sample_rate_;

@@ -76,6 +76,8 @@ PathPhasors ComputePathPhasors(const RadarConfig& config, const std::vector<Rada
 // frequencies) worked out once: the fast syntheses call it for every path of every frame.
 class PathPhasorModel {
  public:
+  static constexpr size_t kMaxChannels = 12;  // 3 TX x 4 RX, the most an AWR1443 has
+
   explicit PathPhasorModel(const RadarConfig& config);
   int rows() const { return rows_; }  // channels * loops
   const std::vector<VirtualChannel>& channels() const { return channels_; }
