@@ -52,3 +52,17 @@ processing:  # beyond cfarCfg
   multi_peak_fraction: 0.5  # multiObjBeamForming: further azimuth peaks above this power fraction are points
   peak_grouping: true  # peakGrouping: keep range-Doppler local maxima only
 sensing_radius_m: 6  # points beyond are dropped (milliMap: mostly multipath), m
+simulation:  # not a board setting: accuracy and speed of the ray-traced simulation (sim/radar/path_tracer.h)
+  max_bounces: 3  # reflections a path may have (issue default: 3)
+  max_interactions: 6  # reflections plus transmissions through thin constructions per path
+  beam_spacing_deg: 1.5  # launch-ray spacing in azimuth and elevation, deg; also the reception-sphere angle
+  beam_azimuth_span_deg: 150  # launched sector, deg, wider than the +-60 deg 3 dB field of view (sidelobes)
+  beam_elevation_span_deg: 80  # launched sector in elevation, deg (3 dB: about +-29 deg)
+  max_range_m: 12  # m per segment, beyond the 9 m unambiguous range
+  min_relative_power: 1.0e-8  # a branch whose power fraction falls below this is dropped
+  polarization_deg: 90  # E-field angle from the sensor's y axis toward z (90: vertical)
+  specular: true  # coherent specular returns (reception sphere)
+  diffuse: true  # next-event diffuse returns (directive lobe)
+  transmission: true  # rays through thin constructions
+  diffuse_lobe_alpha: 4  # directive lobe exponent (Degli-Esposti et al. 2007 fit 3 to 4 for walls)
+  ghost_distance_m: 0.2  # m: a point farther than this from every surface is labelled a ghost

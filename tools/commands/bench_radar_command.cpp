@@ -36,6 +36,7 @@ void AddBenchRadarCommand(CLI::App& app, CommandContext& context) {
   cmd->callback([flags, &context] {
     RadarBenchOptions options;
     options.radar = config::LoadRadarConfig(flags->radar);
+    options.simulator = config::LoadRadarSimulatorOptions(flags->radar);
     RequireInput(flags->frames >= 1, "--frames", "expected at least 1 frame");
     RequireInput(flags->tiles >= 1 && flags->tiles <= 4, "--tiles", "expected 1 to 4");
     options.frames = flags->frames;

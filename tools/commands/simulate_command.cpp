@@ -48,7 +48,10 @@ void RunSimulate(const SimulateFlags& flags) {
   if (!flags.mode.empty()) options.trajectory.mode = flags.mode;
   options.with_radar = !flags.no_radar;
   options.with_lidar = !flags.no_lidar;
-  if (options.with_radar) options.radar = config::LoadRadarConfig(flags.radar);
+  if (options.with_radar) {
+    options.radar = config::LoadRadarConfig(flags.radar);
+    options.radar_simulator = config::LoadRadarSimulatorOptions(flags.radar);
+  }
   options.radar_config_path = flags.radar;
   if (options.with_lidar) options.lidar = config::LoadLidarConfig(flags.lidar);
   options.lidar_config_path = flags.lidar;

@@ -93,7 +93,7 @@ RadarConfig ParseRadarConfig(const ConfigNode& root) {
   if (root.IsNull()) return c;
   root.RequireMap();
   root.RejectUnknownKeys({"profile", "frame", "channels", "cfar_range", "cfar_doppler", "antenna",
-                          "link", "processing", "sensing_radius_m"});
+                          "link", "processing", "sensing_radius_m", "simulation"});
   if (const ConfigNode n = root["profile"]; !n.IsNull()) {
     n.RequireMap();
     n.RejectUnknownKeys({"start_frequency_ghz", "idle_time_us", "adc_start_time_us",
@@ -166,6 +166,51 @@ RadarConfig ParseRadarConfig(const std::string& text, const std::string& name) {
 
 RadarConfig LoadRadarConfig(const std::string& path) {
   return ParseRadarConfig(ConfigNode::LoadFile(path));
+}
+
+RadarSimulatorOptions ParseRadarSimulatorOptions(const ConfigNode& root) {
+  RadarSimulatorOptions o;
+  if (root.IsNull()) return o;
+  root.RequireMap();
+  const ConfigNode n = root["simulation"];
+  if (n.IsNull()) return o;
+  n.RequireMap();
+  n.RejectUnknownKeys({"max_bounces", "max_interactions", "beam_spacing_deg",
+                       "beam_azimuth_span_deg", "beam_elevation_span_deg", "max_range_m",
+                       "min_relative_power", "polarization_deg", "specular", "diffuse",
+                       "transmission", "diffuse_lobe_alpha", "ghost_distance_m"});
+  PathTracerOptions& t = o.tracer;
+  Read(n, "max_bounces", &t.max_bounces);
+  Read(n, "max_interactions", &t.max_interactions);
+  Read(n, "beam_spacing_deg", &t.beam.spacing_deg);
+  Read(n, "beam_azimuth_span_deg", &t.beam.azimuth_span_deg);
+  Read(n, "beam_elevation_span_deg", &t.beam.elevation_span_deg);
+  Read(n, "max_range_m", &t.max_range_m);
+  Read(n, "min_relative_power", &t.min_relative_power);
+  Read(n, "polarization_deg", &t.polarization_deg);
+  Read(n, "specular", &t.specular);
+  Read(n, "diffuse", &t.diffuse);
+  Read(n, "transmission", &t.transmission);
+  Read(n, "diffuse_lobe_alpha", &t.diffuse_lobe_alpha);
+  Read(n, "ghost_distance_m", &o.ghost_distance_m);
+  std::string error;
+  if (!o.IsValid(&error)) {
+    // The options name their own keys ("max_bounces: ..."); map the beam's to ours.
+    const size_t colon = error.find(':');
+    std::string key = error.substr(0, colon);
+    if (key == "spacing_deg" || key == "azimuth_span_deg" || key == "elevation_span_deg") {
+      key = "beam_" + key;
+    }
+    const ConfigNode node = n.Has(key) ? n[key] : n;
+    ThrowInputError(root.file() + (node.line() > 0 ? ":" + std::to_string(node.line()) : "") +
+                        ": key 'simulation." + key + "'",
+                    colon == std::string::npos ? error : error.substr(colon + 2));
+  }
+  return o;
+}
+
+RadarSimulatorOptions LoadRadarSimulatorOptions(const std::string& path) {
+  return ParseRadarSimulatorOptions(ConfigNode::LoadFile(path));
 }
 
 std::string RadarConfigToYaml(const RadarConfig& c) {

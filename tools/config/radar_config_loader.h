@@ -7,6 +7,7 @@
 
 #include "sim/core/config_node.h"
 #include "sim/radar/radar_config.h"
+#include "sim/radar/radar_simulator.h"
 
 namespace millimap::config {
 
@@ -14,6 +15,12 @@ RadarConfig LoadRadarConfig(const std::string& path);
 // Parses YAML text; `name` stands for the file in errors.
 RadarConfig ParseRadarConfig(const std::string& text, const std::string& name);
 RadarConfig ParseRadarConfig(const ConfigNode& root);
+
+// The simulator's own settings, from the optional `simulation` section of the same file (the
+// ray tracer's beam, bounces and scattering switches, and the ghost-label distance); defaults
+// where absent. These are accuracy and speed settings of the simulation, not board parameters.
+RadarSimulatorOptions LoadRadarSimulatorOptions(const std::string& path);
+RadarSimulatorOptions ParseRadarSimulatorOptions(const ConfigNode& root);
 
 // The YAML form of `config`, every key commented (unit, the TI field it mirrors); parsing it
 // gives `config` back.
