@@ -88,7 +88,11 @@ struct LinkBudget {
 struct ProcessingConfig {
   int angle_fft_size = 64;          // zero-padded azimuth FFT size (power of two)
   double multi_peak_fraction = 0.5; // further azimuth peaks above this power fraction are points
-  bool peak_grouping = true;        // keep only range-Doppler local maxima
+  // peakGrouping (scheme 1, detection-matrix based): keep a detected cell only when it is a
+  // local maximum among its neighbours along the enabled dimensions.
+  bool peak_grouping = true;          // on (TI: a non-zero grouping mode)
+  bool peak_grouping_range = true;    // rangeDimEn: compare with the cells 1 range bin away
+  bool peak_grouping_doppler = true;  // dopplerDimEn: compare with the cells 1 Doppler bin away
 };
 
 struct RadarConfig {

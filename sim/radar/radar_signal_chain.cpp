@@ -49,8 +49,10 @@ std::vector<CellDetection> RadarSignalChain::DetectCells(const DetectionMatrix& 
       }
       if (config_.processing.peak_grouping) {
         bool is_peak = true;
-        for (int dd = -1; dd <= 1 && is_peak; ++dd) {
-          for (int dk = -1; dk <= 1 && is_peak; ++dk) {
+        const int reach_d = config_.processing.peak_grouping_doppler ? 1 : 0;
+        const int reach_k = config_.processing.peak_grouping_range ? 1 : 0;
+        for (int dd = -reach_d; dd <= reach_d && is_peak; ++dd) {
+          for (int dk = -reach_k; dk <= reach_k && is_peak; ++dk) {
             if (dd == 0 && dk == 0) continue;
             const int kk = k + dk;
             if (kk < 0 || kk >= num_k) continue;

@@ -4,8 +4,9 @@
 // (range_doppler.h), CFAR in range and then in Doppler (cfar.h), peak grouping, angle FFT
 // (angle_estimation.h), x/y/z, radial velocity, SNR, and the sensing-radius cut.
 //
-// Peak grouping (TI's xWR14xx demo): a detected cell is kept only when it is a local maximum of
-// the detection matrix among its 8 neighbours (range not wrapped, Doppler wrapped).
+// Peak grouping (TI's xWR14xx demo, detection-matrix scheme): a detected cell is kept only when
+// it is a local maximum of the detection matrix among its neighbours, along range, Doppler or
+// both as enabled (8 neighbours with both; range not wrapped, Doppler wrapped).
 // Labels: each point takes its labels from the path that contributes most to it: among the paths
 // whose range bin (length / 2 / bin size) and Doppler bin lie within 1.5 bins of the cell, the one
 // with the largest P_rx times the azimuth array response toward the point.

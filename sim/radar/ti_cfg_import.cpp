@@ -122,6 +122,15 @@ TiCfgImport ImportTiCfgText(const std::string& text, const std::string& name) {
       config.channels.tx_mask = Integer(line, 1);
     } else if (command == "cfarCfg") {
       ReadCfar(line, &config);
+    } else if (command == "peakGrouping") {
+      // SDK 1.x: groupingMode rangeDimEn dopplerDimEn startRangeIdx endRangeIdx (2.x and later
+      // lead with subFrameIdx); the index range is left to the sensing radius.
+      RequireCount(line, {5, 6});
+      const size_t o = line.values.size() - 5;
+      config.processing.peak_grouping_range = Integer(line, o + 1) != 0;
+      config.processing.peak_grouping_doppler = Integer(line, o + 2) != 0;
+      config.processing.peak_grouping = Integer(line, o) != 0 &&
+          (config.processing.peak_grouping_range || config.processing.peak_grouping_doppler);
     } else if (command == "multiObjBeamForming") {
       RequireCount(line, {2, 3});
       const size_t o = line.values.size() - 2;

@@ -142,10 +142,13 @@ RadarConfig ParseRadarConfig(const ConfigNode& root) {
   }
   if (const ConfigNode n = root["processing"]; !n.IsNull()) {
     n.RequireMap();
-    n.RejectUnknownKeys({"angle_fft_size", "multi_peak_fraction", "peak_grouping"});
+    n.RejectUnknownKeys({"angle_fft_size", "multi_peak_fraction", "peak_grouping",
+                         "peak_grouping_range", "peak_grouping_doppler"});
     Read(n, "angle_fft_size", &c.processing.angle_fft_size);
     Read(n, "multi_peak_fraction", &c.processing.multi_peak_fraction);
     Read(n, "peak_grouping", &c.processing.peak_grouping);
+    Read(n, "peak_grouping_range", &c.processing.peak_grouping_range);
+    Read(n, "peak_grouping_doppler", &c.processing.peak_grouping_doppler);
   }
   Read(root, "sensing_radius_m", &c.sensing_radius_m);
   std::string error;
@@ -261,6 +264,10 @@ std::string RadarConfigToYaml(const RadarConfig& c) {
     << "  # multiObjBeamForming: further azimuth peaks above this power fraction are points\n"
     << "  peak_grouping: " << (c.processing.peak_grouping ? "true" : "false")
     << "  # peakGrouping: keep range-Doppler local maxima only\n"
+    << "  peak_grouping_range: " << (c.processing.peak_grouping_range ? "true" : "false")
+    << "  # peakGrouping rangeDimEn: compare along range\n"
+    << "  peak_grouping_doppler: " << (c.processing.peak_grouping_doppler ? "true" : "false")
+    << "  # peakGrouping dopplerDimEn: compare along Doppler\n"
     << "sensing_radius_m: " << c.sensing_radius_m
     << "  # points beyond are dropped (milliMap: mostly multipath), m\n";
   return s.str();

@@ -35,6 +35,10 @@ TEST(TiCfgImport, BestRangeResolutionProfileGivesTheVisualizerFigures) {
   EXPECT_EQ(c.cfar_range.noise_divide_shift, 3);
   EXPECT_DOUBLE_EQ(c.cfar_range.threshold_ti, 768);
   EXPECT_FALSE(imported.ignored_commands.empty());
+  // peakGrouping 1 1 1 1 229 (SDK 1.x): detection-matrix grouping in range and Doppler.
+  EXPECT_TRUE(c.processing.peak_grouping);
+  EXPECT_TRUE(c.processing.peak_grouping_range);
+  EXPECT_TRUE(c.processing.peak_grouping_doppler);
   // The header of the file (written by TI's visualizer): 0.044 m, 9.01 m, 5.06 m/s, 0.64 m/s.
   const TiVisualizerFigures ti = ComputeTiVisualizerFigures(c);
   EXPECT_NEAR(ti.range_resolution_m, 0.044, 1e-9);
@@ -42,6 +46,16 @@ TEST(TiCfgImport, BestRangeResolutionProfileGivesTheVisualizerFigures) {
   EXPECT_NEAR(ti.max_velocity_mps, 5.06, 1e-9);
   EXPECT_NEAR(ti.velocity_resolution_mps, 0.64, 1e-9);
   EXPECT_NEAR(c.RangeResolution(), 0.044, 0.0005);
+}
+
+TEST(TiCfgImport, PeakGroupingDimensionsFollowTheirEnables) {
+  const RadarConfig range_only = ImportTiCfgText("peakGrouping 1 1 0 1 229\n", "x.cfg").config;
+  EXPECT_TRUE(range_only.processing.peak_grouping);
+  EXPECT_TRUE(range_only.processing.peak_grouping_range);
+  EXPECT_FALSE(range_only.processing.peak_grouping_doppler);
+  // SDK 2.x and later lead with subFrameIdx; grouping mode 0 or no dimension turns it off.
+  EXPECT_FALSE(ImportTiCfgText("peakGrouping -1 0 1 1 1 229\n", "x.cfg").config.processing.peak_grouping);
+  EXPECT_FALSE(ImportTiCfgText("peakGrouping 1 0 0 1 229\n", "x.cfg").config.processing.peak_grouping);
 }
 
 TEST(TiCfgImport, ErrorsNameTheFileAndLine) {
