@@ -36,6 +36,19 @@ std::vector<RangeProfile> SimulateSurveyProfiles(const RangeProfileSimulator& si
                                                  const SurveyRun& run, uint64_t seed,
                                                  const SurveyProfileOptions& options = {});
 
+// The same in parts, for callers that spread the profiles over threads: the profiles' times and
+// labels (without simulating), and profile `index` of them. SimulateSurveyProfiles is
+// SimulateSurveyProfile(simulator, run, slots[i], i, seed, options) for every i in order.
+struct SurveyProfileSlot {
+  double time = 0;  // s
+  SemanticClass label = SemanticClass::kOther;
+};
+std::vector<SurveyProfileSlot> SurveyProfileSlots(const SurveyRun& run,
+                                                  const SurveyProfileOptions& options = {});
+RangeProfile SimulateSurveyProfile(const RangeProfileSimulator& simulator, const SurveyRun& run,
+                                   const SurveyProfileSlot& slot, size_t index, uint64_t seed,
+                                   const SurveyProfileOptions& options = {});
+
 // The SOI of `profile`: `bins` values from the bin k just before the steepest rising gradient,
 // k = argmax_k (p[k+1] - p[k]) over k in [search_begin, min(search_end, size) - 1), the window
 // shifted left where it would run past the end. Empty when the profile is shorter than `bins`

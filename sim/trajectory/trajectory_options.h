@@ -7,6 +7,7 @@
 #include "sim/trajectory/coverage_route.h"
 #include "sim/trajectory/pedestrian_dead_reckoning.h"
 #include "sim/trajectory/survey_route.h"
+#include "sim/trajectory/survey_targets.h"
 #include "sim/trajectory/wheel_odometry.h"
 
 namespace millimap {
@@ -18,6 +19,8 @@ struct TrajectoryConfig {
   WheelOdometryOptions odometry;  // robot and survey modes
   HandheldOptions handheld;       // hand-held mode (route + PDR)
   SurveyOptions survey;           // survey mode (its route options are robot's)
+  SurveyTargetOptions survey_targets;  // survey mode: which surfaces it stops at
+  double survey_profile_rate_hz = 10;  // survey mode: range profiles per s in a dwell (milliMap)
 };
 
 }  // namespace millimap

@@ -1,5 +1,9 @@
 #include "tools/config/trajectory_config.h"
 
+#include <optional>
+#include <string>
+#include <vector>
+
 #include "sim/core/config_node.h"
 
 namespace millimap::config {
@@ -77,11 +81,31 @@ void ReadHandheld(const ConfigNode& n, HandheldOptions* o) {
   Validate(n, *o);
 }
 
-void ReadSurvey(const ConfigNode& n, SurveyOptions* o) {
+void ReadSurveyTargets(const ConfigNode& n, SurveyTargetOptions* o) {
+  if (n.IsNull()) return;
+  n.RequireMap();
+  n.RejectUnknownKeys({"classes", "spacing_m", "min_face_width_m", "max_per_class"});
+  if (n.Has("classes")) {
+    o->classes.clear();
+    for (const std::string& name : n["classes"].As<std::vector<std::string>>()) {
+      const std::optional<SemanticClass> c = ParseSemanticClass(name);
+      if (!c) n["classes"].Fail("expected wall, door, glass, lift or other, got '" + name + "'");
+      o->classes.push_back(*c);
+    }
+  }
+  Read(n, "spacing_m", &o->spacing_m);
+  Read(n, "min_face_width_m", &o->min_face_width_m);
+  Read(n, "max_per_class", &o->max_per_class);
+  Validate(n, *o);
+}
+
+void ReadSurvey(const ConfigNode& n, TrajectoryConfig* c) {
   if (n.IsNull()) return;
   n.RequireMap();
   n.RejectUnknownKeys({"standoff_m", "standoff_jitter_m", "angle_jitter_rad",
-                       "sweep_half_angle_rad", "sweep_rate_rps", "dwell_s", "snap_radius_m"});
+                       "sweep_half_angle_rad", "sweep_rate_rps", "dwell_s", "snap_radius_m",
+                       "profile_rate_hz", "targets"});
+  SurveyOptions* o = &c->survey;
   Read(n, "standoff_m", &o->standoff_m);
   Read(n, "standoff_jitter_m", &o->standoff_jitter_m);
   Read(n, "angle_jitter_rad", &o->angle_jitter_rad);
@@ -90,6 +114,9 @@ void ReadSurvey(const ConfigNode& n, SurveyOptions* o) {
   Read(n, "dwell_s", &o->dwell_s);
   Read(n, "snap_radius_m", &o->snap_radius_m);
   Validate(n, *o);
+  Read(n, "profile_rate_hz", &c->survey_profile_rate_hz);
+  if (!(c->survey_profile_rate_hz > 0)) n["profile_rate_hz"].Fail("expected a rate > 0 Hz");
+  ReadSurveyTargets(n["targets"], &c->survey_targets);
 }
 
 }  // namespace
@@ -108,7 +135,7 @@ TrajectoryConfig LoadTrajectoryConfig(const std::string& path) {
   ReadCoverage(root["robot"], &c.robot);
   ReadOdometry(root["odometry"], &c.odometry);
   ReadHandheld(root["handheld"], &c.handheld);
-  ReadSurvey(root["survey"], &c.survey);
+  ReadSurvey(root["survey"], &c);
   c.survey.route = c.robot;
   return c;
 }
