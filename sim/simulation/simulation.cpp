@@ -1,33 +1,30 @@
 #include "sim/simulation/simulation.h"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <sstream>
-#include <thread>
 
 #include "sim/core/error.h"
 #include "sim/core/progress.h"
-#include "sim/core/random.h"
 #include "sim/lidar/lidar_scan.h"
 #include "sim/recording/recording_writer.h"
 #include "sim/scene/ground_truth.h"
+#include "sim/simulation/simulation_internal.h"
+#include "sim/simulation/survey_simulation.h"
 #include "sim/smoke/smoke_field.h"
 #include "sim/trajectory/trajectory_recording.h"
 
 namespace millimap {
 namespace {
 
-// Seed streams: one per sensor, then one per frame within it.
-constexpr uint64_t kRadarStream = 1ull << 40;
-constexpr uint64_t kLidarStream = 2ull << 40;
-constexpr uint64_t kOdometryStream = 3;
-constexpr size_t kFramesPerBatch = 32;  // per thread; frames are written after each batch
-
-uint64_t FrameSeed(uint64_t seed, uint64_t stream, size_t frame) {
-  return Random(seed, stream + frame).NextU64();
-}
+using simulation_internal::CutToDuration;
+using simulation_internal::FrameSeed;
+using simulation_internal::kFramesPerBatch;
+using simulation_internal::kLidarStream;
+using simulation_internal::kOdometryStream;
+using simulation_internal::kRadarStream;
+using simulation_internal::ParallelFor;
 
 std::vector<double> ExtrinsicOf(const Eigen::Isometry3d& mount) {
   const Eigen::Quaterniond q(mount.linear());
@@ -55,17 +52,10 @@ Route PlanRoute(const TriangleMesh& mesh, const SimulationOptions& options) {
     route.truth = std::move(run.truth);
     route.odom = std::move(run.pdr);
   } else {
-    ThrowInputError("--mode", "'" + config.mode + "' is not simulated by `simulate` yet; expected "
-                              "robot or handheld");
+    ThrowInputError("--mode", "'" + config.mode + "': expected robot, handheld or survey");
   }
   route.length_m = route.truth.Length();
-  if (options.duration_s > 0 && route.truth.duration() > options.duration_s) {
-    std::vector<PoseStamped> kept;
-    for (const PoseStamped& p : route.truth.keyframes()) {
-      if (p.t <= route.truth.start_time() + options.duration_s) kept.push_back(p);
-    }
-    route.truth = Trajectory(std::move(kept));
-  }
+  route.truth = CutToDuration(route.truth, options.duration_s);
   return route;
 }
 
@@ -78,19 +68,6 @@ Eigen::Vector3d VelocityAt(const Trajectory& truth, const std::vector<double>& e
   const double dt = 0.01;
   return (SensorAt(truth, extrinsic, t + dt).translation() -
           SensorAt(truth, extrinsic, t - dt).translation()) / (2 * dt);
-}
-
-// Runs work(i) for i in [begin, end) on `threads` threads.
-template <typename Work>
-void ParallelFor(size_t begin, size_t end, int threads, const Work& work) {
-  std::atomic<size_t> next{begin};
-  auto worker = [&] {
-    for (size_t i = next++; i < end; i = next++) work(i);
-  };
-  std::vector<std::thread> pool;
-  for (int k = 1; k < threads; ++k) pool.emplace_back(worker);
-  worker();
-  for (std::thread& t : pool) t.join();
 }
 
 std::vector<double> FrameTimes(double start, double end, double rate_hz) {
@@ -122,11 +99,31 @@ bool SimulationOptions::IsValid(std::string* error) const {
   return true;
 }
 
+RecordingHeader SimulationHeader(const SimulationOptions& options) {
+  RecordingHeader header;
+  header.scene = options.scene_path;
+  header.seed = options.seed;
+  header.smoke_extinction_per_m =
+      options.smoke.kind == SmokeOptions::Kind::kUniform ? options.smoke.uniform.Extinction() : 0;
+  header.smoke = options.smoke_description;
+  header.mode = options.trajectory.mode;
+  header.source = "millimap simulate";
+  return header;
+}
+
 std::string SimulationSummary::ToString() const {
   std::ostringstream s;
   s << radar_frames << " radar frames (" << radar_points << " points), " << lidar_scans
     << " lidar scans (" << lidar_points << " points) over " << duration_s << " s and "
     << route_length_m << " m of route, in " << wall_s << " s";
+  if (survey_stops > 0 || range_profiles > 0) {
+    s << "; " << survey_stops << " survey stops, " << range_profiles << " range profiles (";
+    for (int c = 0; c < kNumSemanticClasses; ++c) {
+      s << (c > 0 ? ", " : "") << millimap::ToString(static_cast<SemanticClass>(c)) << " "
+        << profiles_per_class[static_cast<size_t>(c)];
+    }
+    s << ")";
+  }
   return s.str();
 }
 
@@ -136,18 +133,14 @@ SimulationSummary RunSimulation(const TriangleMesh& mesh, const EmbreeScene& sce
   const auto wall_start = std::chrono::steady_clock::now();
   std::string error;
   if (!options.IsValid(&error)) ThrowInputError("simulate", error);
+  if (options.trajectory.mode == "survey") {
+    return RunSurveySimulation(scene, library, options, out_dir, progress);
+  }
   const Route route = PlanRoute(mesh, options);
   const Trajectory& truth = route.truth;
   if (truth.empty()) ThrowInputError(options.scene_path, "no route could be planned");
 
-  RecordingHeader header;
-  header.scene = options.scene_path;
-  header.seed = options.seed;
-  header.smoke_extinction_per_m =
-      options.smoke.kind == SmokeOptions::Kind::kUniform ? options.smoke.uniform.Extinction() : 0;
-  header.smoke = options.smoke_description;
-  header.mode = options.trajectory.mode;
-  header.source = "millimap simulate";
+  RecordingHeader header = SimulationHeader(options);
   const double radar_rate = 1000.0 / options.radar.frame.period_ms;
   if (options.with_radar) {
     header.radar.present = true;

@@ -1,6 +1,7 @@
 #pragma once
 // A simulated run: a trajectory through a scene (robot, hand-held or survey mode), the radar and
-// the lidar sampled along it at their own rates, in smoke, written to a Recording.
+// the lidar sampled along it at their own rates, in smoke, written to a Recording. Survey mode
+// records the radar's labelled range profiles instead (survey_simulation.h).
 //
 // Frames are computed in parallel, `threads` at a time, each from its own seed stream
 // (Random(seed, stream + frame)), and written in order, so the bytes are the same whatever the
@@ -9,12 +10,14 @@
 
 #include <Eigen/Geometry>
 
+#include <array>
 #include <cstdint>
 #include <string>
 
 #include "sim/lidar/lidar_config.h"
 #include "sim/radar/radar_config.h"
 #include "sim/radar/radar_simulator.h"
+#include "sim/radar/range_profile_simulator.h"
 #include "sim/recording/recording.h"
 #include "sim/scene/construction.h"
 #include "sim/scene/embree_scene.h"
@@ -31,6 +34,7 @@ struct SimulationOptions {
   bool with_radar = true;
   RadarConfig radar;
   RadarSimulatorOptions radar_simulator;
+  RangeProfileOptions range_profiles; // survey mode: the profiles' tracer and spectra
   std::string radar_config_path;      // for the header
   // Radar pose in the body frame, x y z qx qy qz qw: on the robot, just below the lidar,
   // looking forward (milliMap's rig: radar and lidar co-located). Hand-held: at the rig.
@@ -40,7 +44,7 @@ struct SimulationOptions {
   std::string lidar_config_path;
   SmokeOptions smoke;
   std::string smoke_description = "clear";
-  double duration_s = 0;              // s; 0: the whole route
+  double duration_s = 0;              // s; 0: the whole route (survey: every stop)
   double ground_truth_resolution = 0.05;  // m per cell of the raster the route is planned on
   int threads = 2;                    // frames computed at once, >= 1
   uint64_t seed = 0;
@@ -56,11 +60,18 @@ struct SimulationSummary {
   double duration_s = 0;       // simulated time
   double route_length_m = 0;
   double wall_s = 0;
+  // Survey mode.
+  size_t survey_stops = 0;
+  size_t range_profiles = 0;
+  std::array<size_t, kNumSemanticClasses> profiles_per_class{};  // by SemanticClass value
   std::string ToString() const;
 };
 
+// The header fields every mode shares (scene, seed, smoke, mode, source); no streams.
+RecordingHeader SimulationHeader(const SimulationOptions& options);
+
 // Simulates the run into `out_dir` (a new Recording). InputError on bad options or a scene
-// with no reachable route.
+// with no reachable route. Survey mode: see survey_simulation.h.
 SimulationSummary RunSimulation(const TriangleMesh& mesh, const EmbreeScene& scene,
                                 const ConstructionLibrary& library, const SimulationOptions& options,
                                 const std::string& out_dir, Progress* progress = nullptr);

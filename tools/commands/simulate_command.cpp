@@ -1,6 +1,8 @@
-// `millimap simulate --scene S [--radar R] [--lidar L] [--smoke K] [--mode robot|handheld]
+// `millimap simulate --scene S [--radar R] [--lidar L] [--smoke K] [--mode robot|handheld|survey]
 //   [--trajectory T] [--duration SECONDS] [--threads N] --seed N --out RUN`: a run through a
 // scene, radar and lidar along the route, in smoke, written as a Recording (sim/simulation).
+// Survey mode stops at walls, doors, glass and lift doors and records labelled range profiles
+// (and poses) only (sim/simulation/survey_simulation.h).
 
 #include <filesystem>
 #include <memory>
@@ -83,9 +85,14 @@ void AddSimulateCommand(CLI::App& app, CommandContext& /*context*/) {
   cmd->add_option("--smoke", flags->smoke,
                   "Smoke config YAML, or a bare spec: clear, visibility=V (m), soot=RHO (g/m^3)")
       ->capture_default_str();
-  cmd->add_option("--mode", flags->mode, "robot or handheld (default: the trajectory config's)")
+  cmd->add_option("--mode", flags->mode,
+                  "robot (coverage route), handheld (walker + PDR) or survey (stops in front of "
+                  "walls, doors, glass, lifts; records labelled radar range profiles and poses, "
+                  "no point clouds; clear air only) (default: the trajectory config's)")
       ->check(CLI::IsMember({"robot", "handheld", "survey"}));
-  cmd->add_option("--duration", flags->duration_s, "Simulated seconds (0: the whole route)")
+  cmd->add_option("--duration", flags->duration_s,
+                  "Simulated seconds (0: the whole route; survey: every stop, else the stops "
+                  "whose dwell ends in time)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   cmd->add_option("--threads", flags->threads, "Frames simulated at once (output is the same)")
@@ -94,7 +101,7 @@ void AddSimulateCommand(CLI::App& app, CommandContext& /*context*/) {
   cmd->add_option("--constructions", flags->constructions,
                   "Construction library YAML (default: the bundled configs/constructions.yaml)");
   cmd->add_flag("--no-radar", flags->no_radar, "Do not simulate the radar");
-  cmd->add_flag("--no-lidar", flags->no_lidar, "Do not simulate the lidar");
+  cmd->add_flag("--no-lidar", flags->no_lidar, "Do not simulate the lidar (survey: never)");
   cmd->add_flag("--force", flags->force, "Replace a non-empty output folder");
   cmd->callback([flags] { RunSimulate(*flags); });
 }
