@@ -113,17 +113,19 @@ RecordingHeader SimulationHeader(const SimulationOptions& options) {
 
 std::string SimulationSummary::ToString() const {
   std::ostringstream s;
-  s << radar_frames << " radar frames (" << radar_points << " points), " << lidar_scans
-    << " lidar scans (" << lidar_points << " points) over " << duration_s << " s and "
-    << route_length_m << " m of route, in " << wall_s << " s";
   if (survey_stops > 0 || range_profiles > 0) {
-    s << "; " << survey_stops << " survey stops, " << range_profiles << " range profiles (";
+    s << survey_stops << " survey stops, " << range_profiles << " range profiles (";
     for (int c = 0; c < kNumSemanticClasses; ++c) {
       s << (c > 0 ? ", " : "") << millimap::ToString(static_cast<SemanticClass>(c)) << " "
         << profiles_per_class[static_cast<size_t>(c)];
     }
     s << ")";
+  } else {
+    s << radar_frames << " radar frames (" << radar_points << " points), " << lidar_scans
+      << " lidar scans (" << lidar_points << " points)";
   }
+  s << " over " << duration_s << " s and " << route_length_m << " m of route, in " << wall_s
+    << " s";
   return s.str();
 }
 

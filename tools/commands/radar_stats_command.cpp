@@ -59,6 +59,11 @@ void AddRadarStatsCommand(CLI::App& app, CommandContext& context) {
     RequireInput(!(flags->no_truth && !flags->truth.empty()), "--no-truth",
                  "cannot be combined with --truth");
     const RecordingReader run = RecordingReader::Open(flags->run);
+    RequireInput(run.header().radar.present && run.num_radar_frames() > 0, flags->run,
+                 run.header().profiles.present
+                     ? "run has no radar frames, only range profiles (a survey run); radar stats "
+                       "needs radar point frames (simulate --mode robot or handheld)"
+                     : "run has no radar frames");
     std::optional<RosMap> truth;
     if (!flags->truth.empty()) {
       truth = LoadRosMap(flags->truth);

@@ -1,0 +1,61 @@
+// `millimap simulate --mode survey` end to end, and what the radar tools say about its output.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <string>
+
+#include "sim/recording/recording_reader.h"
+#include "tests/e2e/cli_runner.h"
+
+namespace millimap {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::RunMillimap;
+
+TEST(SurveyCli, RecordsLabelledProfilesAndTheRadarToolsRefuseClearly) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("millimap_survey_cli_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  // The corridor scene, starting in its west-east corridor (the default start is in the
+  // doorless room C), one stop per class, short dwells: 0.2 s = 3 profiles at 10 Hz.
+  const std::string trajectory = (dir / "survey.yaml").string();
+  std::ofstream(trajectory) << "mode: survey\n"
+                               "robot:\n  start: [10.0, 1.0, 0.0]\n"
+                               "survey:\n  dwell_s: 0.2\n  targets:\n    max_per_class: 1\n";
+  const std::string run = (dir / "run").string();
+  auto r = RunMillimap(std::string("-q simulate --scene ") + MILLIMAP_SOURCE_DIR +
+                       "/scenes/corridor.yaml --trajectory " + trajectory +
+                       " --seed 3 --threads 2 --out " + run);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const RecordingReader reader = RecordingReader::Open(run);
+  EXPECT_TRUE(reader.header().complete);
+  EXPECT_EQ(reader.header().mode, "survey");
+  EXPECT_EQ(reader.num_radar_frames(), 0u);
+  EXPECT_EQ(reader.num_lidar_scans(), 0u);
+  // Reachable from the corridor: walls and door_a (the pane's sill is above the radar, the
+  // north leg is behind the pillar's narrow gaps): one wall stop and one door stop.
+  ASSERT_EQ(reader.num_profiles(), 6u);
+  std::set<SemanticClass> labels;
+  for (size_t i = 0; i < reader.num_profiles(); ++i) labels.insert(reader.ReadProfile(i).label);
+  EXPECT_EQ(labels, (std::set<SemanticClass>{SemanticClass::kWall, SemanticClass::kDoor}));
+
+  r = RunMillimap("-q radar stats --no-truth --run " + run);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("survey"), std::string::npos) << r.output;
+  r = RunMillimap("-q map --sensor radar --run " + run + " --out " + (dir / "map.yaml").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("no radar frames"), std::string::npos) << r.output;
+  r = RunMillimap("-q simulate --mode survey --smoke visibility=3 --seed 1 --scene " +
+                  std::string(MILLIMAP_SOURCE_DIR) + "/scenes/corridor.yaml --out " + run + "2");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--smoke"), std::string::npos) << r.output;
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace millimap
