@@ -24,6 +24,32 @@ TEST(TrajectoryConfigTest, BundledDefaultMatchesTheStructs) {
   EXPECT_EQ(c.handheld.route.planner.clearance_m, 0.3);
   EXPECT_NEAR(c.survey.sweep_half_angle_rad, d.survey.sweep_half_angle_rad, 1e-4);
   EXPECT_FALSE(c.robot.start.has_value());
+  EXPECT_EQ(c.survey_profile_rate_hz, d.survey_profile_rate_hz);
+  EXPECT_EQ(c.survey_targets.classes, d.survey_targets.classes);
+  EXPECT_EQ(c.survey_targets.spacing_m, d.survey_targets.spacing_m);
+  EXPECT_EQ(c.survey_targets.min_face_width_m, d.survey_targets.min_face_width_m);
+  EXPECT_EQ(c.survey_targets.max_per_class, d.survey_targets.max_per_class);
+}
+
+TEST(TrajectoryConfigTest, SurveyTargetsParseAndBadClassesNameTheKey) {
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "millimap_trajectory_survey.yaml").string();
+  WriteFileAtomic(path, "survey:\n  profile_rate_hz: 5\n  targets:\n    classes: [door, glass]\n"
+                        "    max_per_class: 3\n");
+  const TrajectoryConfig c = LoadTrajectoryConfig(path);
+  EXPECT_EQ(c.survey_profile_rate_hz, 5);
+  EXPECT_EQ(c.survey_targets.classes,
+            (std::vector<SemanticClass>{SemanticClass::kDoor, SemanticClass::kGlass}));
+  EXPECT_EQ(c.survey_targets.max_per_class, 3);
+  WriteFileAtomic(path, "survey:\n  targets:\n    classes: [window]\n");
+  try {
+    LoadTrajectoryConfig(path);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("survey.targets.classes"), std::string::npos) << e.what();
+  }
+  WriteFileAtomic(path, "survey:\n  targets:\n    spacing_m: 0\n");
+  EXPECT_THROW(LoadTrajectoryConfig(path), InputError);
 }
 
 TEST(TrajectoryConfigTest, ErrorsNameFileLineAndKey) {
