@@ -1,6 +1,7 @@
 # Trajectory of a simulated run (read by tools/config/trajectory_config.cpp). Units in every key
 # name or comment; frames REP-103 (x forward, y left, z up).
 mode: robot            # robot (coverage route + wheel odometry), handheld (walker + PDR), survey
+                       # (stops at walls, doors, glass, lifts; labelled range profiles + poses)
 pose_rate_hz: 50       # rate of poses_truth.txt and poses_odom.txt, Hz
 
 robot:                 # automatic coverage route over the scene's ground-truth RosMap

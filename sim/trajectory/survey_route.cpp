@@ -102,7 +102,7 @@ SurveyRun PlanSurvey(const RosMap& map, const Pose2D& start,
                &run.trajectory);
     const PoseStamped settled = run.trajectory.keyframes().back();
     stop.pose = Pose2D{settled.x, settled.y, YawOf(settled)};
-    // Distance along the normal from the surface plane to the sensor origin.
+    // Distance along the normal from the surface plane to the body origin.
     stop.distance_m = (Eigen::Vector2d(settled.x, settled.y) - target.point.head<2>()).dot(normal);
     stop.incidence_rad = WrapAngle(stop.pose.yaw - facing);
     stop.dwell_start = settled.t;

@@ -44,7 +44,7 @@ struct SurveyStop {
   size_t target = 0;  // index into the targets
   SemanticClass label = SemanticClass::kOther;
   Pose2D pose;                            // where the robot dwells
-  double distance_m = 0;                  // from the sensor origin to the surface, along the normal
+  double distance_m = 0;                  // from the body origin to the surface, along the normal
   double incidence_rad = 0;               // boresight angle from the inward normal
   double sweep_start = 0, sweep_end = 0;  // s
   double dwell_start = 0, dwell_end = 0;  // s: record the labelled profiles in here

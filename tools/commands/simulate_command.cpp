@@ -101,7 +101,7 @@ void AddSimulateCommand(CLI::App& app, CommandContext& /*context*/) {
   cmd->add_option("--constructions", flags->constructions,
                   "Construction library YAML (default: the bundled configs/constructions.yaml)");
   cmd->add_flag("--no-radar", flags->no_radar, "Do not simulate the radar");
-  cmd->add_flag("--no-lidar", flags->no_lidar, "Do not simulate the lidar (survey: never)");
+  cmd->add_flag("--no-lidar", flags->no_lidar, "Do not simulate the lidar (survey mode never does)");
   cmd->add_flag("--force", flags->force, "Replace a non-empty output folder");
   cmd->callback([flags] { RunSimulate(*flags); });
 }
