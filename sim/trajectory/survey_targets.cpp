@@ -231,8 +231,8 @@ SurveyTargetSet SelectSurveyTargets(const EmbreeScene& scene, const RosMap& map,
     bool ok = planner.Traversable(nominal) && reachable[static_cast<size_t>(nominal)];
     for (int k = 0; ok && k < kJitterSamples; ++k) {
       const double sigmas = -4.0 + 8.0 * k / (kJitterSamples - 1);
-      const int cell = StopCell(planner, target, survey.standoff_m + sigmas * survey.standoff_jitter_m,
-                                survey.snap_radius_m);
+      const double distance = survey.standoff_m + sigmas * survey.standoff_jitter_m;
+      const int cell = StopCell(planner, target, distance, survey.snap_radius_m);
       ok = cell >= 0 && reachable[static_cast<size_t>(cell)];
     }
     if (!ok) {

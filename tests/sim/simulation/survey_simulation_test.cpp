@@ -139,7 +139,9 @@ TEST_F(SurveySimulationTest, SameBytesOnOneAndTwoThreadsAndDurationKeepsWholeDwe
   EXPECT_EQ(summary.survey_stops, 1u);
   const RecordingReader part = RecordingReader::Open(cut);
   ASSERT_EQ(part.num_profiles(), 11u);
-  for (size_t i = 0; i < part.num_profiles(); ++i) EXPECT_EQ(part.ReadProfile(i), full.ReadProfile(i));
+  for (size_t i = 0; i < part.num_profiles(); ++i) {
+    EXPECT_EQ(part.ReadProfile(i), full.ReadProfile(i));
+  }
   EXPECT_LE(part.truth_poses().back().t, o.duration_s + 1e-9);
   for (const std::string& dir : {a, b, cut}) fs::remove_all(dir);
 }

@@ -64,9 +64,10 @@ TEST(SurveyTargetsTest, BoxRoomGetsOneTargetPerSpacingOfEachInnerFaceAndOnePerDo
   EXPECT_EQ(set.per_class[0], 9u);
   EXPECT_EQ(set.per_class[1], 1u);
   for (const Expected& e : expected) {
-    const auto near = std::find_if(set.targets.begin(), set.targets.end(), [&](const SurveyTarget& t) {
+    auto at_e = [&](const SurveyTarget& t) {
       return std::abs(t.point.x() - e.x) < 1e-3 && std::abs(t.point.y() - e.y) < 1e-3;
-    });
+    };
+    const auto near = std::find_if(set.targets.begin(), set.targets.end(), at_e);
     ASSERT_NE(near, set.targets.end()) << e.x << " " << e.y;
     EXPECT_NEAR(near->point.z(), kSensorHeight, 1e-12);
     EXPECT_NEAR(near->normal.x(), e.nx, 1e-6);
