@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "mapping/map_alignment.h"
+#include "mapping/visible_truth.h"
 #include "sim/core/error.h"
 
 namespace millimap::mapping {
@@ -116,8 +117,9 @@ MapMetrics CompareStates(const cv::Mat& predicted, const cv::Mat& truth, double 
   return m;
 }
 
-MapMetrics CompareMaps(const RosMap& predicted, const RosMap& truth) {
-  const cv::Mat truth_states = StatesOf(truth, "truth map");
+MapMetrics CompareMaps(const RosMap& predicted, const RosMap& truth, TruthCells cells) {
+  cv::Mat truth_states = StatesOf(truth, "truth map");
+  if (cells == TruthCells::kVisibleSurface) truth_states = VisibleSurfaceStates(truth_states);
   const cv::Mat aligned = AlignStates(predicted, truth, "predicted map");
   return CompareStates(aligned, truth_states, truth.resolution);
 }

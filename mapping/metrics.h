@@ -40,8 +40,13 @@ struct MapMetrics {
 // Metrics of two CellState rasters of one grid (cells `resolution` m): a patch or a whole map.
 MapMetrics CompareStates(const cv::Mat& predicted, const cv::Mat& truth, double resolution);
 
+// Which of the truth's occupied cells count: all of them, or only the visible surface (the
+// cells next to free space, mapping/visible_truth.h; the inside of walls becomes unknown).
+enum class TruthCells { kAll, kVisibleSurface };
+
 // A predicted map against a true one; the prediction is first resampled onto the truth's grid
 // (AlignStates), which throws InputError when that is impossible.
-MapMetrics CompareMaps(const RosMap& predicted, const RosMap& truth);
+MapMetrics CompareMaps(const RosMap& predicted, const RosMap& truth,
+                       TruthCells cells = TruthCells::kAll);
 
 }  // namespace millimap::mapping

@@ -1,6 +1,7 @@
-// `millimap evaluate --map X.yaml --truth Y.yaml [--json] [--min-iou V] [--max-chamfer M]`:
-// a map against a true map (both ROS map_server YAML + image), as milliMap and RadarHD report
-// it (mapping/metrics.h). The map is resampled onto the truth's grid when their resolution or
+// `millimap evaluate --map X.yaml --truth Y.yaml [--json] [--min-iou V] [--max-chamfer M]
+//   [--visible-truth]`: a map against a true map (both ROS map_server YAML + image), as milliMap
+// and RadarHD report it (mapping/metrics.h). --visible-truth counts only the truth's wall faces
+// (mapping/visible_truth.h), what a range sensor can see. The map is resampled onto the truth's grid when their resolution or
 // frame differ. Exit 0 when the thresholds hold, 1 when one fails, 2 on bad input.
 
 #include <cmath>
@@ -21,6 +22,7 @@ struct EvaluateOptions {
   std::string map_path;
   std::string truth_path;
   bool json = false;
+  bool visible_truth = false;  // compare against the truth's visible surface only
   double min_iou = -1;                                        // occupied-class IoU; < 0: none
   double max_chamfer = std::numeric_limits<double>::infinity();  // m; inf: none
 };
@@ -58,7 +60,9 @@ int RunEvaluate(const EvaluateOptions& options) {
   const RosMap truth = LoadRosMap(options.truth_path);
   mapping::MapMetrics metrics;
   try {
-    metrics = mapping::CompareMaps(map, truth);
+    metrics = mapping::CompareMaps(map, truth,
+                                   options.visible_truth ? mapping::TruthCells::kVisibleSurface
+                                                         : mapping::TruthCells::kAll);
   } catch (const InputError& e) {
     ThrowInputError(options.map_path + " vs " + options.truth_path, e.what());
   }
@@ -90,6 +94,9 @@ void AddEvaluateCommand(CLI::App& app, CommandContext& context) {
   cmd->add_option("--map", options->map_path, "Map to evaluate (map_server YAML)")->required();
   cmd->add_option("--truth", options->truth_path, "True map (map_server YAML)")->required();
   cmd->add_flag("--json", options->json, "Print one JSON object");
+  cmd->add_flag("--visible-truth", options->visible_truth,
+                "Count only the truth's occupied cells next to its free space (wall faces, what a "
+                "range sensor sees); the inside of thick walls is excluded");
   cmd->add_option("--min-iou", options->min_iou, "Fail (exit 1) below this occupied-class IoU")
       ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--max-chamfer", options->max_chamfer, "Fail (exit 1) above this Chamfer, m")
