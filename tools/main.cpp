@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
   tools::AddSelfcheckCommand(app, context);
   tools::AddSimulateCommand(app, context);
   tools::AddBenchMappingCommand(app, context);
+  tools::AddBenchDatasetCommand(app, context);
   tools::AddEvaluateCommand(app, context);
   tools::AddSceneImportCommand(app, context);
   tools::AddSceneRasterCommand(app, context);

@@ -21,6 +21,7 @@ CLI::App* CommandGroup(CLI::App& parent, const std::string& name, const std::str
 void AddSelfcheckCommand(CLI::App& app, CommandContext& context);
 void AddSimulateCommand(CLI::App& app, CommandContext& context);
 void AddBenchMappingCommand(CLI::App& app, CommandContext& context);
+void AddBenchDatasetCommand(CLI::App& app, CommandContext& context);
 void AddEvaluateCommand(CLI::App& app, CommandContext& context);
 void AddSceneImportCommand(CLI::App& app, CommandContext& context);
 void AddSceneRasterCommand(CLI::App& app, CommandContext& context);

@@ -1,0 +1,63 @@
+// End to end: `millimap bench dataset` on a tiny case (one floor, 2 s of run, 40 pairs), so the
+// training-set pipeline (generate -> simulate -> map -> write) cannot rot.
+
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <string>
+
+#include "tests/e2e/cli_runner.h"
+
+namespace millimap {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::RunMillimap;
+
+TEST(BenchDatasetCli, TinyBuildingWritesTheAskedPairs) {
+  const fs::path work = fs::temp_directory_path() / ("millimap_bench_ds_" + std::to_string(::getpid()));
+  fs::remove_all(work);
+  const auto r = RunMillimap("-q bench dataset --json --floors 1 --duration 2 --pairs 40 --work " +
+                             work.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(r.output, m, std::regex("\"pairs\": ([0-9]+)"))) << r.output;
+  const size_t pairs = std::stoul(m[1]);
+  EXPECT_GE(pairs, 40u);
+  for (const char* key : {"\"total_s\"", "\"pairs_per_s\"", "\"simulate_s\"", "\"map_s\"",
+                          "\"write_s\""}) {
+    EXPECT_NE(r.output.find(key), std::string::npos) << key << " in " << r.output;
+  }
+  // Both sensors ran: about 2 s at 30 Hz (radar) and 10 Hz (lidar).
+  for (const char* key : {"radar_frames", "lidar_scans"}) {
+    ASSERT_TRUE(std::regex_search(r.output, m, std::regex(std::string("\"") + key + "\": ([0-9]+)")));
+    EXPECT_GE(std::stoul(m[1]), 15u) << key;
+  }
+  // The pix2pixHD layout: one manifest row per pair (plus the header), A and B images.
+  std::ifstream manifest(work / "dataset" / "manifest.csv");
+  size_t rows = 0;
+  for (std::string line; std::getline(manifest, line);) ++rows;
+  EXPECT_EQ(rows, pairs + 1);
+  size_t images = 0;
+  for (const char* split : {"train_A", "test_A"}) {
+    if (!fs::exists(work / "dataset" / split)) continue;
+    for (const auto& entry : fs::directory_iterator(work / "dataset" / split)) {
+      images += entry.path().extension() == ".png";
+    }
+  }
+  EXPECT_EQ(images, pairs);
+  fs::remove_all(work);
+}
+
+TEST(BenchDatasetCli, BadFloorsExitTwo) {
+  const auto r = RunMillimap("-q bench dataset --floors 0 --pairs 1");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--floors"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace millimap
