@@ -1,4 +1,5 @@
-// End to end: `millimap bench dataset` on a tiny case (one floor, 2 s of run, 40 pairs), so the
+// End to end: `millimap bench dataset` on a tiny case (one floor, 2 s of run, 40 pairs; about 8 s,
+// most of it planning the coverage route of a whole generated floor and 60 radar frames), so the
 // training-set pipeline (generate -> simulate -> map -> write) cannot rot.
 
 #include <gtest/gtest.h>
@@ -18,7 +19,7 @@ namespace {
 namespace fs = std::filesystem;
 using testing::RunMillimap;
 
-TEST(BenchDatasetCli, TinyBuildingWritesTheAskedPairs) {
+TEST(BenchDatasetCli, SlowTinyBuildingWritesTheAskedPairs) {
   const fs::path work = fs::temp_directory_path() / ("millimap_bench_ds_" + std::to_string(::getpid()));
   fs::remove_all(work);
   const auto r = RunMillimap("-q bench dataset --json --floors 1 --duration 2 --pairs 40 --work " +
