@@ -52,7 +52,7 @@ processing:  # beyond cfarCfg
   multi_peak_fraction: 0.5  # multiObjBeamForming: further azimuth peaks above this power fraction are points
   peak_grouping: true  # peakGrouping: keep range-Doppler local maxima only
   peak_grouping_range: true  # peakGrouping rangeDimEn: compare with the cells 1 range bin away
-  peak_grouping_doppler: false  # peakGrouping dopplerDimEn; TI's sample cfgs enable it (1 1 1), calibrated off: with it a run gives ~20 points a frame, without it ~70, nearer the paper's ~100
+  peak_grouping_doppler: true  # peakGrouping dopplerDimEn, as TI's sample cfgs (1 1 1). Off, runs give ~60 points a frame instead of ~20, but one reflector then yields ~5 points along its Doppler sidelobes, so it stays on
 sensing_radius_m: 6  # points beyond are dropped (milliMap: mostly multipath), m
 simulation:  # not a board setting: accuracy and speed of the ray-traced simulation (sim/radar/path_tracer.h)
   max_bounces: 3  # reflections a path may have (issue default: 3)

@@ -1,6 +1,7 @@
 #include "sim/radar/radar_signal_chain.h"
 
 #include <algorithm>
+#include <utility>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -102,6 +103,10 @@ RadarDetections RadarSignalChain::ProcessRangeCube(RangeDopplerCube cube,
   const double lambda_c = kSpeedOfLight / config_.CenterFrequencyHz();
   const double db_per_log2 = 20.0 * std::log10(2.0);
   std::vector<std::complex<float>> values(cube.channels);
+  // Paths ordered by range bin, so each point looks only at those within 1.5 bins of its cell.
+  std::vector<std::pair<double, size_t>> by_bin(paths.size());
+  for (size_t i = 0; i < paths.size(); ++i) by_bin[i] = {0.5 * paths[i].length_m / bin_size, i};
+  std::sort(by_bin.begin(), by_bin.end());
   for (const CellDetection& cell : cells) {
     const int d_signed = Signed(cell.doppler_bin, num_d);
     const double nu = d_signed / (num_d * loop_time);  // measured Doppler frequency, Hz
@@ -120,10 +125,11 @@ RadarDetections RadarSignalChain::ProcessRangeCube(RangeDopplerCube cube,
       p.bounces = 0;  // until a path explains the cell
       // Label from the dominant path.
       double best = 0;
-      for (const RadarPath& path : paths) {
-        const double path_bin = 0.5 * path.length_m / bin_size;
+      const auto first = std::lower_bound(by_bin.begin(), by_bin.end(),
+                                          std::make_pair(cell.range_bin - 1.5, size_t{0}));
+      for (auto it = first; it != by_bin.end() && it->first <= cell.range_bin + 1.5; ++it) {
+        const RadarPath& path = paths[it->second];
         const double path_doppler = -path.doppler_hz * num_d * loop_time;
-        if (std::abs(path_bin - cell.range_bin) > 1.5) continue;
         if (CyclicDistance(path_doppler, cell.doppler_bin, num_d) > 1.5) continue;
         const double score = ReceivedPower(config_, path) *
                              angles_.ArrayResponse(path.arrival.y(), angle.u_y);
