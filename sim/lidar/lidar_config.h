@@ -31,8 +31,9 @@ struct LidarConfig {
   double overlap_full_m = 1.0;   // m, > overlap_start_m
   double soft_step_m = 0.05;     // m, range step of the smoke-echo integral
   int max_surface_layers = 4;    // surfaces a beam may pass through (glass) before it stops
-  // Pose of the sensor in the robot base frame (REP-103: x forward, y left, z up).
-  Eigen::Isometry3d mount = Eigen::Isometry3d::Identity();
+  // Pose of the sensor in the robot base frame (REP-103: x forward, y left, z up): 0.4 m up, as
+  // the bundled configs/lidar/vlp16.yaml, so a partial config does not put the lidar on the floor.
+  Eigen::Isometry3d mount = Eigen::Isometry3d(Eigen::Translation3d(0.0, 0.0, 0.4));
 
   bool IsValid(std::string* error) const;
   std::string ToString() const;
