@@ -3,22 +3,16 @@
 #include <gtest/gtest.h>
 
 #include "mapping/map_alignment.h"
+#include "tests/mapping/cell_states.h"
 #include "mapping/metrics.h"
 
 namespace millimap::mapping {
 namespace {
 
-constexpr uint8_t F = static_cast<uint8_t>(CellState::kFree);
-constexpr uint8_t O = static_cast<uint8_t>(CellState::kOccupied);
-constexpr uint8_t U = static_cast<uint8_t>(CellState::kUnknown);
-
-cv::Mat States(int rows, int cols, std::initializer_list<uint8_t> values) {
-  cv::Mat m(rows, cols, CV_8UC1);
-  auto it = values.begin();
-  for (int r = 0; r < rows; ++r)
-    for (int c = 0; c < cols; ++c) m.at<uint8_t>(r, c) = *it++;
-  return m;
-}
+using test::F;
+using test::O;
+using test::U;
+using test::States;
 
 TEST(VisibleTruth, KeepsOnlyTheFacesOfAThickWall) {
   // A wall 3 cells thick (columns 1..3) between free space (column 0) and the outside
