@@ -15,6 +15,8 @@
 #include <sstream>
 #include <string>
 
+#include <unistd.h>
+
 #include "mapping/box_room.h"
 #include "mapping/dataset/dataset_writer.h"
 #include "mapping/dataset/manifest.h"
@@ -27,9 +29,14 @@ namespace millimap::mapping {
 namespace {
 namespace fs = std::filesystem;
 
+// Under a folder of this process: ctest runs each test as its own process, two at a time, and
+// every process writes the shared runs. The base name stays, since pair names derive from it.
 std::string TempDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("millimap_dataset_test_" + name);
+  const fs::path dir = fs::temp_directory_path() /
+                       ("millimap_dataset_test." + std::to_string(::getpid())) /
+                       ("millimap_dataset_test_" + name);
   fs::remove_all(dir);
+  fs::create_directories(dir.parent_path());
   return dir.string();
 }
 
