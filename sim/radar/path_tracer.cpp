@@ -28,10 +28,9 @@ struct Branch {
   PathReflection reflection;    // last reflection (for the chirp-wide spectrum)
   uint64_t surfaces = 0;        // hash of the sequence of surfaces met (dedupes captures)
   // Element whose solid the ray is crossing after a transmission: the transfer matrix already
-  // covers the whole construction, so Embree passes its far face (Ray::exit_element) without a
-  // second interaction. The slab's thickness is travelled at c (its extra group delay is
-  // neglected).
-  uint32_t inside_element = kNoElement;
+  // covers the whole construction, so its far face is passed without a second interaction.
+  // The slab's thickness is travelled at c (its extra group delay is neglected).
+  int64_t inside_element = -1;
 };
 
 uint64_t MixSurface(uint64_t seed, uint32_t element, const Eigen::Vector3d& normal,
@@ -133,7 +132,6 @@ std::vector<RadarPath> RadarPathTracer::Trace(const Eigen::Isometry3d& sensor_to
       rays[i].direction = wave[i].direction.cast<float>();
       rays[i].t_near = 0;
       rays[i].t_far = static_cast<float>(options_.max_range_m);
-      rays[i].exit_element = wave[i].inside_element;
     }
     scene_.Intersect(rays, &hits);
     if (stats != nullptr) {
@@ -172,6 +170,14 @@ std::vector<RadarPath> RadarPathTracer::Trace(const Eigen::Isometry3d& sensor_to
         }
       }
       if (!hit.hit) continue;
+      if (static_cast<int64_t>(hit.element) == b.inside_element) {
+        Branch through = b;
+        through.origin = b.origin + (hit.distance + kSurfaceOffset) * b.direction;
+        through.length = b.length + hit.distance + kSurfaceOffset;
+        through.inside_element = -1;
+        next.push_back(through);
+        continue;
+      }
       if (b.interactions >= options_.max_interactions) continue;
 
       const Eigen::Vector3d x = b.origin + hit.distance * b.direction;
@@ -233,7 +239,7 @@ std::vector<RadarPath> RadarPathTracer::Trace(const Eigen::Isometry3d& sensor_to
           child.element = hit.element;
           child.semantic_class = hit.semantic_class;
           child.reflection = reflection;
-          child.inside_element = kNoElement;
+          child.inside_element = -1;
           child.surfaces = MixSurface(b.surfaces, hit.element, n, x, false);
           next.push_back(child);
         }

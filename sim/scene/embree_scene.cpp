@@ -7,8 +7,6 @@
 #include <stdexcept>
 #include <string>
 
-#include <Eigen/Geometry>
-
 #include "sim/scene/embree_device.h"
 
 namespace millimap {
@@ -89,13 +87,6 @@ void ToEmbreeRay(const Ray& ray, RTCRay* out) {
   out->flags = 0;
 }
 
-bool AnyExitElement(const Ray* rays, size_t count) {
-  for (size_t i = 0; i < count; ++i) {
-    if (rays[i].exit_element != kNoElement) return true;
-  }
-  return false;
-}
-
 // Lane `i` of an SOA packet (RTCRay8 or RTCRay16).
 template <typename RayN>
 void SetLane(const Ray& ray, int i, RayN* out) {
@@ -147,39 +138,8 @@ struct EmbreeScene::Impl {
   // one spare element at the end: Embree may read the last item with a 16-byte SSE load.
   std::vector<float> vertex_buffer;
   std::vector<uint32_t> index_buffer;
-  std::vector<Eigen::Vector3f> outward_normals;  // per triangle, unnormalised (CCW from outside)
   RTCScene scene = nullptr;
   double build_seconds = 0.0;
-
-  // The intersect context handed to Embree, extended with what the exit-face filter needs. The
-  // RTCRay id of ray i of a call is i, so rays[id] is its Ray.
-  struct Context {
-    RTCIntersectContext embree;  // first: Embree passes this pointer back to the filter
-    const Impl* impl = nullptr;
-    const Ray* rays = nullptr;
-  };
-
-  // Embree context filter (RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION): rejects the candidate hits
-  // of lanes whose ray leaves its exit_element through that face (Ray::exit_element).
-  static void PassExitFaces(const RTCFilterFunctionNArguments* args) {
-    const auto* context = reinterpret_cast<const Context*>(args->context);
-    for (unsigned i = 0; i < args->N; ++i) {
-      if (args->valid[i] != -1) continue;
-      const Ray& ray = context->rays[RTCRayN_id(args->ray, args->N, i)];
-      if (ray.exit_element == kNoElement) continue;
-      const unsigned prim = RTCHitN_primID(args->hit, args->N, i);
-      if (context->impl->mesh.tags[prim].element != ray.exit_element) continue;
-      if (context->impl->outward_normals[prim].dot(ray.direction) > 0.0f) args->valid[i] = 0;
-    }
-  }
-
-  // A context for rays[0 .. count); the filter only when one of them needs it.
-  void InitContext(const Ray* rays, size_t count, Context* context) const {
-    rtcInitIntersectContext(&context->embree);
-    context->impl = this;
-    context->rays = rays;
-    if (AnyExitElement(rays, count)) context->embree.filter = &PassExitFaces;
-  }
 
   ~Impl() {
     if (scene != nullptr) rtcReleaseScene(scene);
@@ -204,19 +164,19 @@ struct EmbreeScene::Impl {
 
   template <int N>
   void IntersectPackets(const std::vector<Ray>& rays, std::vector<RayHit>* hits) const {
-    Context context;
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
     typename Packet<N>::RayHitN packet;  // aligned by Embree's declaration
     alignas(64) std::array<int, N> valid;
     for (size_t begin = 0; begin < rays.size(); begin += N) {
       const int count = static_cast<int>(std::min<size_t>(N, rays.size() - begin));
-      InitContext(&rays[begin], count, &context);
       for (int i = 0; i < N; ++i) {
         valid[i] = i < count ? -1 : 0;
         SetLane(rays[begin + std::min(i, count - 1)], i, &packet.ray);
         packet.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
         packet.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
       }
-      Packet<N>::Intersect(valid.data(), scene, &context.embree, &packet);
+      Packet<N>::Intersect(valid.data(), scene, &context, &packet);
       for (int i = 0; i < count; ++i) {
         const Ray& ray = rays[begin + i];
         RayHit& out = (*hits)[begin + i];
@@ -233,35 +193,34 @@ struct EmbreeScene::Impl {
 
   template <int N>
   void OccludedPackets(const std::vector<Ray>& rays, std::vector<uint8_t>* occluded) const {
-    Context context;
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
     typename Packet<N>::RayN packet;
     alignas(64) std::array<int, N> valid;
     for (size_t begin = 0; begin < rays.size(); begin += N) {
       const int count = static_cast<int>(std::min<size_t>(N, rays.size() - begin));
-      InitContext(&rays[begin], count, &context);
       for (int i = 0; i < N; ++i) {
         valid[i] = i < count ? -1 : 0;
         SetLane(rays[begin + std::min(i, count - 1)], i, &packet);
       }
-      Packet<N>::Occluded(valid.data(), scene, &context.embree, &packet);
+      Packet<N>::Occluded(valid.data(), scene, &context, &packet);
       // Embree marks an occluded ray by setting its tfar to -inf.
       for (int i = 0; i < count; ++i) (*occluded)[begin + i] = packet.tfar[i] < 0.0f ? 1 : 0;
     }
   }
 
   void IntersectStream(const std::vector<Ray>& rays, std::vector<RayHit>* hits) const {
-    Context context;
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
     std::vector<RTCRayHit> block(std::min<size_t>(kStreamBlock, rays.size()));
     for (size_t begin = 0; begin < rays.size(); begin += kStreamBlock) {
       const size_t count = std::min<size_t>(kStreamBlock, rays.size() - begin);
-      InitContext(&rays[begin], count, &context);
       for (size_t i = 0; i < count; ++i) {
         ToEmbreeRay(rays[begin + i], &block[i].ray);
-        block[i].ray.id = static_cast<unsigned>(i);
         block[i].hit.geomID = RTC_INVALID_GEOMETRY_ID;
         block[i].hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
       }
-      rtcIntersect1M(scene, &context.embree, block.data(), static_cast<unsigned>(count),
+      rtcIntersect1M(scene, &context, block.data(), static_cast<unsigned>(count),
                      sizeof(RTCRayHit));
       for (size_t i = 0; i < count; ++i) {
         const RTCRayHit& h = block[i];
@@ -275,16 +234,13 @@ struct EmbreeScene::Impl {
   }
 
   void OccludedStream(const std::vector<Ray>& rays, std::vector<uint8_t>* occluded) const {
-    Context context;
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
     std::vector<RTCRay> block(std::min<size_t>(kStreamBlock, rays.size()));
     for (size_t begin = 0; begin < rays.size(); begin += kStreamBlock) {
       const size_t count = std::min<size_t>(kStreamBlock, rays.size() - begin);
-      InitContext(&rays[begin], count, &context);
-      for (size_t i = 0; i < count; ++i) {
-        ToEmbreeRay(rays[begin + i], &block[i]);
-        block[i].id = static_cast<unsigned>(i);
-      }
-      rtcOccluded1M(scene, &context.embree, block.data(), static_cast<unsigned>(count), sizeof(RTCRay));
+      for (size_t i = 0; i < count; ++i) ToEmbreeRay(rays[begin + i], &block[i]);
+      rtcOccluded1M(scene, &context, block.data(), static_cast<unsigned>(count), sizeof(RTCRay));
       for (size_t i = 0; i < count; ++i) (*occluded)[begin + i] = block[i].tfar < 0.0f ? 1 : 0;
     }
   }
@@ -302,13 +258,6 @@ std::unique_ptr<EmbreeScene> EmbreeScene::Create(const TriangleMesh& mesh,
   for (size_t i = 0; i < num_vertices; ++i) {
     for (int k = 0; k < 3; ++k) impl->vertex_buffer[3 * i + k] = mesh.vertices[i][k];
   }
-  impl->outward_normals.resize(num_triangles);
-  for (size_t i = 0; i < num_triangles; ++i) {
-    const Eigen::Vector3i& t = mesh.triangles[i];
-    const Eigen::Vector3f& a = mesh.vertices[t[0]];
-    const Eigen::Vector3f ab = mesh.vertices[t[1]] - a, ac = mesh.vertices[t[2]] - a;
-    impl->outward_normals[i] = ab.cross(ac);
-  }
   impl->index_buffer.resize(3 * num_triangles + 1, 0u);
   for (size_t i = 0; i < num_triangles; ++i) {
     for (int k = 0; k < 3; ++k) {
@@ -320,9 +269,7 @@ std::unique_ptr<EmbreeScene> EmbreeScene::Create(const TriangleMesh& mesh,
   impl->scene = rtcNewScene(device);
   ThrowIfEmbreeError("rtcNewScene");
   rtcSetSceneBuildQuality(impl->scene, ToEmbree(options.quality));
-  // The context filter flag lets a call opt into PassExitFaces (Ray::exit_element).
-  rtcSetSceneFlags(impl->scene, RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION |
-                                    (options.robust ? RTC_SCENE_FLAG_ROBUST : RTC_SCENE_FLAG_NONE));
+  rtcSetSceneFlags(impl->scene, options.robust ? RTC_SCENE_FLAG_ROBUST : RTC_SCENE_FLAG_NONE);
   ThrowIfEmbreeError("configuring the Embree scene");
   if (num_triangles > 0) {
     RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
@@ -349,24 +296,24 @@ EmbreeScene::EmbreeScene(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 EmbreeScene::~EmbreeScene() = default;
 
 RayHit EmbreeScene::Intersect(const Ray& ray) const {
-  Impl::Context context;
-  impl_->InitContext(&ray, 1, &context);
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
   RTCRayHit rayhit;
   ToEmbreeRay(ray, &rayhit.ray);
   rayhit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rayhit.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-  rtcIntersect1(impl_->scene, &context.embree, &rayhit);
+  rtcIntersect1(impl_->scene, &context, &rayhit);
   if (rayhit.hit.geomID == RTC_INVALID_GEOMETRY_ID) return RayHit{};
   return impl_->MakeHit(rayhit.ray.tfar, {rayhit.hit.Ng_x, rayhit.hit.Ng_y, rayhit.hit.Ng_z},
                         rayhit.hit.primID, ray.direction);
 }
 
 bool EmbreeScene::Occluded(const Ray& ray) const {
-  Impl::Context context;
-  impl_->InitContext(&ray, 1, &context);
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
   RTCRay embree_ray;
   ToEmbreeRay(ray, &embree_ray);
-  rtcOccluded1(impl_->scene, &context.embree, &embree_ray);
+  rtcOccluded1(impl_->scene, &context, &embree_ray);
   return embree_ray.tfar < 0.0f;  // Embree sets tfar to -inf when the ray is occluded
 }
 

@@ -18,18 +18,11 @@
 
 namespace millimap {
 
-constexpr uint32_t kNoElement = 0xFFFFFFFFu;
-
 struct Ray {
   Eigen::Vector3f origin{0, 0, 0};     // m, scene frame
   Eigen::Vector3f direction{1, 0, 0};  // unit (t_near, t_far and distances are then in m)
   float t_near = 0.0f;                 // m, >= 0
   float t_far = std::numeric_limits<float>::infinity();  // m
-  // A ray that starts inside this closed element (index into TriangleMesh::element_ids) passes
-  // the faces of it that it meets from inside (their outward normal along the ray): it leaves
-  // the solid without a hit and reports what lies beyond, e.g. a ray transmitted into a wall.
-  // Faces met from outside still count, so re-entering the element is a hit.
-  uint32_t exit_element = kNoElement;
 };
 
 struct RayHit {

@@ -119,48 +119,6 @@ TEST(EmbreeSceneTest, WallsReportConstructionElementAndClassAndHonourTheRayInter
   EXPECT_TRUE(scene->Occluded(MakeRay(origin, {1, 0, 0}, 0.0f, 2.05f)));
 }
 
-TEST(EmbreeSceneTest, ARayLeavingItsExitElementPassesOnlyThatElementsFacesSeenFromInside) {
-  const auto scene = EmbreeScene::Create(TwoWalls());
-  const uint32_t w1 = 0, w2 = 1;  // element indices in order of AddBox
-  ASSERT_EQ(scene->mesh().element_ids[w1], "w1");
-  // Inside the stud wall (x in [2, 2.1]), going +x: its far face at 2.1 m is passed, the glass
-  // at 5 m is hit; without the exit element the far face is the hit.
-  Ray inside = MakeRay({2.05f, 0.5f, 1.5f}, {1, 0, 0});
-  EXPECT_NEAR(scene->Intersect(inside).distance, 0.05f, kTol);
-  inside.exit_element = w1;
-  RayHit hit = scene->Intersect(inside);
-  ASSERT_TRUE(hit.hit);
-  EXPECT_NEAR(hit.distance, 2.95f, kTol);
-  EXPECT_EQ(hit.element, w2);
-  // Another element's exit faces are not passed: the ray still stops at w1's far face.
-  inside.exit_element = w2;
-  EXPECT_NEAR(scene->Intersect(inside).distance, 0.05f, kTol);
-  // Met from outside, the element's own faces count: coming back at w1 from x = 4 (with w1 as
-  // its exit element) hits w1's face at x = 2.1.
-  Ray back = MakeRay({4, 0.5f, 1.5f}, {-1, 0, 0});
-  back.exit_element = w1;
-  EXPECT_NEAR(scene->Intersect(back).distance, 1.9f, kTol);
-  // Every batch kernel and the occlusion queries follow the same rule.
-  inside.exit_element = w1;
-  const std::vector<Ray> rays(37, inside);
-  for (RayBatchKernel kernel : {RayBatchKernel::kPacket8, RayBatchKernel::kPacket16,
-                                RayBatchKernel::kStream}) {
-    std::vector<RayHit> hits;
-    std::vector<uint8_t> occluded;
-    scene->Intersect(rays, &hits, kernel);
-    Ray short_ray = inside;
-    short_ray.t_far = 2.0f;  // ends before the glass
-    scene->Occluded(std::vector<Ray>(19, short_ray), &occluded, kernel);
-    for (const RayHit& h : hits) EXPECT_NEAR(h.distance, 2.95f, kTol);
-    for (uint8_t o : occluded) EXPECT_EQ(o, 0);
-  }
-  Ray short_single = inside;
-  short_single.t_far = 2.0f;
-  EXPECT_FALSE(scene->Occluded(short_single));
-  short_single.exit_element = kNoElement;
-  EXPECT_TRUE(scene->Occluded(short_single));
-}
-
 TEST(EmbreeSceneTest, AMissIsAMiss) {
   const auto scene = EmbreeScene::Create(TwoWalls());
   const Ray away = MakeRay({0, 0, 1}, {-1, 0.2f, 0});
