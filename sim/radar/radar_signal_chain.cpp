@@ -1,7 +1,6 @@
 #include "sim/radar/radar_signal_chain.h"
 
 #include <algorithm>
-#include <utility>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -103,10 +102,19 @@ RadarDetections RadarSignalChain::ProcessRangeCube(RangeDopplerCube cube,
   const double lambda_c = kSpeedOfLight / config_.CenterFrequencyHz();
   const double db_per_log2 = 20.0 * std::log10(2.0);
   std::vector<std::complex<float>> values(cube.channels);
-  // Paths ordered by range bin, so each point looks only at those within 1.5 bins of its cell.
-  std::vector<std::pair<double, size_t>> by_bin(paths.size());
-  for (size_t i = 0; i < paths.size(); ++i) by_bin[i] = {0.5 * paths[i].length_m / bin_size, i};
-  std::sort(by_bin.begin(), by_bin.end());
+  // Paths bucketed by whole range bin (a counting sort, in path order within a bucket), so each
+  // point looks only at the buckets that can hold paths within 1.5 bins of its cell.
+  const int num_k = cube.range_bins;
+  auto bucket_of = [&](const RadarPath& path) {
+    return std::clamp(static_cast<int>(std::floor(0.5 * path.length_m / bin_size)), 0, num_k);
+  };
+  std::vector<size_t> bucket_start(num_k + 2, 0), by_bin(paths.size());
+  for (const RadarPath& path : paths) ++bucket_start[bucket_of(path) + 1];
+  for (int b = 0; b <= num_k; ++b) bucket_start[b + 1] += bucket_start[b];
+  {
+    std::vector<size_t> fill(bucket_start.begin(), bucket_start.end() - 1);
+    for (size_t i = 0; i < paths.size(); ++i) by_bin[fill[bucket_of(paths[i])]++] = i;
+  }
   for (const CellDetection& cell : cells) {
     const int d_signed = Signed(cell.doppler_bin, num_d);
     const double nu = d_signed / (num_d * loop_time);  // measured Doppler frequency, Hz
@@ -125,10 +133,10 @@ RadarDetections RadarSignalChain::ProcessRangeCube(RangeDopplerCube cube,
       p.bounces = 0;  // until a path explains the cell
       // Label from the dominant path.
       double best = 0;
-      const auto first = std::lower_bound(by_bin.begin(), by_bin.end(),
-                                          std::make_pair(cell.range_bin - 1.5, size_t{0}));
-      for (auto it = first; it != by_bin.end() && it->first <= cell.range_bin + 1.5; ++it) {
-        const RadarPath& path = paths[it->second];
+      const int first = std::max(0, cell.range_bin - 2), last = std::min(num_k, cell.range_bin + 1);
+      for (size_t j = bucket_start[first]; j < bucket_start[last + 1]; ++j) {
+        const RadarPath& path = paths[by_bin[j]];
+        if (std::abs(0.5 * path.length_m / bin_size - cell.range_bin) > 1.5) continue;
         const double path_doppler = -path.doppler_hz * num_d * loop_time;
         if (CyclicDistance(path_doppler, cell.doppler_bin, num_d) > 1.5) continue;
         const double score = ReceivedPower(config_, path) *
