@@ -10,7 +10,7 @@
 //   f_n = f0 + S (t_adc_start + n / fs),
 // a path's sample becomes
 //   x_v[n] = A_v exp(j 2 pi c n) H(f_n),   H(f_n) = conj(R(f_n, theta) / R(f_c, theta)),
-// A_v and c the channel phasor and beat cycles per sample of ComputePathPhasor, R the
+// A_v and c the channel phasor and beat cycles per sample of PathPhasorModel, R the
 // transfer-matrix reflection of the path's LAST reflecting construction (ConstructionResponse,
 // precomputed on the f_n grid once per construction), mixed over TE/TM as the tracer mixed it.
 // (conj: the slab's exp(+j omega t) convention against the dechirped IF, where a delay turns the
