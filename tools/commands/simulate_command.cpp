@@ -53,6 +53,7 @@ void RunSimulate(const SimulateFlags& flags) {
   if (options.with_radar) {
     options.radar = config::LoadRadarConfig(flags.radar);
     options.radar_simulator = config::LoadRadarSimulatorOptions(flags.radar);
+    options.range_profiles.tracer = options.radar_simulator.tracer;  // survey mode's profiles
   }
   options.radar_config_path = flags.radar;
   if (options.with_lidar) options.lidar = config::LoadLidarConfig(flags.lidar);
