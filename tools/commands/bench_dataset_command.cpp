@@ -94,6 +94,7 @@ std::vector<std::string> SimulateFloors(const BenchDatasetFlags& flags,
   options.trajectory.mode = "robot";
   options.radar_config_path = config::BundledConfig("radar/awr1443.yaml");
   options.radar = config::LoadRadarConfig(options.radar_config_path);
+  options.radar_simulator = config::LoadRadarSimulatorOptions(options.radar_config_path);
   options.lidar_config_path = config::BundledConfig("lidar/vlp16.yaml");
   options.lidar = config::LoadLidarConfig(options.lidar_config_path);
   options.smoke = config::LoadSmokeSpecOrConfig(flags.smoke);
