@@ -1,8 +1,9 @@
 # AWR1443 radar, TI "best range resolution" profile (FACTS.md section 2, from a public TI ROS
-# driver .cfg: profileCfg 0 77 39 7 57.14 0 0 70 1 240 4884 0 0 30, frameCfg 16 loops x 2 TX,
-# 33.3 ms, cfarCfg 0 2 8 4 3 0 768). Derived: range resolution 0.0436 m (c / 2 S T_adc), range
-# bin 0.0409 m (256-point FFT), max range 8.37 m (0.8 fs c / 2 S), max velocity 5.06 m/s,
-# velocity resolution 0.63 m/s. `millimap radar import-cfg X.cfg` writes this format.
+# driver .cfg, ti_mmwave_rospkg 1443_2d.cfg, SDK 1.2: profileCfg 0 77 39 7 57.14 0 0 70 1 240
+# 4884 0 0 30, frameCfg 16 loops x 2 TX, 33.3 ms, cfarCfg 0 2 8 4 3 0 768, peakGrouping 1 0 1 1
+# 229). Derived: range resolution 0.0436 m (c / 2 S T_adc), range bin 0.0409 m (256-point FFT),
+# max range 8.37 m (0.8 fs c / 2 S), max velocity 5.06 m/s, velocity resolution 0.63 m/s.
+# `millimap radar import-cfg X.cfg` writes this format.
 profile:  # profileCfg
   start_frequency_ghz: 77  # startFreq, GHz
   idle_time_us: 39  # idleTime before each ramp, us
@@ -51,8 +52,8 @@ processing:  # beyond cfarCfg
   angle_fft_size: 64  # zero-padded azimuth FFT size over the virtual array
   multi_peak_fraction: 0.5  # multiObjBeamForming: further azimuth peaks above this power fraction are points
   peak_grouping: true  # peakGrouping: keep range-Doppler local maxima only
-  peak_grouping_range: true  # peakGrouping rangeDimEn: compare with the cells 1 range bin away
-  peak_grouping_doppler: true  # peakGrouping dopplerDimEn, as TI's sample cfgs (1 1 1). Off, runs give ~60 points a frame instead of ~20, but one reflector then yields ~5 points along its Doppler sidelobes, so it stays on
+  peak_grouping_range: false  # peakGrouping rangeDimEn. Off, as in TI's cfg of this profile (ti_mmwave_rospkg 1443_2d.cfg, SDK 1.2: peakGrouping 1 0 1 1 229): a strong reflector then gives a point per cell of its range lobes
+  peak_grouping_doppler: true  # peakGrouping dopplerDimEn: compare with the cells 1 Doppler bin away (on in that cfg)
 sensing_radius_m: 6  # points beyond are dropped (milliMap: mostly multipath), m
 simulation:  # not a board setting: accuracy and speed of the ray-traced simulation (sim/radar/path_tracer.h)
   max_bounces: 3  # reflections a path may have (issue default: 3)

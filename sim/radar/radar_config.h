@@ -91,7 +91,8 @@ struct ProcessingConfig {
   // peakGrouping (scheme 1, detection-matrix based): keep a detected cell only when it is a
   // local maximum among its neighbours along the enabled dimensions.
   bool peak_grouping = true;          // on (TI: a non-zero grouping mode)
-  bool peak_grouping_range = true;    // rangeDimEn: compare with the cells 1 range bin away
+  bool peak_grouping_range = false;   // rangeDimEn: compare with the cells 1 range bin away (off
+                                      // in TI's cfg of the best-range-resolution profile)
   bool peak_grouping_doppler = true;  // dopplerDimEn: compare with the cells 1 Doppler bin away
 };
 

@@ -18,8 +18,16 @@ constexpr double kDeg = M_PI / 180.0;
 double AzimuthOf(const RadarPoint& p) { return std::atan2(p.y, p.x); }
 double RangeOf(const RadarPoint& p) { return std::sqrt(p.x * p.x + p.y * p.y + p.z * p.z); }
 
+// TI's peak grouping along range and Doppler (peakGrouping 1 1 1): one reflector, one point.
+// The bundled profile groups along Doppler only, as its TI cfg does (see the test below it).
+RadarConfig FullyGrouped() {
+  RadarConfig config;
+  config.processing.peak_grouping_range = true;
+  return config;
+}
+
 TEST(RadarSignalChain, OnePointTargetGivesOneDetectionAtItsRangeAndAzimuth) {
-  const RadarConfig config;
+  const RadarConfig config = FullyGrouped();
   const RadarSignalChain chain(config);
   const double range = 3.1, azimuth = 20 * kDeg;
   RadarPath target = testing::PointTarget(config, range, azimuth);
@@ -39,8 +47,32 @@ TEST(RadarSignalChain, OnePointTargetGivesOneDetectionAtItsRangeAndAzimuth) {
   EXPECT_EQ(frame.range_profile.size(), 256u);
 }
 
-TEST(RadarSignalChain, MovingTargetHasItsRadialVelocityAndMultipathIsAGhost) {
+// Without range grouping (the bundled profile's peakGrouping 1 0 1, as in TI's cfg for it), every
+// range cell that clears CFAR is a point. The Hann window of 240 samples in a 256-point FFT has
+// nulls at k x 256 / 240 bins from the peak: a strong reflector fills its main lobe (to 2.13 bins)
+// and, 31 dB down, its first sidelobes (to 3.2 bins), and no farther. Doppler grouping still keeps
+// one Doppler bin, and the strongest point sits at the true range.
+TEST(RadarSignalChain, WithoutRangeGroupingAReflectorSpreadsOverItsRangeLobesOnly) {
   const RadarConfig config;
+  ASSERT_FALSE(config.processing.peak_grouping_range);
+  const RadarSignalChain chain(config);
+  const double range = 3.1, azimuth = 20 * kDeg;
+  const RadarDetections frame = chain.ProcessFrame({testing::PointTarget(config, range, azimuth)}, 5);
+  ASSERT_GE(frame.points.size(), 2u) << frame.ToString();
+  ASSERT_LE(frame.points.size(), 7u) << frame.ToString();
+  const double true_bin = range / config.RangeBinSize();
+  size_t strongest = 0;
+  for (size_t i = 0; i < frame.points.size(); ++i) {
+    EXPECT_LE(std::abs(frame.cells[i].range_bin - true_bin), 3 * 256.0 / 240.0) << frame.points[i].ToString();
+    EXPECT_EQ(frame.cells[i].doppler_bin, frame.cells[0].doppler_bin);
+    EXPECT_NEAR(AzimuthOf(frame.points[i]), azimuth, 2 * kDeg) << frame.points[i].ToString();
+    if (frame.points[i].snr_db > frame.points[strongest].snr_db) strongest = i;
+  }
+  EXPECT_LE(std::abs(frame.cells[strongest].range_bin - true_bin), 0.5);
+}
+
+TEST(RadarSignalChain, MovingTargetHasItsRadialVelocityAndMultipathIsAGhost) {
+  const RadarConfig config = FullyGrouped();
   const RadarSignalChain chain(config);
   RadarPath target = testing::PointTarget(config, 2.5, -10 * kDeg);
   // Receding at 2 m/s: f_D = -2 v / lambda (positive f_D approaches, radar_path.h).
@@ -57,7 +89,7 @@ TEST(RadarSignalChain, MovingTargetHasItsRadialVelocityAndMultipathIsAGhost) {
 
 TEST(RadarSignalChain, TwoTargetsMergeWithinTheAngularResolutionAndSeparateBeyondIt) {
   // 8 virtual elements at lambda/2: the beam is about 2 / 8 rad in sin(azimuth) (~15 deg).
-  const RadarConfig config;
+  const RadarConfig config = FullyGrouped();
   const RadarSignalChain chain(config);
   const double range = 3.0;
   const RadarDetections apart = chain.ProcessFrame(
@@ -81,7 +113,7 @@ TEST(RadarSignalChain, TwoTargetsMergeWithinTheAngularResolutionAndSeparateBeyon
 // magnitudes of the 8-channel sum, a chi-square with 16 degrees of freedom, and so lies below the
 // mean noise by (ln 8 - psi(8)) / ln 10 * 10 dB = 0.28 dB: the reported SNR is that much higher.
 TEST(RadarSignalChain, FlatPlateSnrFollowsTheRadarEquationWithProcessingGain) {
-  const RadarConfig config;
+  const RadarConfig config = FullyGrouped();
   const RadarSignalChain chain(config);
   const int bin = 70;
   const double range = bin * config.RangeBinSize();  // 2.86 m
@@ -105,7 +137,7 @@ TEST(RadarSignalChain, FlatPlateSnrFollowsTheRadarEquationWithProcessingGain) {
 }
 
 TEST(RadarSignalChain, PointsBeyondTheSensingRadiusAreDropped) {
-  const RadarConfig config;
+  const RadarConfig config = FullyGrouped();
   const RadarSignalChain chain(config);
   const RadarDetections frame = chain.ProcessFrame(
       {testing::PointTarget(config, 7.0, 0, 0, 20.0), testing::PointTarget(config, 4.0, 0.3)}, 2);
@@ -123,7 +155,7 @@ TEST(RadarSignalChain, NoiseAloneGivesFewFalseAlarmsAndTheSameSeedTheSameFrame) 
 }
 
 TEST(RadarSignalChain, RangeDomainFrameEqualsTheTimeDomainFrame) {
-  const RadarConfig config;
+  const RadarConfig config = FullyGrouped();
   const RadarSignalChain chain(config);
   const std::vector<RadarPath> paths = {testing::PointTarget(config, 1.7, 0.4),
                                         testing::PointTarget(config, 3.3, -0.2, 0, 0.1)};
@@ -143,7 +175,7 @@ TEST(RadarSignalChain, RangeDomainFrameEqualsTheTimeDomainFrame) {
 }
 
 TEST(RadarSignalChain, ElevatedTxGivesElevation) {
-  RadarConfig config;
+  RadarConfig config = FullyGrouped();
   config.frame.tx_order = {0, 2, 1};
   config.channels.tx_mask = 7;
   const RadarSignalChain chain(config);

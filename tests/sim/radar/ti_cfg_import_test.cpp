@@ -35,9 +35,9 @@ TEST(TiCfgImport, BestRangeResolutionProfileGivesTheVisualizerFigures) {
   EXPECT_EQ(c.cfar_range.noise_divide_shift, 3);
   EXPECT_DOUBLE_EQ(c.cfar_range.threshold_ti, 768);
   EXPECT_FALSE(imported.ignored_commands.empty());
-  // peakGrouping 1 1 1 1 229 (SDK 1.x): detection-matrix grouping in range and Doppler.
+  // peakGrouping 1 0 1 1 229 (SDK 1.x): detection-matrix grouping along Doppler only.
   EXPECT_TRUE(c.processing.peak_grouping);
-  EXPECT_TRUE(c.processing.peak_grouping_range);
+  EXPECT_FALSE(c.processing.peak_grouping_range);
   EXPECT_TRUE(c.processing.peak_grouping_doppler);
   // The header of the file (written by TI's visualizer): 0.044 m, 9.01 m, 5.06 m/s, 0.64 m/s.
   const TiVisualizerFigures ti = ComputeTiVisualizerFigures(c);
