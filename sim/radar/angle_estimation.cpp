@@ -33,6 +33,10 @@ AngleEstimator::AngleEstimator(const RadarConfig& config)
     }
   }
   if (!elevation_index_.empty()) elevation_dz_ = z_high - z_low;
+  for (int k : azimuth_index_) {
+    if (k >= static_cast<int>(azimuth_weight_.size())) azimuth_weight_.resize(k + 1, 0.0);
+    azimuth_weight_[k] += 1;
+  }
 }
 
 std::vector<AngleEstimate> AngleEstimator::Estimate(
@@ -83,8 +87,13 @@ std::vector<AngleEstimate> AngleEstimator::Estimate(
 }
 
 double AngleEstimator::ArrayResponse(double u1, double u2) const {
-  std::complex<double> sum(0, 0);
-  for (int k : azimuth_index_) sum += std::polar(1.0, M_PI * kappa_ * (u1 - u2) * k);
+  // sum_k w_k z^k with z = exp(j pi kappa (u1 - u2)), by a phase recurrence (one sincos).
+  const std::complex<double> step = std::polar(1.0, M_PI * kappa_ * (u1 - u2));
+  std::complex<double> sum(0, 0), z(1, 0);
+  for (double w : azimuth_weight_) {
+    sum += w * z;
+    z *= step;
+  }
   const double n = static_cast<double>(azimuth_index_.size());
   return std::norm(sum) / (n * n);
 }

@@ -48,6 +48,7 @@ class AngleEstimator {
  private:
   std::vector<VirtualChannel> channels_;
   std::vector<int> azimuth_channel_, azimuth_index_;      // channel and its k, azimuth row
+  std::vector<double> azimuth_weight_;                    // channels of the azimuth row at each k
   std::vector<int> elevation_channel_, elevation_index_;  // the same for the elevated row
   double elevation_dz_ = 0;  // half wavelengths
   double kappa_ = 1;

@@ -113,7 +113,8 @@ PathPhasorModel::PathPhasorModel(const RadarConfig& config)
       sample_rate_(config.SampleRateHz()) {
   const double g0 = std::pow(10.0, config.antenna.boresight_gain_dbi / 10.0);
   const double rx_chain = std::pow(10.0, config.profile.rx_gain_db / 10.0);
-  amplitude_scale_ = std::sqrt(config.TxPowerW() * g0 * g0 * rx_chain);
+  power_scale_ = config.TxPowerW() * g0 * g0;
+  amplitude_scale_ = std::sqrt(power_scale_ * rx_chain);
   f_adc_ = config.profile.start_frequency_ghz * 1e9 + slope_ * t0_;
   if (channels_.size() > kMaxChannels) {
     throw std::invalid_argument("PathPhasorModel: more than 12 virtual channels");
@@ -124,15 +125,22 @@ PathPhasorModel::PathPhasorModel(const RadarConfig& config)
   }
 }
 
-double PathPhasorModel::Compute(const RadarPath& path, std::complex<float>* row) const {
-  // The terms of TermsOf and ChannelCycles above, with the constants hoisted.
+double PathPhasorModel::Pattern(const RadarPath& path) const {
   const double cos_dep = path.departure.x() / path.departure.norm();
   const double cos_arr = path.arrival.x() / path.arrival.norm();
+  if (cos_dep <= 0 || cos_arr <= 0) return 0.0;
   const double product = cos_dep * cos_arr;
-  const double pattern = cos_dep <= 0 || cos_arr <= 0 ? 0.0
-                         : pattern_exponent_ == 2   ? product  // the default, without pow
-                                                    : std::pow(product, 0.5 * pattern_exponent_);
-  const Complexd amplitude = path.gain * (amplitude_scale_ * pattern);
+  return pattern_exponent_ == 2 ? product * product  // the default, without pow
+                                : std::pow(product, pattern_exponent_);
+}
+
+double PathPhasorModel::ReceivedPowerW(const RadarPath& path) const {
+  return power_scale_ * Pattern(path) * std::norm(path.gain);
+}
+
+double PathPhasorModel::Compute(const RadarPath& path, std::complex<float>* row) const {
+  // The terms of TermsOf and ChannelCycles above, with the constants hoisted.
+  const Complexd amplitude = path.gain * (amplitude_scale_ * std::sqrt(Pattern(path)));
   const double tau = path.length_m / kSpeedOfLight;
   // Loop to loop by recurrence in double (the phase error after 255 steps is ~1e-13 rad), all
   // channels side by side so the products do not wait on each other; written out, since

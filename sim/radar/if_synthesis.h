@@ -83,11 +83,17 @@ class PathPhasorModel {
   const std::vector<VirtualChannel>& channels() const { return channels_; }
   // Writes rows() values to `channel` ([v * loops + l]) and returns sample_cycles.
   double Compute(const RadarPath& path, std::complex<float>* channel) const;
+  // ReceivedPower(config, path) (below), W, without its per-call pow.
+  double ReceivedPowerW(const RadarPath& path) const;
 
  private:
   std::vector<VirtualChannel> channels_;
   int loops_ = 0;
   int rows_ = 0;
+  // G(u_dep) G(u_arr) / G0^2: the cos^n pattern of both ends.
+  double Pattern(const RadarPath& path) const;
+
+  double power_scale_ = 0;      // P_tx G0^2, W
   double amplitude_scale_ = 0;  // sqrt(P_tx G0^2 G_rxchain)
   double pattern_exponent_ = 0; // n of the cos^n element pattern
   double f_adc_ = 0;            // f0 + S t0, Hz

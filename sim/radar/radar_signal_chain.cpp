@@ -27,7 +27,7 @@ double CyclicDistance(double a, double b, int size) {
 }  // namespace
 
 RadarSignalChain::RadarSignalChain(const RadarConfig& config)
-    : config_(Validated(config)), range_doppler_(config_), angles_(config_) {
+    : config_(Validated(config)), range_doppler_(config_), angles_(config_), phasors_(config_) {
   const double limit = std::min(config_.MaxRange(), config_.sensing_radius_m);
   max_range_bin_ = std::min(config_.RangeFftSize() - 1,
                             static_cast<int>(std::ceil(limit / config_.RangeBinSize())));
@@ -103,17 +103,31 @@ RadarDetections RadarSignalChain::ProcessRangeCube(RangeDopplerCube cube,
   const double db_per_log2 = 20.0 * std::log10(2.0);
   std::vector<std::complex<float>> values(cube.channels);
   // Paths bucketed by whole range bin (a counting sort, in path order within a bucket), so each
-  // point looks only at the buckets that can hold paths within 1.5 bins of its cell.
+  // point looks only at the buckets that can hold paths within 1.5 bins of its cell. What the
+  // label search needs of a path is worked out once per frame, not once per point.
+  struct LabelCandidate {
+    double range_bin;    // half the path length, in range bins
+    double doppler_bin;  // its Doppler, in Doppler bins
+    double power;        // received power, W
+    double arrival_y;    // direction cosine of the arrival
+    const RadarPath* path;
+  };
   const int num_k = cube.range_bins;
   auto bucket_of = [&](const RadarPath& path) {
     return std::clamp(static_cast<int>(std::floor(0.5 * path.length_m / bin_size)), 0, num_k);
   };
-  std::vector<size_t> bucket_start(num_k + 2, 0), by_bin(paths.size());
+  std::vector<size_t> bucket_start(num_k + 2, 0);
+  std::vector<LabelCandidate> by_bin(paths.size());
   for (const RadarPath& path : paths) ++bucket_start[bucket_of(path) + 1];
   for (int b = 0; b <= num_k; ++b) bucket_start[b + 1] += bucket_start[b];
   {
     std::vector<size_t> fill(bucket_start.begin(), bucket_start.end() - 1);
-    for (size_t i = 0; i < paths.size(); ++i) by_bin[fill[bucket_of(paths[i])]++] = i;
+    for (const RadarPath& path : paths) {
+      by_bin[fill[bucket_of(path)]++] = {
+          0.5 * path.length_m / bin_size, -path.doppler_hz * num_d * loop_time,
+          phasors_.ReceivedPowerW(path),
+          path.arrival.y(), &path};
+    }
   }
   for (const CellDetection& cell : cells) {
     const int d_signed = Signed(cell.doppler_bin, num_d);
@@ -135,18 +149,16 @@ RadarDetections RadarSignalChain::ProcessRangeCube(RangeDopplerCube cube,
       double best = 0;
       const int first = std::max(0, cell.range_bin - 2), last = std::min(num_k, cell.range_bin + 1);
       for (size_t j = bucket_start[first]; j < bucket_start[last + 1]; ++j) {
-        const RadarPath& path = paths[by_bin[j]];
-        if (std::abs(0.5 * path.length_m / bin_size - cell.range_bin) > 1.5) continue;
-        const double path_doppler = -path.doppler_hz * num_d * loop_time;
-        if (CyclicDistance(path_doppler, cell.doppler_bin, num_d) > 1.5) continue;
-        const double score = ReceivedPower(config_, path) *
-                             angles_.ArrayResponse(path.arrival.y(), angle.u_y);
+        const LabelCandidate& c = by_bin[j];
+        if (std::abs(c.range_bin - cell.range_bin) > 1.5) continue;
+        if (CyclicDistance(c.doppler_bin, cell.doppler_bin, num_d) > 1.5) continue;
+        const double score = c.power * angles_.ArrayResponse(c.arrival_y, angle.u_y);
         if (score > best) {
           best = score;
-          p.bounces = path.bounces;
-          p.is_ghost = path.bounces >= 2;
-          p.element = path.last_element;
-          p.semantic_class = path.last_class;
+          p.bounces = c.path->bounces;
+          p.is_ghost = c.path->bounces >= 2;
+          p.element = c.path->last_element;
+          p.semantic_class = c.path->last_class;
         }
       }
       frame.points.push_back(p);

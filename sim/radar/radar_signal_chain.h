@@ -59,6 +59,7 @@ class RadarSignalChain {
   RadarConfig config_;
   RangeDopplerProcessor range_doppler_;
   AngleEstimator angles_;
+  PathPhasorModel phasors_;  // received power of the paths, for the labels
   int max_range_bin_ = 0;  // last bin inside both the IF limit and the sensing radius
 };
 
