@@ -69,3 +69,4 @@ simulation:  # not a board setting: accuracy and speed of the ray-traced simulat
   transmission: true  # rays through thin constructions
   diffuse_lobe_alpha: 4  # directive lobe exponent (Degli-Esposti et al. 2007 fit 3 to 4 for walls)
   ghost_distance_m: 0.2  # m: a point farther than this from every surface is labelled a ghost
+  min_path_snr_db: -30  # dB: returns weaker than this in a range-Doppler cell (at boresight) are dropped: together they stay ~20 dB under the noise

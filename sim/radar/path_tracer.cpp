@@ -72,6 +72,7 @@ bool PathTracerOptions::IsValid(std::string* error) const {
   if (!(max_range_m > 0)) return fail("max_range_m: expected > 0");
   if (!(min_relative_power > 0 && min_relative_power < 1)) return fail("min_relative_power: expected in (0, 1)");
   if (!(diffuse_lobe_alpha >= 0)) return fail("diffuse_lobe_alpha: expected >= 0");
+  if (!(min_return_gain2 >= 0)) return fail("min_return_gain2: expected >= 0");
   return true;
 }
 
@@ -153,12 +154,14 @@ std::vector<RadarPath> RadarPathTracer::Trace(const Eigen::Isometry3d& sensor_to
         const double t = v.dot(b.direction);
         if (t > 0 && t < hit_distance) {
           const double miss = (v - t * b.direction).norm();
-          if (miss < (b.length + t) * capture_angle) {
-            const double length = b.length + v.norm();
+          const double length = b.length + v.norm();
+          const double spread = wavelength_ / (4 * M_PI * length);
+          if (miss < (b.length + t) * capture_angle &&
+              std::norm(b.factor) * spread * spread >= options_.min_return_gain2) {
             Capture c;
             c.miss = miss;
             c.path.length_m = length;
-            c.path.gain = b.factor * (wavelength_ / (4 * M_PI * length));
+            c.path.gain = b.factor * spread;
             c.path.bounces = b.reflections;
             c.path.last_element = b.element;
             c.path.last_class = b.semantic_class;
@@ -210,10 +213,13 @@ std::vector<RadarPath> RadarPathTracer::Trace(const Eigen::Isometry3d& sensor_to
           const double density = DirectiveLobeDensity(reflected.dot(u_hat), options_.diffuse_lobe_alpha);
           const double power = (1 - rho * rho) * density * beam_[b.launch].solid_angle_sr;
           const std::complex<double> coefficient = b.factor * r;
-          if (std::norm(coefficient) * power > options_.min_relative_power * 1e-3) {
+          const double spread = wavelength_ / (4 * M_PI * d);
+          const double relative = std::norm(coefficient) * power;
+          if (relative > options_.min_relative_power * 1e-3 &&
+              relative * spread * spread >= options_.min_return_gain2) {
             RadarPath p;
             p.length_m = length + d;
-            p.gain = coefficient * std::sqrt(power) * (wavelength_ / (4 * M_PI * d));
+            p.gain = coefficient * std::sqrt(power) * spread;
             p.bounces = b.reflections + 1;
             p.last_element = hit.element;
             p.last_class = hit.semantic_class;

@@ -40,6 +40,9 @@ struct PathTracerOptions {
   bool transmission = true;           // rays through thin constructions
   double diffuse_lobe_alpha = 4.0;    // directive lobe exponent; Degli-Esposti et al. 2007 fit
                                       // alpha_R of about 3 to 4 to building walls
+  double min_return_gain2 = 0;        // a return whose |gain|^2 is below this is not kept, nor
+                                      // its shadow ray traced (0: all kept; RadarSimulator sets
+                                      // it from RadarSimulatorOptions::min_path_snr_db)
 
   bool IsValid(std::string* error) const;
 };

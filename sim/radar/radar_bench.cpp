@@ -104,7 +104,8 @@ RadarBenchResult BenchRadar(const RadarBenchOptions& options, const Construction
     const Eigen::Vector3d velocity = poses[i].linear() * Eigen::Vector3d(speed, 0, 0);
     RayLog log;
     stats.ray_log = &log;
-    const std::vector<RadarPath> paths = simulator.tracer().Trace(poses[i], velocity, &stats);
+    std::vector<RadarPath> paths = simulator.tracer().Trace(poses[i], velocity, &stats);
+    simulator.DropWeakPaths(&paths);
     const double t0 = ThreadCpuSeconds();
     RangeDopplerCube cube = simulator.chain().SynthesizeRangeCube(paths, options.seed + i);
     const double t1 = ThreadCpuSeconds();

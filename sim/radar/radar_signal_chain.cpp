@@ -31,6 +31,14 @@ RadarSignalChain::RadarSignalChain(const RadarConfig& config)
   const double limit = std::min(config_.MaxRange(), config_.sensing_radius_m);
   max_range_bin_ = std::min(config_.RangeFftSize() - 1,
                             static_cast<int>(std::ceil(limit / config_.RangeBinSize())));
+  const std::vector<float>& w_r = range_doppler_.range_window();
+  const std::vector<float>& w_d = range_doppler_.doppler_window();
+  snr_per_watt_ = w_r.size() * WindowSnrGain(w_r) * w_d.size() * WindowSnrGain(w_d) /
+                  config_.NoisePowerW();
+}
+
+double RadarSignalChain::CellSnr(const RadarPath& path) const {
+  return phasors_.ReceivedPowerW(path) * snr_per_watt_;
 }
 
 std::vector<CellDetection> RadarSignalChain::DetectCells(const DetectionMatrix& m) const {

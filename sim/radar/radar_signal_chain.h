@@ -49,6 +49,10 @@ class RadarSignalChain {
   // Doppler FFT, detection, angles and labels on a range-FFT cube.
   RadarDetections ProcessRangeCube(RangeDopplerCube cube, const std::vector<RadarPath>& paths) const;
 
+  // SNR of `path` alone in its range-Doppler cell, linear: P_rx / (k T fs F) times the coherent
+  // gains of both windowed FFTs, N (sum w)^2 / (N sum w^2) each (the radar equation's SNR).
+  double CellSnr(const RadarPath& path) const;
+
   // CFAR (range, then Doppler) and peak grouping on a detection matrix.
   std::vector<CellDetection> DetectCells(const DetectionMatrix& matrix) const;
 
@@ -60,6 +64,7 @@ class RadarSignalChain {
   RangeDopplerProcessor range_doppler_;
   AngleEstimator angles_;
   PathPhasorModel phasors_;  // received power of the paths, for the labels
+  double snr_per_watt_ = 0;  // CellSnr / P_rx
   int max_range_bin_ = 0;  // last bin inside both the IF limit and the sensing radius
 };
 

@@ -1,15 +1,35 @@
 #include "sim/radar/radar_simulator.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "sim/core/error.h"
 #include "sim/core/thread_cpu_time.h"
 
 namespace millimap {
+namespace {
+
+// The tracer's options with min_return_gain2 from min_path_snr_db: |gain|^2 = SNR / (SNR per
+// unit |gain|^2 of a boresight path, RadarSignalChain::CellSnr).
+PathTracerOptions TracerOptions(const RadarSimulatorOptions& options, const RadarSignalChain& chain) {
+  PathTracerOptions tracer = options.tracer;
+  RadarPath unit;
+  unit.gain = 1;
+  unit.departure = unit.arrival = Eigen::Vector3d::UnitX();
+  tracer.min_return_gain2 = std::pow(10.0, options.min_path_snr_db / 10) / chain.CellSnr(unit);
+  return tracer;
+}
+
+}  // namespace
+
 bool RadarSimulatorOptions::IsValid(std::string* error) const {
   if (!tracer.IsValid(error)) return false;
   if (!(ghost_distance_m > 0)) {
     if (error != nullptr) *error = "ghost_distance_m: expected > 0";
+    return false;
+  }
+  if (!std::isfinite(min_path_snr_db)) {
+    if (error != nullptr) *error = "min_path_snr_db: expected a finite number of dB";
     return false;
   }
   return true;
@@ -18,8 +38,8 @@ bool RadarSimulatorOptions::IsValid(std::string* error) const {
 RadarSimulator::RadarSimulator(const EmbreeScene& scene, const ConstructionLibrary& library,
                                const RadarConfig& config, const RadarSimulatorOptions& options)
     : options_(options),
-      tracer_(scene, library, config.CenterFrequencyHz(), options.tracer),
       chain_(config),
+      tracer_(scene, library, config.CenterFrequencyHz(), TracerOptions(options, chain_)),
       surfaces_(scene.mesh()) {
   std::string error;
   if (!options_.IsValid(&error)) ThrowInputError("radar simulator", error);
@@ -31,6 +51,7 @@ RadarDetections RadarSimulator::Simulate(const Eigen::Isometry3d& world_T_sensor
   const double t0 = ThreadCpuSeconds();
   std::vector<RadarPath> paths = tracer_.Trace(world_T_sensor, velocity_world);
   AttenuateInSmoke(world_T_sensor, time_s, &paths);
+  DropWeakPaths(&paths);
   const double t1 = ThreadCpuSeconds();
   RadarDetections detections = chain_.ProcessFrame(paths, seed);
   const double t2 = ThreadCpuSeconds();
@@ -48,6 +69,13 @@ RadarDetections RadarSimulator::Simulate(const Eigen::Isometry3d& world_T_sensor
     timing->paths += paths.size();
   }
   return detections;
+}
+
+void RadarSimulator::DropWeakPaths(std::vector<RadarPath>* paths) const {
+  const double min_snr = std::pow(10.0, options_.min_path_snr_db / 10);
+  paths->erase(std::remove_if(paths->begin(), paths->end(),
+                              [&](const RadarPath& p) { return chain_.CellSnr(p) < min_snr; }),
+               paths->end());
 }
 
 void RadarSimulator::SetSmoke(const SmokeField* smoke, const RadarSmokeOptions& options) {

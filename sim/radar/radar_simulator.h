@@ -31,6 +31,12 @@ struct RadarSimulatorOptions {
   // m: a point farther than this from every surface is a ghost. About 3 range bins, and the
   // lateral error of a 15-degree beam's peak estimate at a wall seen face-on.
   double ghost_distance_m = 0.2;
+  // dB: a return whose SNR alone in its range-Doppler cell (RadarSignalChain::CellSnr) is below
+  // this is not synthesised. The tracer already drops those below it even at boresight (the
+  // antenna pattern only lowers the SNR), before tracing their shadow rays. Thousands of weak
+  // diffuse returns at -30 dB each add up to ~20 dB under the thermal noise of a cell, so the
+  // detections hardly change (bench radar: 67.27 -> 67.15 points a frame).
+  double min_path_snr_db = -30;
 
   bool IsValid(std::string* error) const;
 };
@@ -64,13 +70,16 @@ class RadarSimulator {
   void AttenuateInSmoke(const Eigen::Isometry3d& world_T_sensor, double time_s,
                         std::vector<RadarPath>* paths) const;
 
+  // Drops the paths below min_path_snr_db.
+  void DropWeakPaths(std::vector<RadarPath>* paths) const;
+
   const RadarPathTracer& tracer() const { return tracer_; }
   const RadarSignalChain& chain() const { return chain_; }
 
  private:
   RadarSimulatorOptions options_;
-  RadarPathTracer tracer_;
   RadarSignalChain chain_;
+  RadarPathTracer tracer_;
   SurfaceDistance surfaces_;
   const SmokeField* smoke_ = nullptr;
   double radar_per_optical_ = 0;  // alpha_radar / alpha_optical

@@ -181,7 +181,8 @@ RadarSimulatorOptions ParseRadarSimulatorOptions(const ConfigNode& root) {
   n.RejectUnknownKeys({"max_bounces", "max_interactions", "beam_spacing_deg",
                        "beam_azimuth_span_deg", "beam_elevation_span_deg", "max_range_m",
                        "min_relative_power", "polarization_deg", "specular", "diffuse",
-                       "transmission", "diffuse_lobe_alpha", "ghost_distance_m"});
+                       "transmission", "diffuse_lobe_alpha", "ghost_distance_m",
+                       "min_path_snr_db"});
   PathTracerOptions& t = o.tracer;
   Read(n, "max_bounces", &t.max_bounces);
   Read(n, "max_interactions", &t.max_interactions);
@@ -196,6 +197,7 @@ RadarSimulatorOptions ParseRadarSimulatorOptions(const ConfigNode& root) {
   Read(n, "transmission", &t.transmission);
   Read(n, "diffuse_lobe_alpha", &t.diffuse_lobe_alpha);
   Read(n, "ghost_distance_m", &o.ghost_distance_m);
+  Read(n, "min_path_snr_db", &o.min_path_snr_db);
   std::string error;
   if (!o.IsValid(&error)) {
     // The options name their own keys ("max_bounces: ..."); map the beam's to ours.

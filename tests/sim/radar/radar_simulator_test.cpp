@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "tests/sim/radar/corridor_fixture.h"
 
 namespace millimap {
@@ -54,6 +56,51 @@ TEST(RadarSimulator, SameSeedSameFrame) {
   const auto a = radar.Simulate(Eigen::Isometry3d::Identity(), Eigen::Vector3d::Zero(), 11);
   const auto b = radar.Simulate(Eigen::Isometry3d::Identity(), Eigen::Vector3d::Zero(), 11);
   EXPECT_EQ(a.ToFrame(0), b.ToFrame(0));
+}
+
+TEST(RadarSimulator, PathsBelowTheSnrFloorAreDroppedAndTheirDetectionsKept) {
+  const auto scene = EmbreeScene::Create(testing::CorridorMesh());
+  const ConstructionLibrary library = testing::RoughConcreteLibrary();
+  RadarSimulatorOptions all, floored;
+  all.min_path_snr_db = -1000;
+  floored.min_path_snr_db = -30;
+  const RadarSimulator keep_all(*scene, library, RadarConfig{}, all);
+  const RadarSimulator radar(*scene, library, RadarConfig{}, floored);
+  // Two boresight returns at known SNR: 10 dB above and 10 dB below the -30 dB floor.
+  const RadarSignalChain& chain = radar.chain();
+  RadarPath unit;
+  unit.gain = 1;
+  unit.departure = unit.arrival = Eigen::Vector3d::UnitX();
+  const double unit_snr = chain.CellSnr(unit);
+  std::vector<RadarPath> paths(2, unit);
+  paths[0].gain = std::sqrt(1e-2 / unit_snr);
+  paths[1].gain = std::sqrt(1e-4 / unit_snr);
+  radar.DropWeakPaths(&paths);
+  ASSERT_EQ(paths.size(), 1u);
+  EXPECT_NEAR(10 * std::log10(chain.CellSnr(paths[0])), -20, 1e-9);
+
+  // In the corridor the floor drops paths, in the tracer and after it, and the points stay but
+  // for the odd one at the CFAR threshold, which the dropped returns nudge.
+  const Eigen::Isometry3d pose = testing::CorridorRadarPose();
+  RadarTiming t_all, t_floored;
+  const RadarDetections a = keep_all.Simulate(pose, Eigen::Vector3d::Zero(), 3, &t_all);
+  const RadarDetections b = radar.Simulate(pose, Eigen::Vector3d::Zero(), 3, &t_floored);
+  EXPECT_LT(t_floored.paths, t_all.paths);
+  auto matched = [](const RadarDetections& x, const RadarDetections& y) {
+    size_t n = 0;
+    for (const RadarPoint& p : x.points) {
+      for (const RadarPoint& q : y.points) {
+        if (std::abs(p.x - q.x) + std::abs(p.y - q.y) + std::abs(p.z - q.z) < 0.01f) {
+          ++n;
+          break;
+        }
+      }
+    }
+    return n;
+  };
+  ASSERT_GT(a.points.size(), 20u);
+  EXPECT_GE(matched(a, b), a.points.size() * 95 / 100);
+  EXPECT_GE(matched(b, a), b.points.size() * 95 / 100);
 }
 
 }  // namespace

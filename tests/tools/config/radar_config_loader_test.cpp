@@ -28,6 +28,44 @@ TEST(RadarConfigLoader, BundledFileHoldsTheDefaults) {
   EXPECT_EQ(c.profile.adc_samples, 240);
 }
 
+TEST(RadarConfigLoader, BundledSimulationSectionHoldsTheSimulatorDefaults) {
+  const RadarSimulatorOptions o =
+      LoadRadarSimulatorOptions(std::string(MILLIMAP_SOURCE_DIR) + "/configs/radar/awr1443.yaml");
+  const RadarSimulatorOptions d;
+  EXPECT_EQ(o.tracer.max_bounces, d.tracer.max_bounces);
+  EXPECT_EQ(o.tracer.max_interactions, d.tracer.max_interactions);
+  EXPECT_DOUBLE_EQ(o.tracer.beam.spacing_deg, d.tracer.beam.spacing_deg);
+  EXPECT_DOUBLE_EQ(o.tracer.beam.azimuth_span_deg, d.tracer.beam.azimuth_span_deg);
+  EXPECT_DOUBLE_EQ(o.tracer.beam.elevation_span_deg, d.tracer.beam.elevation_span_deg);
+  EXPECT_DOUBLE_EQ(o.tracer.max_range_m, d.tracer.max_range_m);
+  EXPECT_DOUBLE_EQ(o.tracer.min_relative_power, d.tracer.min_relative_power);
+  EXPECT_DOUBLE_EQ(o.tracer.polarization_deg, d.tracer.polarization_deg);
+  EXPECT_EQ(o.tracer.specular, d.tracer.specular);
+  EXPECT_EQ(o.tracer.diffuse, d.tracer.diffuse);
+  EXPECT_EQ(o.tracer.transmission, d.tracer.transmission);
+  EXPECT_DOUBLE_EQ(o.tracer.diffuse_lobe_alpha, d.tracer.diffuse_lobe_alpha);
+  EXPECT_DOUBLE_EQ(o.ghost_distance_m, d.ghost_distance_m);
+  EXPECT_DOUBLE_EQ(o.min_path_snr_db, d.min_path_snr_db);
+}
+
+TEST(RadarConfigLoader, SimulationSectionErrorsNameTheKey) {
+  auto error_of = [](const std::string& text) {
+    try {
+      ParseRadarSimulatorOptions(ConfigNode::FromString(text, "radar.yaml"));
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(ParseRadarSimulatorOptions(ConfigNode::FromString("simulation:\n  min_path_snr_db: -40\n",
+                                                              "radar.yaml")).min_path_snr_db, -40);
+  EXPECT_EQ(error_of("simulation:\n  max_bounces: 0\n"),
+            "radar.yaml:2: key 'simulation.max_bounces': expected 1 to 8");
+  EXPECT_EQ(error_of("simulation:\n  min_path_snr_db: .nan\n"),
+            "radar.yaml:2: key 'simulation.min_path_snr_db': expected a finite number of dB");
+  EXPECT_EQ(error_of("simulation:\n  beam_spacing_deg: 0\n").rfind("radar.yaml:2: key 'simulation.beam_spacing_deg'", 0), 0u);
+}
+
 TEST(RadarConfigLoader, WriterRoundTrips) {
   RadarConfig c;
   c.profile.slope_mhz_per_us = 60.012;
