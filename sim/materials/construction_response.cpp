@@ -88,8 +88,12 @@ std::vector<double> LinearFrequencyGrid(double start_hz, double stop_hz, size_t 
 }
 
 double RoughnessSpecularFactor(double roughness_rms_m, double frequency_hz, double incidence_rad) {
+  return RoughnessSpecularFactorFromCos(roughness_rms_m, frequency_hz, std::cos(incidence_rad));
+}
+
+double RoughnessSpecularFactorFromCos(double roughness_rms_m, double frequency_hz, double cos_incidence) {
   const double k = 2 * kPi * frequency_hz / kSpeedOfLight;
-  const double x = k * roughness_rms_m * std::cos(incidence_rad);
+  const double x = k * roughness_rms_m * cos_incidence;
   return std::exp(-2.0 * x * x);
 }
 

@@ -64,5 +64,7 @@ std::vector<double> LinearFrequencyGrid(double start_hz, double stop_hz, size_t 
 // 1953). rho^2 = exp(-g) with the Rayleigh roughness parameter g = (2 k sigma cos theta)^2. The
 // power taken from the specular direction goes into the diffuse lobe.
 double RoughnessSpecularFactor(double roughness_rms_m, double frequency_hz, double incidence_rad);
+// The same from cos theta (the path tracer has it, and so saves a cosine per hit).
+double RoughnessSpecularFactorFromCos(double roughness_rms_m, double frequency_hz, double cos_incidence);
 
 }  // namespace millimap

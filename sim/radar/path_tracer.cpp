@@ -198,7 +198,7 @@ std::vector<RadarPath> RadarPathTracer::Trace(const Eigen::Isometry3d& sensor_to
       const std::complex<double> tr = te * k.t_te + (1 - te) * k.t_tm;
       const Construction& construction = surfaces_.construction(hit.construction);
       const double rho = construction.roughness_rms_m > 0
-                             ? RoughnessSpecularFactor(construction.roughness_rms_m, frequency_hz_, incidence)
+                             ? RoughnessSpecularFactorFromCos(construction.roughness_rms_m, frequency_hz_, cos_i)
                              : 1.0;
       const double length = b.length + hit.distance;
       const Eigen::Vector3d reflected = b.direction - 2 * b.direction.dot(n) * n;

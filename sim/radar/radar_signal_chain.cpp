@@ -158,6 +158,7 @@ RadarDetections RadarSignalChain::ProcessRangeCube(RangeDopplerCube cube,
       const int first = std::max(0, cell.range_bin - 2), last = std::min(num_k, cell.range_bin + 1);
       for (size_t j = bucket_start[first]; j < bucket_start[last + 1]; ++j) {
         const LabelCandidate& c = by_bin[j];
+        if (c.power <= best) continue;  // the array response is at most 1
         if (std::abs(c.range_bin - cell.range_bin) > 1.5) continue;
         if (CyclicDistance(c.doppler_bin, cell.doppler_bin, num_d) > 1.5) continue;
         const double score = c.power * angles_.ArrayResponse(c.arrival_y, angle.u_y);
