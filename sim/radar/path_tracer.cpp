@@ -12,6 +12,7 @@ namespace millimap {
 namespace {
 
 constexpr double kSurfaceOffset = 1e-4;        // m, new rays start this far off the surface
+constexpr double kMinSlabStepCos = 0.5;        // slab steps up to 60 degrees of incidence
 
 // A ray in flight: where it starts, the unfolded length from the transmitter to there, and the
 // product of the coherent coefficients it has met.
@@ -31,6 +32,9 @@ struct Branch {
   // covers the whole construction, so its far face is passed without a second interaction.
   // The slab's thickness is travelled at c (its extra group delay is neglected).
   int64_t inside_element = -1;
+  // Hits nearer than this are not looked for: a ray transmitted through a slab's main face
+  // resumes beyond the parallel face opposite, thickness / cos(theta) on, in the same query.
+  double t_near = 0;
 };
 
 uint64_t MixSurface(uint64_t seed, uint32_t element, const Eigen::Vector3d& normal,
@@ -131,7 +135,7 @@ std::vector<RadarPath> RadarPathTracer::Trace(const Eigen::Isometry3d& sensor_to
     for (size_t i = 0; i < wave.size(); ++i) {
       rays[i].origin = wave[i].origin.cast<float>();
       rays[i].direction = wave[i].direction.cast<float>();
-      rays[i].t_near = 0;
+      rays[i].t_near = static_cast<float>(wave[i].t_near);
       rays[i].t_far = static_cast<float>(options_.max_range_m);
     }
     scene_.Intersect(rays, &hits);
@@ -154,7 +158,9 @@ std::vector<RadarPath> RadarPathTracer::Trace(const Eigen::Isometry3d& sensor_to
         const double t = v.dot(b.direction);
         if (t > 0 && t < hit_distance) {
           const double miss = (v - t * b.direction).norm();
-          const double length = b.length + v.norm();
+          // Image method: unfolded, the transmitter's image lies on the ray's line, b.length + t
+          // behind its closest approach to the receiver, and the receiver `miss` off that line.
+          const double length = std::hypot(b.length + t, miss);
           const double spread = wavelength_ / (4 * M_PI * length);
           if (miss < (b.length + t) * capture_angle &&
               std::norm(b.factor) * spread * spread >= options_.min_return_gain2) {
@@ -178,6 +184,7 @@ std::vector<RadarPath> RadarPathTracer::Trace(const Eigen::Isometry3d& sensor_to
         through.origin = b.origin + (hit.distance + kSurfaceOffset) * b.direction;
         through.length = b.length + hit.distance + kSurfaceOffset;
         through.inside_element = -1;
+        through.t_near = 0;
         next.push_back(through);
         continue;
       }
@@ -239,13 +246,15 @@ std::vector<RadarPath> RadarPathTracer::Trace(const Eigen::Isometry3d& sensor_to
         if (std::norm(child.factor) > options_.min_relative_power && length < max_length) {
           child.origin = x + kSurfaceOffset * n;
           child.direction = reflected;
-          child.length = length;
+          // Lengths run from x: the offset start is that far along the new direction already.
+          child.length = length + kSurfaceOffset * n.dot(reflected);
           child.reflections = b.reflections + 1;
           child.interactions = b.interactions + 1;
           child.element = hit.element;
           child.semantic_class = hit.semantic_class;
           child.reflection = reflection;
           child.inside_element = -1;
+          child.t_near = 0;
           child.surfaces = MixSurface(b.surfaces, hit.element, n, x, false);
           next.push_back(child);
         }
@@ -256,9 +265,19 @@ std::vector<RadarPath> RadarPathTracer::Trace(const Eigen::Isometry3d& sensor_to
         child.factor = b.factor * tr;
         if (std::norm(child.factor) > options_.min_relative_power && length < max_length) {
           child.origin = x - kSurfaceOffset * n;
-          child.length = length;
+          child.length = length - kSurfaceOffset * n.dot(b.direction);
           child.interactions = b.interactions + 1;
-          child.inside_element = hit.element;
+          // Through a slab's main face (not too oblique, so the far face is not passed by far
+          // near the slab's edges), one query reaches past the opposite face; elsewhere (ends,
+          // jambs, objects) a second query finds where the ray leaves the element.
+          const float slab = scene_.mesh().tags[hit.triangle].slab_thickness;
+          if (slab > 0 && cos_i >= kMinSlabStepCos) {
+            child.inside_element = -1;
+            child.t_near = slab / cos_i + 2 * kSurfaceOffset;
+          } else {
+            child.inside_element = hit.element;
+            child.t_near = 0;
+          }
           child.surfaces = MixSurface(b.surfaces, hit.element, n, x, true);
           next.push_back(child);
         }

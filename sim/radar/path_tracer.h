@@ -12,6 +12,11 @@
 //   occlusion and weighted by the directive lobe around the specular direction
 //   (directive_scattering.h): |gain|^2 = lambda^2 |prod|^2 |R|^2 (1 - rho^2) p(psi) dOmega / ((4 pi d)^2),
 //   with dOmega the launch ray's solid angle and d the connection length.
+// A captured path's length is the image distance: sqrt((unfolded length to the ray's closest
+// approach)^2 + miss^2). A ray transmitted through a slab's main face (TriangleTag::
+// slab_thickness, up to 60 degrees of incidence) resumes beyond the opposite face in the same
+// Embree query, by skipping hits nearer than thickness / cos(theta); elsewhere a second query
+// finds where it leaves the element. The two give the same paths (tested).
 // A return after two or more reflections lands at half its total length along its arrival
 // direction: the ghosts behind walls emerge from these paths, nothing is added by hand.
 

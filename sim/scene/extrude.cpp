@@ -74,28 +74,29 @@ void ExtrudeWall(const Wall& wall, const std::vector<const Opening*>& openings,
     };
     // A box-like piece between two cross-sections; footprint counter-clockwise.
     auto piece = [&](const EndCorners& from, const EndCorners& to, double z0, double z1,
-                     const TriangleTag& t) {
+                     const TriangleTag& t, double thickness) {
       if (z1 - z0 <= kEps) return;
-      AddPrism({from.right, to.right, to.left, from.left}, z0, z1, t, mesh);
+      AddPrism({from.right, to.right, to.left, from.left}, z0, z1, t, mesh,
+               {PrismSlabFaces::Kind::kSideEdges02, static_cast<float>(thickness)});
     };
     const EndCorners start = SegmentEnd(wall, segment, false);
     const EndCorners end = SegmentEnd(wall, segment, true);
     double s = 0;
     EndCorners from = start;
     for (const auto& [span, o] : spans) {
-      if (span.start > s + kEps) piece(from, cut(span.start, h), 0, wall.height, tag);
+      if (span.start > s + kEps) piece(from, cut(span.start, h), 0, wall.height, tag, wall.thickness);
       const EndCorners lo = cut(span.start, h), hi = cut(span.end, h);
-      piece(lo, hi, 0, o->sill, tag);                        // below a window
-      piece(lo, hi, o->sill + o->height, wall.height, tag);  // lintel
+      piece(lo, hi, 0, o->sill, tag, wall.thickness);                        // below a window
+      piece(lo, hi, o->sill + o->height, wall.height, tag, wall.thickness);  // lintel
       if (!o->open) {
         const TriangleTag panel = TagFor(o->construction, o->id, library, mesh);
         piece(cut(span.start, o->panel_thickness / 2), cut(span.end, o->panel_thickness / 2),
-              o->sill, o->sill + o->height, panel);
+              o->sill, o->sill + o->height, panel, o->panel_thickness);
       }
       s = span.end;
       from = hi;
     }
-    if (length > s + kEps) piece(from, end, 0, wall.height, tag);
+    if (length > s + kEps) piece(from, end, 0, wall.height, tag, wall.thickness);
   }
 }
 
@@ -103,32 +104,45 @@ void AddSlab(const std::string& construction, const std::string& id, double z0, 
              const Eigen::Vector2d& lo, const Eigen::Vector2d& hi,
              const ConstructionLibrary& library, TriangleMesh* mesh) {
   const TriangleTag tag = TagFor(construction, id, library, mesh);
-  AddPrism({lo, {hi.x(), lo.y()}, hi, {lo.x(), hi.y()}}, z0, z1, tag, mesh);
+  AddPrism({lo, {hi.x(), lo.y()}, hi, {lo.x(), hi.y()}}, z0, z1, tag, mesh,
+           {PrismSlabFaces::Kind::kBottomTop, static_cast<float>(z1 - z0)});
 }
 
 }  // namespace
 
 void AddPrism(const std::vector<Eigen::Vector2d>& footprint, double z0, double z1,
-              const TriangleTag& tag, TriangleMesh* mesh) {
+              const TriangleTag& tag, TriangleMesh* mesh, const PrismSlabFaces& slab) {
   std::vector<Eigen::Vector2d> ccw = footprint;
-  if (SignedArea(ccw) < 0) std::reverse(ccw.begin(), ccw.end());
   const int n = static_cast<int>(ccw.size());
+  // Slab thickness of the side on each edge of the footprint as given; reversed with it.
+  std::vector<float> side(n, 0.0f);
+  if (slab.kind == PrismSlabFaces::Kind::kSideEdges02 && n == 4) side[0] = side[2] = slab.thickness;
+  if (SignedArea(ccw) < 0) {
+    std::reverse(ccw.begin(), ccw.end());
+    // Edge i (i -> i + 1) of the reversed polygon is edge n - 2 - i of the original.
+    std::vector<float> reversed(n);
+    for (int i = 0; i < n; ++i) reversed[i] = side[((n - 2 - i) % n + n) % n];
+    side = reversed;
+  }
+  const float caps = slab.kind == PrismSlabFaces::Kind::kBottomTop ? slab.thickness : 0.0f;
   const int base = static_cast<int>(mesh->vertices.size());
   for (const Eigen::Vector2d& p : ccw) mesh->vertices.emplace_back(p.x(), p.y(), z0);
   for (const Eigen::Vector2d& p : ccw) mesh->vertices.emplace_back(p.x(), p.y(), z1);
-  auto add = [&](int i, int j, int k) {
+  auto add = [&](int i, int j, int k, float thickness) {
     mesh->triangles.emplace_back(base + i, base + j, base + k);
-    mesh->tags.push_back(tag);
+    TriangleTag t = tag;
+    t.slab_thickness = thickness;
+    mesh->tags.push_back(t);
   };
   for (const std::array<int, 3>& t : TriangulatePolygon(ccw)) {
-    add(t[0], t[2], t[1]);              // bottom faces down: clockwise seen from above
-    add(n + t[0], n + t[1], n + t[2]);  // top faces up
+    add(t[0], t[2], t[1], caps);              // bottom faces down: clockwise seen from above
+    add(n + t[0], n + t[1], n + t[2], caps);  // top faces up
   }
   for (int i = 0; i < n; ++i) {
     const int j = (i + 1) % n;
     // Edge i -> j of a counter-clockwise polygon has the outside on its right.
-    add(i, j, n + j);
-    add(i, n + j, n + i);
+    add(i, j, n + j, side[i]);
+    add(i, n + j, n + i, side[i]);
   }
 }
 

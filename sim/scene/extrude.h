@@ -28,10 +28,19 @@ struct ExtrudeOptions {
 TriangleMesh ExtrudeFloorPlan(const FloorPlan& plan, const ConstructionLibrary& library,
                               const ExtrudeOptions& options = {});
 
+// Which faces of a prism are the main faces of a slab, `thickness` apart (TriangleTag::
+// slab_thickness): none; the sides on footprint edges 0 and 2 (a wall piece, whose footprint runs
+// right side, end, left side, end); or the bottom and top (a floor or ceiling).
+struct PrismSlabFaces {
+  enum class Kind { kNone, kSideEdges02, kBottomTop };
+  Kind kind = Kind::kNone;
+  float thickness = 0;  // m
+};
+
 // Appends a closed prism over `footprint` (a simple polygon, either orientation) from z0 to z1
-// (z1 > z0), every triangle tagged `tag`.
+// (z1 > z0), every triangle tagged `tag`, with `slab` marking its slab faces.
 void AddPrism(const std::vector<Eigen::Vector2d>& footprint, double z0, double z1,
-              const TriangleTag& tag, TriangleMesh* mesh);
+              const TriangleTag& tag, TriangleMesh* mesh, const PrismSlabFaces& slab = {});
 
 // Appends the 12 triangles of the axis-aligned box [lo, hi] (4 vertices a face, faces in the
 // order -x, +x, -y, +y, -z, +z; counter-clockwise seen from outside) as a new element

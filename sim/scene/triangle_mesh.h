@@ -17,6 +17,10 @@ struct TriangleTag {
   uint16_t construction = 0;  // index into TriangleMesh::construction_names
   uint32_t element = 0;       // index into TriangleMesh::element_ids
   SemanticClass semantic_class = SemanticClass::kOther;
+  // m: on a main face of a slab-like piece (a wall's side, a door or pane's face, a floor's top or
+  // bottom), the distance to the parallel face opposite it; 0 on every other face (ends, jambs,
+  // edges, objects, imported meshes). The radar tracer steps a transmitted ray across it.
+  float slab_thickness = 0;
 };
 
 struct TriangleMesh {

@@ -205,5 +205,54 @@ TEST(RadarPathTracer, TransmissionThroughStudWallReachesThePlateBehind) {
   EXPECT_EQ(found, 1);
 }
 
+TEST(RadarPathTracer, SlabStepGivesTheSamePathsAsFindingTheFarFace) {
+  // A 4 m x 4 m room of stud walls (TestLibrary's, 0.1 m thick), as prisms whose inner and outer
+  // faces are marked 0.1 m apart (footprint edges 0 and 2), inside a smooth concrete shell 1 m
+  // beyond. A ray through a marked face resumes beyond the opposite face in one query; without
+  // the marks a second query finds that face. The paths must be the same, with fewer rays.
+  TriangleMesh stepped;
+  TriangleTag tag;
+  tag.construction = stepped.ConstructionIndex("stud_wall");
+  tag.element = stepped.AddElement("stud");
+  tag.semantic_class = SemanticClass::kWall;
+  const PrismSlabFaces faces{PrismSlabFaces::Kind::kSideEdges02, 0.1f};
+  AddPrism({{2.1, -2}, {2.1, 2}, {2.0, 2}, {2.0, -2}}, -1, 2, tag, &stepped, faces);
+  AddPrism({{-2.0, -2}, {-2.0, 2}, {-2.1, 2}, {-2.1, -2}}, -1, 2, tag, &stepped, faces);
+  AddPrism({{-2, 2.0}, {2, 2.0}, {2, 2.1}, {-2, 2.1}}, -1, 2, tag, &stepped, faces);
+  AddPrism({{-2, -2.1}, {2, -2.1}, {2, -2.0}, {-2, -2.0}}, -1, 2, tag, &stepped, faces);
+  AddBox({3, -3, -1}, {3.2f, 3, 2}, "smooth_concrete", "east", SemanticClass::kWall, &stepped);
+  AddBox({-3.2f, -3, -1}, {-3, 3, 2}, "smooth_concrete", "west", SemanticClass::kWall, &stepped);
+  AddBox({-3, 3, -1}, {3, 3.2f, 2}, "smooth_concrete", "north", SemanticClass::kWall, &stepped);
+  AddBox({-3, -3.2f, -1}, {3, -3, 2}, "smooth_concrete", "south", SemanticClass::kWall, &stepped);
+  TriangleMesh searched = stepped;
+  size_t marked = 0;
+  for (TriangleTag& t : searched.tags) {
+    marked += t.slab_thickness > 0;
+    t.slab_thickness = 0;
+  }
+  ASSERT_EQ(marked, 16u);
+  const ConstructionLibrary library = TestLibrary();
+  auto trace = [&](const TriangleMesh& mesh, PathTracerStats* stats) {
+    const auto scene = EmbreeScene::Create(mesh);
+    const RadarPathTracer tracer(*scene, library, kFrequency, Options());
+    return tracer.Trace(Eigen::Isometry3d::Identity(), Eigen::Vector3d::Zero(), stats);
+  };
+  PathTracerStats with_step, without;
+  const std::vector<RadarPath> a = trace(stepped, &with_step);
+  const std::vector<RadarPath> b = trace(searched, &without);
+  EXPECT_LT(with_step.rays_intersected, without.rays_intersected);
+  ASSERT_EQ(a.size(), b.size());
+  size_t through_stud = 0;  // paths whose last reflection is off the concrete shell
+  for (size_t i = 0; i < a.size(); ++i) {
+    // The same to the float precision of Embree's hit distances.
+    EXPECT_NEAR(a[i].length_m, b[i].length_m, 1e-5) << i;
+    EXPECT_NEAR(std::abs(a[i].gain - b[i].gain), 0.0, 1e-4 * std::abs(b[i].gain)) << i;
+    EXPECT_EQ(a[i].bounces, b[i].bounces);
+    EXPECT_EQ(a[i].last_element, b[i].last_element);
+    through_stud += a[i].last_element != 0;
+  }
+  EXPECT_GT(through_stud, 0u);
+}
+
 }  // namespace
 }  // namespace millimap

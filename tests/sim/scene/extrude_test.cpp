@@ -94,6 +94,29 @@ TEST(Extrude, SingleWallWithDoorHasTheAreasComputedByHand) {
   }
 }
 
+TEST(Extrude, SlabFacesCarryTheDistanceToTheirOppositeFace) {
+  // The wall runs along x at y = +-0.1: its faces with normal +-y are 0.2 m from their opposite
+  // face; ends, jambs and the tops and bottoms of its pieces have none. The door's faces are
+  // 0.04 m apart; the floor's and ceiling's top and bottom 0.2 m.
+  const TriangleMesh mesh = ExtrudeFloorPlan(OneWallOneDoor(), testing::TestLibrary());
+  size_t main_faces = 0;
+  for (size_t i = 0; i < mesh.num_triangles(); ++i) {
+    const Eigen::Vector3i& t = mesh.triangles[i];
+    const Eigen::Vector3f normal =
+        (mesh.vertices[t[1]] - mesh.vertices[t[0]]).cross(mesh.vertices[t[2]] - mesh.vertices[t[0]]).normalized();
+    const std::string& id = mesh.element_ids[mesh.tags[i].element];
+    const float slab = mesh.tags[i].slab_thickness;
+    if (id == "w" || id == "door") {
+      const bool side = std::abs(normal.y()) > 0.99f;
+      EXPECT_FLOAT_EQ(slab, side ? (id == "w" ? 0.2f : 0.04f) : 0.0f) << id << " triangle " << i;
+      main_faces += side;
+    } else {
+      EXPECT_FLOAT_EQ(slab, std::abs(normal.z()) > 0.99f ? 0.2f : 0.0f) << id << " triangle " << i;
+    }
+  }
+  EXPECT_EQ(main_faces, 3u * 4u + 4u);  // 3 wall pieces and the door, 2 faces of 2 triangles each
+}
+
 TEST(Extrude, OpenDoorLeavesAHoleAndNoPanel) {
   FloorPlan plan = OneWallOneDoor();
   plan.openings[0].open = true;
