@@ -115,6 +115,12 @@ RadarRunStats ComputeRadarRunStats(const RecordingReader& run, const RosMap* tru
   stats.ghost_fraction_median = Median(ghosts);
   stats.ghost_fraction_p95 = Percentile(ghosts, 95);
   stats.ghost_fraction_corners_p95 = Percentile(corner_ghosts, 95);
+  if (!ghosts.empty()) {
+    stats.ghost_fraction_max = *std::max_element(ghosts.begin(), ghosts.end());
+    stats.frames_over_75pct_ghosts =
+        static_cast<double>(std::count_if(ghosts.begin(), ghosts.end(), [](double g) { return g > 0.75; })) /
+        static_cast<double>(ghosts.size());
+  }
   if (stats.lidar_scans > 0 && stats.radar_frames > 0 && radar_points > 0) {
     double lidar_points = 0;
     for (size_t i = 0; i < stats.lidar_scans; ++i) {
@@ -132,7 +138,8 @@ std::string RadarRunStats::ToString() const {
     << corner_frames << " at corners), lidar scans " << lidar_scans << "\n"
     << "points per frame (median) " << points_per_frame_median << "\n"
     << "ghost fraction median " << ghost_fraction_median << ", p95 " << ghost_fraction_p95
-    << ", p95 at corners " << ghost_fraction_corners_p95 << "\n"
+    << ", p95 at corners " << ghost_fraction_corners_p95 << ", max " << ghost_fraction_max
+    << ", frames over 0.75 " << frames_over_75pct_ghosts << "\n"
     << "lidar / radar points " << lidar_radar_point_ratio;
   return s.str();
 }
@@ -145,6 +152,8 @@ std::string RadarRunStats::ToJson() const {
     << ", \"ghost_fraction_median\": " << JsonNumber(ghost_fraction_median)
     << ", \"ghost_fraction_p95\": " << JsonNumber(ghost_fraction_p95)
     << ", \"ghost_fraction_corners_p95\": " << JsonNumber(ghost_fraction_corners_p95)
+    << ", \"ghost_fraction_max\": " << JsonNumber(ghost_fraction_max)
+    << ", \"frames_over_75pct_ghosts\": " << JsonNumber(frames_over_75pct_ghosts)
     << ", \"lidar_radar_point_ratio\": " << JsonNumber(lidar_radar_point_ratio) << "}";
   return s.str();
 }

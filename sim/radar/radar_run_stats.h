@@ -40,6 +40,8 @@ struct RadarRunStats {
   double ghost_fraction_p95 = 0;       // 95th percentile of the same
   double ghost_fraction_corners_p95 = std::numeric_limits<double>::quiet_NaN();  // NaN: no
                                        // truth map or no corner frames
+  double ghost_fraction_max = 0;       // the worst frame (the paper: over 75 % at corners)
+  double frames_over_75pct_ghosts = 0; // share of the frames with points whose fraction > 0.75
   double lidar_radar_point_ratio = std::numeric_limits<double>::quiet_NaN();  // mean lidar points
                                        // per scan / mean radar points per frame; NaN without both
 

@@ -83,6 +83,8 @@ TEST(RadarRunStats, FiguresOfASmallRecording) {
   EXPECT_DOUBLE_EQ(s.ghost_fraction_median, 0.3);         // of 0, 0.1, 0.5, 1
   EXPECT_DOUBLE_EQ(s.ghost_fraction_p95, 0.925);
   EXPECT_DOUBLE_EQ(s.ghost_fraction_corners_p95, 0.975);  // of 0.5, 1: rank 0.95
+  EXPECT_DOUBLE_EQ(s.ghost_fraction_max, 1.0);
+  EXPECT_DOUBLE_EQ(s.frames_over_75pct_ghosts, 0.25);     // 1 of 4
   EXPECT_NEAR(s.lidar_radar_point_ratio, 150.0 / 5.25, 1e-9);
   const RadarRunStats no_truth = ComputeRadarRunStats(run, nullptr);
   EXPECT_TRUE(std::isnan(no_truth.ghost_fraction_corners_p95));
