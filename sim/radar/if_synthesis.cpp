@@ -138,14 +138,11 @@ double PathPhasorModel::ReceivedPowerW(const RadarPath& path) const {
   return power_scale_ * Pattern(path) * std::norm(path.gain);
 }
 
-double PathPhasorModel::Compute(const RadarPath& path, std::complex<float>* row) const {
+double PathPhasorModel::ComputeChannels(const RadarPath& path, Complexd* base,
+                                        Complexd* loop_step) const {
   // The terms of TermsOf and ChannelCycles above, with the constants hoisted.
   const Complexd amplitude = path.gain * (amplitude_scale_ * std::sqrt(Pattern(path)));
   const double tau = path.length_m / kSpeedOfLight;
-  // Loop to loop by recurrence in double (the phase error after 255 steps is ~1e-13 rad), all
-  // channels side by side so the products do not wait on each other; written out, since
-  // std::complex products check for NaN at every step.
-  double re[kMaxChannels], im[kMaxChannels];
   const int num_channels = static_cast<int>(channels_.size());
   for (int v = 0; v < num_channels; ++v) {
     const double offset = path.departure.dot(tx_positions_[v]) + path.arrival.dot(rx_positions_[v]);
@@ -155,11 +152,24 @@ double PathPhasorModel::Compute(const RadarPath& path, std::complex<float>* row)
     const double cycles = f_adc_ * (tau - offset / kSpeedOfLight) - path.doppler_hz * t_chirp;
     float sine, cosine;
     sincosf(static_cast<float>(2.0 * M_PI * (cycles - std::floor(cycles))), &sine, &cosine);
-    const Complexd value = amplitude * Complexd(cosine, sine);
-    re[v] = value.real();
-    im[v] = value.imag();
+    base[v] = amplitude * Complexd(cosine, sine);
   }
-  const Complexd loop_step = Phasor(-path.doppler_hz * loop_time_);
+  *loop_step = Phasor(-path.doppler_hz * loop_time_);
+  return (slope_ * tau - path.doppler_hz) / sample_rate_;
+}
+
+double PathPhasorModel::Compute(const RadarPath& path, std::complex<float>* row) const {
+  Complexd base[kMaxChannels], loop_step;
+  const double sample_cycles = ComputeChannels(path, base, &loop_step);
+  // Loop to loop by recurrence in double (the phase error after 255 steps is ~1e-13 rad), all
+  // channels side by side so the products do not wait on each other; written out, since
+  // std::complex products check for NaN at every step.
+  double re[kMaxChannels], im[kMaxChannels];
+  const int num_channels = static_cast<int>(channels_.size());
+  for (int v = 0; v < num_channels; ++v) {
+    re[v] = base[v].real();
+    im[v] = base[v].imag();
+  }
   const double step_re = loop_step.real(), step_im = loop_step.imag();
   for (int l = 0; l < loops_; ++l) {
     for (int v = 0; v < num_channels; ++v) {
@@ -169,7 +179,7 @@ double PathPhasorModel::Compute(const RadarPath& path, std::complex<float>* row)
       re[v] = next_re;
     }
   }
-  return (slope_ * tau - path.doppler_hz) / sample_rate_;
+  return sample_cycles;
 }
 
 PathPhasors ComputePathPhasors(const RadarConfig& config, const std::vector<RadarPath>& paths) {

@@ -83,6 +83,10 @@ class PathPhasorModel {
   const std::vector<VirtualChannel>& channels() const { return channels_; }
   // Writes rows() values to `channel` ([v * loops + l]) and returns sample_cycles.
   double Compute(const RadarPath& path, std::complex<float>* channel) const;
+  // The same factored: channel v of loop l is base[v] * loop_step^l. Writes channels().size()
+  // values to `base` and returns sample_cycles.
+  double ComputeChannels(const RadarPath& path, std::complex<double>* base,
+                         std::complex<double>* loop_step) const;
   // ReceivedPower(config, path) (below), W, without its per-call pow.
   double ReceivedPowerW(const RadarPath& path) const;
 
