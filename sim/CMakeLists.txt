@@ -25,6 +25,7 @@ millimap_configure_target(millimap_sim)
 # value there is finite), which otherwise serialises each product behind a branch.
 set_source_files_properties(
   ${CMAKE_CURRENT_SOURCE_DIR}/radar/range_domain_synthesis.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/radar/range_doppler_synthesis.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/radar/hann_tone_spectrum.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/radar/synthesis_planes.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/radar/if_synthesis.cpp

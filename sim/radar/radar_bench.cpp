@@ -107,9 +107,9 @@ RadarBenchResult BenchRadar(const RadarBenchOptions& options, const Construction
     std::vector<RadarPath> paths = simulator.tracer().Trace(poses[i], velocity, &stats);
     simulator.DropWeakPaths(&paths);
     const double t0 = ThreadCpuSeconds();
-    RangeDopplerCube cube = simulator.chain().SynthesizeRangeCube(paths, options.seed + i);
+    const RangeDopplerCube cube = simulator.chain().SynthesizeRangeDopplerCube(paths, options.seed + i);
     const double t1 = ThreadCpuSeconds();
-    const RadarDetections detections = simulator.chain().ProcessRangeCube(std::move(cube), paths);
+    const RadarDetections detections = simulator.chain().ProcessRangeDopplerCube(cube, paths);
     const double t2 = ThreadCpuSeconds();
     synthesis_s += t1 - t0;
     process_s += t2 - t1;

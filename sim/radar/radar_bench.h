@@ -40,8 +40,9 @@ struct RadarBenchResult {
   size_t triangles = 0;
   double frames_per_s_one_core = 0;     // frames per second of thread CPU time (whole frame)
   double tracing_ms = 0;                // per frame, thread CPU ms: path tracing
-  double synthesis_ms = 0;              // IF synthesis (noise + paths into the range cube)
-  double fft_cfar_ms = 0;               // Doppler FFT, CFAR, peak grouping, angles
+  double synthesis_ms = 0;              // synthesis: the noise's ADC samples and their range and
+                                        // Doppler FFTs, and the paths into the range-Doppler cube
+  double fft_cfar_ms = 0;               // the channels' sum, CFAR, peak grouping, angles, labels
   double labelling_ms = 0;              // ghost labels
   double bare_embree_ms = 0;            // the frame's rays through bare Embree
   double ratio_to_bare_embree = 0;      // whole frame / bare Embree

@@ -7,6 +7,7 @@
 
 #include "sim/radar/cfar.h"
 #include "sim/radar/range_domain_synthesis.h"
+#include "sim/radar/range_doppler_synthesis.h"
 
 namespace millimap {
 namespace {
@@ -81,26 +82,51 @@ RadarDetections RadarSignalChain::Process(const AdcCube& adc, const std::vector<
   return ProcessRangeCube(range_doppler_.RangeFft(adc), paths);
 }
 
-RangeDopplerCube RadarSignalChain::SynthesizeRangeCube(const std::vector<RadarPath>& paths,
-                                                       uint64_t seed) const {
-  AdcCube noise(config_.NumVirtual(), config_.frame.loops, config_.profile.adc_samples);
-  AddThermalNoise(config_, seed, &noise);
-  RangeDopplerCube cube = range_doppler_.RangeFft(noise);
-  // Paths are added over as many bins as keeps their truncated sidelobes 40 dB below the noise
-  // of a bin: sigma_bin = sqrt(k T fs F * RX gain * sum w^2).
+double RadarSignalChain::RangeBinNoise() const {
   double sum_w2 = 0;
   for (float w : range_doppler_.range_window()) sum_w2 += double(w) * w;
-  const double noise_bin = std::sqrt(config_.NoisePowerW() *
-                                     std::pow(10.0, config_.profile.rx_gain_db / 10.0) * sum_w2);
-  AddPathRangeSpectra(config_, paths, &cube, 24, 1e-2 * noise_bin);
+  return std::sqrt(config_.NoisePowerW() * std::pow(10.0, config_.profile.rx_gain_db / 10.0) * sum_w2);
+}
+
+RangeDopplerCube RadarSignalChain::NoiseRangeCube(uint64_t seed) const {
+  AdcCube noise(config_.NumVirtual(), config_.frame.loops, config_.profile.adc_samples);
+  AddThermalNoise(config_, seed, &noise);
+  return range_doppler_.RangeFft(noise);
+}
+
+RangeDopplerCube RadarSignalChain::SynthesizeRangeCube(const std::vector<RadarPath>& paths,
+                                                       uint64_t seed) const {
+  RangeDopplerCube cube = NoiseRangeCube(seed);
+  // Paths are added over as many bins as keeps their truncated sidelobes 40 dB below the noise
+  // of a bin: sigma_bin = sqrt(k T fs F * RX gain * sum w^2).
+  AddPathRangeSpectra(config_, paths, &cube, 24, 1e-2 * RangeBinNoise());
+  return cube;
+}
+
+RangeDopplerCube RadarSignalChain::SynthesizeRangeDopplerCube(const std::vector<RadarPath>& paths,
+                                                              uint64_t seed) const {
+  RangeDopplerCube cube = NoiseRangeCube(seed);
+  range_doppler_.DopplerFft(&cube);
+  // The same truncation as SynthesizeRangeCube's: the left-out sidelobes are coherent over the
+  // loops, so its tolerance grows by the Doppler window's sum, as the paths' peaks do.
+  double doppler_sum = 0;
+  for (float w : range_doppler_.doppler_window()) doppler_sum += w;
+  AddPathRangeDopplerSpectra(config_, paths, &cube, 1e-2 * RangeBinNoise() * doppler_sum);
   return cube;
 }
 
 RadarDetections RadarSignalChain::ProcessRangeCube(RangeDopplerCube cube,
-                                              const std::vector<RadarPath>& paths) const {
-  RadarDetections frame;
-  frame.range_profile = range_doppler_.RangeProfile(cube);
+                                                   const std::vector<RadarPath>& paths) const {
+  std::vector<float> profile = range_doppler_.RangeProfile(cube);
   range_doppler_.DopplerFft(&cube);
+  RadarDetections frame = ProcessRangeDopplerCube(cube, paths);
+  frame.range_profile = std::move(profile);
+  return frame;
+}
+
+RadarDetections RadarSignalChain::ProcessRangeDopplerCube(const RangeDopplerCube& cube,
+                                                          const std::vector<RadarPath>& paths) const {
+  RadarDetections frame;
   const DetectionMatrix matrix = range_doppler_.NonCoherentSum(cube);
   const std::vector<CellDetection> cells = DetectCells(matrix);
 
@@ -178,8 +204,8 @@ RadarDetections RadarSignalChain::ProcessRangeCube(RangeDopplerCube cube,
 }
 
 RadarDetections RadarSignalChain::ProcessFrame(const std::vector<RadarPath>& paths,
-                                          uint64_t seed) const {
-  return ProcessRangeCube(SynthesizeRangeCube(paths, seed), paths);
+                                               uint64_t seed) const {
+  return ProcessRangeDopplerCube(SynthesizeRangeDopplerCube(paths, seed), paths);
 }
 
 std::vector<float> RadarSignalChain::RangeProfile(const std::vector<RadarPath>& paths,

@@ -1,6 +1,7 @@
 #pragma once
 // The radar's signal chain for one frame, from propagation paths to labelled points, like TI's
-// mmWave demo: IF synthesis (if_synthesis.h), range and Doppler FFTs and the non-coherent sum
+// mmWave demo: IF synthesis (if_synthesis.h; for frames, the paths go straight into the
+// range-Doppler bins, range_doppler_synthesis.h), range and Doppler FFTs and the non-coherent sum
 // (range_doppler.h), CFAR in range and then in Doppler (cfar.h), peak grouping, angle FFT
 // (angle_estimation.h), x/y/z, radial velocity, SNR, and the sensing-radius cut.
 //
@@ -37,17 +38,24 @@ class RadarSignalChain {
   explicit RadarSignalChain(const RadarConfig& config);
 
   // Synthesises the frame from `paths` with noise seeded by `seed` and processes it: the noise as
-  // ADC samples (AddThermalNoise), range-transformed, plus the paths added straight into the
-  // range bins (AddPathRangeSpectra); equal to Process(SynthesizeFrame(...)) to 1e-4.
+  // ADC samples (AddThermalNoise), range- and Doppler-transformed, plus the paths added straight
+  // into the range-Doppler bins (AddPathRangeDopplerSpectra); the points equal those of
+  // Process(SynthesizeFrame(...)). Its range_profile is left empty: RangeProfile() gives it.
   RadarDetections ProcessFrame(const std::vector<RadarPath>& paths, uint64_t seed) const;
   // Processes given ADC data; `paths` (may be empty) only labels the points.
   RadarDetections Process(const AdcCube& adc, const std::vector<RadarPath>& paths) const;
   // The range profile alone (RangeDopplerProcessor::RangeProfile) of a synthesised frame.
   std::vector<float> RangeProfile(const std::vector<RadarPath>& paths, uint64_t seed) const;
-  // The range-FFT cube of a synthesised frame, as ProcessFrame makes it.
+  // The range-FFT cube of a synthesised frame: noise plus the paths' range spectra
+  // (AddPathRangeSpectra), equal to RangeFft(SynthesizeFrame(...)) to 1e-4.
   RangeDopplerCube SynthesizeRangeCube(const std::vector<RadarPath>& paths, uint64_t seed) const;
-  // Doppler FFT, detection, angles and labels on a range-FFT cube.
+  // The range-Doppler cube of a synthesised frame, as ProcessFrame makes it.
+  RangeDopplerCube SynthesizeRangeDopplerCube(const std::vector<RadarPath>& paths, uint64_t seed) const;
+  // Range profile, Doppler FFT, detection, angles and labels on a range-FFT cube.
   RadarDetections ProcessRangeCube(RangeDopplerCube cube, const std::vector<RadarPath>& paths) const;
+  // Detection, angles and labels on a range-Doppler cube (no range profile).
+  RadarDetections ProcessRangeDopplerCube(const RangeDopplerCube& cube,
+                                          const std::vector<RadarPath>& paths) const;
 
   // SNR of `path` alone in its range-Doppler cell, linear: P_rx / (k T fs F) times the coherent
   // gains of both windowed FFTs, N (sum w)^2 / (N sum w^2) each (the radar equation's SNR).
@@ -60,6 +68,11 @@ class RadarSignalChain {
   const RangeDopplerProcessor& range_doppler() const { return range_doppler_; }
 
  private:
+  // Thermal noise of one frame as ADC samples, range-transformed.
+  RangeDopplerCube NoiseRangeCube(uint64_t seed) const;
+  // Standard deviation of the thermal noise in one range bin of one chirp, sqrt(W) at the ADC.
+  double RangeBinNoise() const;
+
   RadarConfig config_;
   RangeDopplerProcessor range_doppler_;
   AngleEstimator angles_;

@@ -17,7 +17,7 @@ void AddPathRangeSpectra(const RadarConfig& config, const std::vector<RadarPath>
   const int k_size = cube->range_bins;
   const int loops = config.frame.loops;
   const int rows = model.rows();
-  const HannToneSpectrum range(config.profile.adc_samples, k_size);
+  const HannToneSpectrum& range = HannToneSpectrum::Shared(config.profile.adc_samples, k_size, half_width_bins);
   // Planes [bin][row].
   SynthesisPlanes& planes = SynthesisPlanes::ThreadLocal(size_t(k_size) * rows);
   std::vector<std::complex<float>> channel(rows);

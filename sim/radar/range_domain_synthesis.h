@@ -1,13 +1,11 @@
 #pragma once
-// Fast path of the frame synthesis: adds the paths straight into the range-FFT domain instead of
-// summing them sample by sample and transforming (the two are equal to 1e-4, see the tests).
+// Fast synthesis of a frame's range cube (range profiles; point-cloud frames use the
+// range-Doppler synthesis, range_doppler_synthesis.h): adds the paths straight into the range-FFT
+// domain instead of summing them sample by sample and transforming (equal to 1e-4, see the tests).
 //
-// The range FFT of one beat tone x_n = A z^n (z = exp(j 2 pi c), c = cycles per sample) under the
-// symmetric Hann window w_n = 1/2 - 1/4 e^{j b n} - 1/4 e^{-j b n}, b = 2 pi / (N - 1), is exactly
-//   X[k] = A [ 1/2 G(z W^k) - 1/4 G(z W^k e^{jb}) - 1/4 G(z W^k e^{-jb}) ],
-//   W = exp(-j 2 pi / K),  G(x) = sum_{n<N} x^n = (1 - x^N) / (1 - x)   (G(1) = N),
-// for N ADC samples zero-padded to K bins. Its sidelobes fall as 1 / k^3: at 24 bins from the
-// peak they are 2e-5 of it, so each path is added over +-half_width bins around its beat bin.
+// Each channel-and-loop row of a path is a beat tone A z^n; its windowed range FFT is the exact
+// Hann tone spectrum of hann_tone_spectrum.h, whose sidelobes at 24 bins from the peak are 2e-5
+// of it, so each path is added over +-half_width bins around its beat bin.
 // The cost is rows x paths x (2 half_width + 1) complex multiply-adds, against
 // rows x paths x N for the time-domain product of SynthesizeFast plus the range FFTs.
 // With `tolerance` > 0 (an amplitude per bin, sqrt(W)), a weak path is added over fewer bins:

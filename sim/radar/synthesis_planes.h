@@ -14,9 +14,18 @@ struct SynthesisPlanes {
 
   // Zeroes `size` values, reusing the thread's buffers.
   static SynthesisPlanes& ThreadLocal(size_t size);
-  // re/im[offset + i] += (a_re[i] + j a_im[i]) * s for i < count.
-  void MultiplyAdd(const float* a_re, const float* a_im, std::complex<float> s, int count,
-                   size_t offset);
+  // re/im[offset + i] += (a_re[i] + j a_im[i]) * s for i < count. Inline: the calls are many
+  // and short.
+  void MultiplyAdd(const float* __restrict a_re, const float* __restrict a_im,
+                   std::complex<float> s, int count, size_t offset) {
+    float* __restrict out_re = &re[offset];
+    float* __restrict out_im = &im[offset];
+    const float s_re = s.real(), s_im = s.imag();
+    for (int i = 0; i < count; ++i) {
+      out_re[i] += a_re[i] * s_re - a_im[i] * s_im;
+      out_im[i] += a_re[i] * s_im + a_im[i] * s_re;
+    }
+  }
 };
 
 }  // namespace millimap

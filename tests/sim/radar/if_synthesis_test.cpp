@@ -6,6 +6,7 @@
 
 #include "sim/core/random.h"
 #include "sim/radar/range_domain_synthesis.h"
+#include "sim/radar/range_doppler_synthesis.h"
 #include "sim/radar/range_doppler.h"
 #include "tests/sim/radar/radar_test_paths.h"
 
@@ -60,6 +61,40 @@ TEST(IfSynthesis, RangeDomainSynthesisEqualsTheRangeFftOfTheDirectSum) {
   }
   ASSERT_GT(max_reference, 0);
   EXPECT_LT(max_diff / max_reference, 1e-4) << "max |fast - direct| " << max_diff;
+}
+
+// The range-Doppler synthesis against the direct sum through both FFTs: to 1e-4 of the peak with
+// every Doppler bin and 24 range bins a path, and within a few tolerances when the widths follow
+// the sidelobe bound.
+TEST(IfSynthesis, RangeDopplerSpectraEqualTheDirectSumThroughBothFfts) {
+  RadarConfig config;
+  config.frame.tx_order = {0, 1, 2};
+  config.channels.tx_mask = 7;
+  const std::vector<RadarPath> paths = RandomPaths(config, 40, 7);
+  const RangeDopplerProcessor processor(config);
+  RangeDopplerCube reference = processor.RangeFft(SynthesizeDirect(config, paths));
+  processor.DopplerFft(&reference);
+  auto synthesise = [&](double tolerance) {
+    RangeDopplerCube cube = processor.RangeFft(AdcCube(config.NumVirtual(), config.frame.loops, 240));
+    processor.DopplerFft(&cube);
+    AddPathRangeDopplerSpectra(config, paths, &cube, tolerance);
+    return cube;
+  };
+  double max_reference = 0;
+  for (const auto& x : reference.data) max_reference = std::max(max_reference, double(std::abs(x)));
+  ASSERT_GT(max_reference, 0);
+  auto max_diff = [&](const RangeDopplerCube& cube) {
+    double d = 0;
+    for (size_t i = 0; i < reference.data.size(); ++i) {
+      d = std::max(d, double(std::abs(reference.data[i] - cube.data[i])));
+    }
+    return d;
+  };
+  EXPECT_LT(max_diff(synthesise(0)) / max_reference, 1e-4);
+  const double tolerance = 1e-3 * max_reference;
+  const double truncated = max_diff(synthesise(tolerance));
+  EXPECT_LT(truncated, 3 * tolerance);  // a few paths' tails can meet in one cell
+  EXPECT_GT(truncated, 1e-6 * max_reference);  // the widths did shrink
 }
 
 TEST(IfSynthesis, OnePathHasThePowerOfTheLinkBudgetAndTheBeatFrequency) {

@@ -44,7 +44,8 @@ TEST(RadarSignalChain, OnePointTargetGivesOneDetectionAtItsRangeAndAzimuth) {
   EXPECT_EQ(p.bounces, 1);
   EXPECT_EQ(p.element, 42u);
   EXPECT_EQ(p.semantic_class, SemanticClass::kDoor);
-  EXPECT_EQ(frame.range_profile.size(), 256u);
+  EXPECT_TRUE(frame.range_profile.empty());  // ProcessFrame leaves it to RangeProfile()
+  EXPECT_EQ(chain.RangeProfile({target}, 5).size(), 256u);
 }
 
 // Without range grouping (the bundled profile's peakGrouping 1 0 1, as in TI's cfg for it), every
@@ -154,7 +155,7 @@ TEST(RadarSignalChain, NoiseAloneGivesFewFalseAlarmsAndTheSameSeedTheSameFrame) 
   EXPECT_EQ(a.range_profile, b.range_profile);
 }
 
-TEST(RadarSignalChain, RangeDomainFrameEqualsTheTimeDomainFrame) {
+TEST(RadarSignalChain, FastFrameEqualsTheTimeDomainFrame) {
   const RadarConfig config = FullyGrouped();
   const RadarSignalChain chain(config);
   const std::vector<RadarPath> paths = {testing::PointTarget(config, 1.7, 0.4),
@@ -168,9 +169,11 @@ TEST(RadarSignalChain, RangeDomainFrameEqualsTheTimeDomainFrame) {
     EXPECT_NEAR(fast.points[i].y, slow.points[i].y, 1e-4);
     EXPECT_NEAR(fast.points[i].snr_db, slow.points[i].snr_db, 0.01);
   }
-  ASSERT_EQ(fast.range_profile.size(), slow.range_profile.size());
-  for (size_t k = 0; k < fast.range_profile.size(); ++k) {
-    EXPECT_NEAR(fast.range_profile[k], slow.range_profile[k], 1e-3 * slow.range_profile[k]);
+  // The range profile from the range-domain synthesis.
+  const std::vector<float> profile = chain.RangeProfile(paths, 21);
+  ASSERT_EQ(profile.size(), slow.range_profile.size());
+  for (size_t k = 0; k < profile.size(); ++k) {
+    EXPECT_NEAR(profile[k], slow.range_profile[k], 1e-3 * slow.range_profile[k]);
   }
 }
 
@@ -209,8 +212,8 @@ TEST(RadarSignalChain, SlowTimingOfOneFrame) {
     const double t0 = ThreadMs();
     const AdcCube adc = SynthesizeFast(config, paths);
     const double t1 = ThreadMs();
-    // What ProcessFrame does: noise ADC samples and their range FFT, then the paths added in
-    // the range domain, then Doppler, CFAR, angles and labels.
+    // The range-domain route (RangeProfile's synthesis): noise ADC samples and their range FFT,
+    // then the paths added in the range domain, then Doppler, CFAR, angles and labels.
     AdcCube noise_cube(config.NumVirtual(), config.frame.loops, config.profile.adc_samples);
     AddThermalNoise(config, f, &noise_cube);
     RangeDopplerCube cube = chain.range_doppler().RangeFft(noise_cube);
