@@ -1,6 +1,7 @@
 // `millimap radar stats --run RUN [--truth MAP.yaml | --no-truth] [--json]`: statistics of a
 // Recording's radar stream (sim/radar/radar_run_stats.h): points per frame, ghost fractions
-// (median, p95, p95 at corridor corners) and the lidar / radar point ratio.
+// (median, p95, p95 at corridor corners, the worst frame and the share over 75 %) and the
+// lidar / radar point ratio.
 // Corners need the scene's ground truth: --truth, else the run's scene (recording.yaml `scene`,
 // as given or beside the run) rasterised at 0.05 m; without either the corner figure is null.
 
@@ -44,7 +45,7 @@ std::optional<RosMap> SceneTruth(const RecordingReader& run) {
 void AddRadarStatsCommand(CLI::App& app, CommandContext& context) {
   CLI::App* radar = CommandGroup(app, "radar", "Radar model: configurations and signal chain");
   CLI::App* cmd = radar->add_subcommand(
-      "stats", "Points per frame, ghost fractions (also at corners), lidar/radar point ratio");
+      "stats", "Points per frame, ghost fractions (also at corners and the worst frame), lidar/radar point ratio");
   struct Flags {
     std::string run, truth;
     bool no_truth = false;
