@@ -22,17 +22,15 @@
 #include <vector>
 
 #include "mapping/dataset/dataset_writer.h"
-#include "sim/core/atomic_file.h"
 #include "sim/core/error.h"
 #include "sim/core/log.h"
 #include "sim/core/progress.h"
 #include "sim/scene/embree_scene.h"
-#include "sim/scene/floor_plan_io.h"
-#include "sim/scene/generator/building_generator.h"
 #include "sim/scene/scene_loader.h"
 #include "sim/simulation/simulation.h"
 #include "tools/commands/commands.h"
 #include "tools/commands/dataset_runs.h"
+#include "tools/commands/scene_inputs.h"
 #include "tools/config/config_paths.h"
 #include "tools/config/construction_config.h"
 #include "tools/config/lidar_config.h"
@@ -68,22 +66,6 @@ double SecondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-std::vector<std::string> GenerateFloors(const BenchDatasetFlags& flags, const std::string& dir) {
-  GeneratorOptions options;
-  RequireInput(ParseBuildingStyle(flags.style, &options.style), "--style",
-               "expected office or rooms, got '" + flags.style + "'");
-  options.floors = flags.floors;
-  options.seed = flags.seed;
-  std::string error;
-  RequireInput(options.IsValid(&error), "--floors", error);
-  CreateDirectories(dir);
-  std::vector<std::string> paths;
-  for (const FloorPlan& plan : GenerateBuilding(options)) {
-    paths.push_back(dir + "/floor_" + std::to_string(plan.level) + ".yaml");
-    SaveFloorPlan(paths.back(), plan);
-  }
-  return paths;
-}
 
 // One run per floor, each with its own seed (the bench seed plus the floor's index).
 std::vector<std::string> SimulateFloors(const BenchDatasetFlags& flags,
@@ -124,7 +106,7 @@ std::vector<std::string> SimulateFloors(const BenchDatasetFlags& flags,
 BenchDatasetReport RunBench(const BenchDatasetFlags& flags, const std::string& work) {
   BenchDatasetReport report;
   auto start = std::chrono::steady_clock::now();
-  const std::vector<std::string> floors = GenerateFloors(flags, work + "/building");
+  const std::vector<std::string> floors = SaveGeneratedBuilding(flags.style, flags.floors, flags.seed, work + "/building");
   report.generate_s = SecondsSince(start);
 
   start = std::chrono::steady_clock::now();

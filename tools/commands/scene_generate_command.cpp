@@ -5,12 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "sim/core/atomic_file.h"
-#include "sim/core/error.h"
-#include "sim/core/log.h"
-#include "sim/scene/floor_plan_io.h"
-#include "sim/scene/generator/building_generator.h"
 #include "tools/commands/commands.h"
+#include "tools/commands/scene_inputs.h"
 
 namespace millimap::tools {
 namespace {
@@ -23,21 +19,7 @@ struct SceneGenerateFlags {
 };
 
 void RunSceneGenerate(const SceneGenerateFlags& flags) {
-  GeneratorOptions options;
-  RequireInput(ParseBuildingStyle(flags.style, &options.style), "flag '--style'",
-               "expected office or rooms, got '" + flags.style + "'");
-  options.floors = flags.floors;
-  options.seed = flags.seed;
-  std::string error;
-  RequireInput(options.IsValid(&error), "flag '--floors'", error);
-  const std::vector<FloorPlan> plans = GenerateBuilding(options);
-  CreateDirectories(flags.out);
-  for (const FloorPlan& plan : plans) {
-    const std::string path = flags.out + "/floor_" + std::to_string(plan.level) + ".yaml";
-    SaveFloorPlan(path, plan);
-    MM_LOG_INFO("wrote {} ({} walls, {} openings, {} objects)", path, plan.walls.size(),
-                plan.openings.size(), plan.objects.size());
-  }
+  SaveGeneratedBuilding(flags.style, flags.floors, flags.seed, flags.out);
 }
 
 }  // namespace

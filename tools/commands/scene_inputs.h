@@ -1,9 +1,12 @@
 #pragma once
-// What the `scene` subcommands share: the construction library they check scenes against.
+// What the `scene` subcommands share: the construction library they check scenes against, and
+// a generated building saved floor by floor (also for `bench dataset`).
 // Scene files of every kind (floor plan, mesh scene, ROS map) load with LoadSceneMesh from
 // sim/scene/scene_loader.h.
 
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "sim/scene/construction.h"
 
@@ -15,5 +18,11 @@ ConstructionLibrary SceneConstructionLibrary(const std::string& path);
 // The path of the label image written beside a ground-truth map: "dir/gt.yaml" ->
 // "dir/gt_labels.png".
 std::string LabelImagePath(const std::string& map_yaml_path);
+
+// Generates a building of `style` ("office" or "rooms"), `floors` floors and `seed`, and saves
+// each floor atomically as dir/floor_<level>.yaml; returns their paths. A bad style or floor
+// count is an InputError naming the flag ('--style', '--floors').
+std::vector<std::string> SaveGeneratedBuilding(const std::string& style, int floors, uint64_t seed,
+                                               const std::string& dir);
 
 }  // namespace millimap::tools
