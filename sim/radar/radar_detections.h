@@ -20,7 +20,8 @@ struct RadarDetections {
   std::vector<RadarPoint> points;    // within the sensing radius; bounces 0: no path explains
                                      // the detection (a noise false alarm)
   std::vector<DetectionCell> cells;  // one per point
-  std::vector<float> range_profile;  // see RangeDopplerProcessor::RangeProfile
+  std::vector<float> range_profile;  // see RangeDopplerProcessor::RangeProfile; empty from
+                                     // RadarSignalChain::ProcessFrame (RangeProfile gives it)
 
   // The frame as recorded, stamped `time_s`.
   RadarFrame ToFrame(double time_s) const { return RadarFrame{time_s, points}; }
