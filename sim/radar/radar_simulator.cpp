@@ -9,6 +9,12 @@
 namespace millimap {
 namespace {
 
+const RadarSimulatorOptions& Validated(const RadarSimulatorOptions& options) {
+  std::string error;
+  if (!options.IsValid(&error)) ThrowInputError("radar simulator", error);
+  return options;
+}
+
 // The tracer's options with min_return_gain2 from min_path_snr_db: |gain|^2 = SNR / (SNR per
 // unit |gain|^2 of a boresight path, RadarSignalChain::CellSnr).
 PathTracerOptions TracerOptions(const RadarSimulatorOptions& options, const RadarSignalChain& chain) {
@@ -37,13 +43,10 @@ bool RadarSimulatorOptions::IsValid(std::string* error) const {
 
 RadarSimulator::RadarSimulator(const EmbreeScene& scene, const ConstructionLibrary& library,
                                const RadarConfig& config, const RadarSimulatorOptions& options)
-    : options_(options),
+    : options_(Validated(options)),
       chain_(config),
-      tracer_(scene, library, config.CenterFrequencyHz(), TracerOptions(options, chain_)),
-      surfaces_(scene.mesh()) {
-  std::string error;
-  if (!options_.IsValid(&error)) ThrowInputError("radar simulator", error);
-}
+      tracer_(scene, library, config.CenterFrequencyHz(), TracerOptions(options_, chain_)),
+      surfaces_(scene.mesh()) {}
 
 RadarDetections RadarSimulator::Simulate(const Eigen::Isometry3d& world_T_sensor,
                                          const Eigen::Vector3d& velocity_world, uint64_t seed,
