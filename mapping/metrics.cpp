@@ -24,17 +24,20 @@ double Iou(int64_t intersection, int64_t union_count) {
 }
 
 // Distances (pixels) from every pixel to the nearest pixel where `mask` is non-zero: an exact
-// Euclidean distance transform (OpenCV's DIST_MASK_PRECISE, Felzenszwalb & Huttenlocher 2004).
-cv::Mat DistanceToMask(const cv::Mat& mask) {
+// Euclidean distance transform (OpenCV's DIST_MASK_PRECISE, Felzenszwalb & Huttenlocher 2004),
+// or the city-block one (exact with a 3 x 3 mask, Borgefors 1986).
+cv::Mat DistanceToMask(const cv::Mat& mask, int norm) {
   cv::Mat background = mask == 0;  // distanceTransform measures to the nearest zero pixel
   cv::Mat distance;
-  cv::distanceTransform(background, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+  cv::distanceTransform(background, distance, norm,
+                        norm == cv::DIST_L2 ? cv::DIST_MASK_PRECISE : cv::DIST_MASK_3, CV_32F);
   return distance;
 }
 
 // Distances (pixels) from the pixels of `from` to the nearest pixel of `to`.
-std::vector<double> NearestDistances(const cv::Mat& from, const cv::Mat& to) {
-  const cv::Mat distance = DistanceToMask(to);
+std::vector<double> NearestDistances(const cv::Mat& from, const cv::Mat& to,
+                                     int norm = cv::DIST_L2) {
+  const cv::Mat distance = DistanceToMask(to, norm);
   std::vector<double> out;
   for (int r = 0; r < from.rows; ++r) {
     const uint8_t* f = from.ptr<uint8_t>(r);
@@ -66,7 +69,8 @@ double Median(std::vector<double> v) {
 std::string MapMetrics::ToString() const {
   std::ostringstream s;
   s << "MapMetrics{iou_occupied " << iou_occupied << ", iou_free " << iou_free << ", miou "
-    << miou << ", l1 " << l1 << ", chamfer " << chamfer_m << " m, mod_hausdorff "
+    << miou << ", l1 " << l1 << ", chamfer " << chamfer_m << " m, l1 distance " << l1_dm
+    << " dm, mod_hausdorff "
     << mod_hausdorff_m << " m, " << cells_compared << " cells, occupied predicted "
     << predicted_occupied << " / true " << truth_occupied << "}";
   return s.str();
@@ -99,6 +103,7 @@ MapMetrics CompareStates(const cv::Mat& predicted, const cv::Mat& truth, double 
       if (t_occ) b.at<uint8_t>(r, c) = 1;
     }
   }
+  m.occupied_intersection = occupied_and;
   m.iou_occupied = Iou(occupied_and, occupied_or);
   m.iou_free = Iou(free_and, free_or);
   m.miou = 0.5 * (m.iou_occupied + m.iou_free);
@@ -107,13 +112,18 @@ MapMetrics CompareStates(const cv::Mat& predicted, const cv::Mat& truth, double 
   m.truth_occupied = cv::countNonZero(b);
   if (m.predicted_occupied == 0 || m.truth_occupied == 0) {
     const bool both_empty = m.predicted_occupied == 0 && m.truth_occupied == 0;
-    m.chamfer_m = m.mod_hausdorff_m = both_empty ? 0.0 : std::numeric_limits<double>::infinity();
+    m.chamfer_m = m.l1_dm = m.mod_hausdorff_m =
+        both_empty ? 0.0 : std::numeric_limits<double>::infinity();
     return m;
   }
   const std::vector<double> a_to_b = NearestDistances(a, b);
   const std::vector<double> b_to_a = NearestDistances(b, a);
   m.chamfer_m = (0.5 * Mean(a_to_b) + 0.5 * Mean(b_to_a)) * resolution;
   m.mod_hausdorff_m = std::max(Median(a_to_b), Median(b_to_a)) * resolution;
+  const double decimetres_per_cell = resolution / 0.1;
+  m.l1_dm = (0.5 * Mean(NearestDistances(a, b, cv::DIST_L1)) +
+             0.5 * Mean(NearestDistances(b, a, cv::DIST_L1))) *
+            decimetres_per_cell;
   return m;
 }
 

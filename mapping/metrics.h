@@ -11,8 +11,12 @@
 //   "decimetres"; its scale is not stated, so ours is the plain per-cell mean.)
 // - chamfer_m: 0.5 mean NN(A->B) + 0.5 mean NN(B->A), A the predicted and B the true occupied
 //   cell centres, m (RadarHD, ICRA 2023).
+// - l1_dm: milliMap's "L1" mapping error, which the paper gives in decimetres (1.976 on an
+//   unseen floor) without defining it. We read it as a distance between the two maps' walls in
+//   the L1 (city-block) norm: 0.5 mean L1NN(A->B) + 0.5 mean L1NN(B->A), in decimetres (at the
+//   paper's 1 dm cells, in cells). It bounds chamfer_m from above (|d|_1 >= |d|_2).
 // - mod_hausdorff_m: max(median NN(A->B), median NN(B->A)), m (RadarHD).
-// Nearest-neighbour distances come from an exact Euclidean distance transform. When one of A, B
+// Nearest-neighbour distances come from exact Euclidean and city-block distance transforms. When one of A, B
 // is empty and the other not, both distances are infinite; when both are empty, 0.
 
 #include <opencv2/core.hpp>
@@ -30,10 +34,12 @@ struct MapMetrics {
   double miou = 0;
   double l1 = 0;
   double chamfer_m = 0;
+  double l1_dm = 0;
   double mod_hausdorff_m = 0;
   int64_t cells_compared = 0;      // cells known in the truth
   int64_t predicted_occupied = 0;  // |A|: predicted occupied cells among those
   int64_t truth_occupied = 0;      // |B|
+  int64_t occupied_intersection = 0;  // |A & B|, for IoUs pooled over several patches
   std::string ToString() const;
 };
 

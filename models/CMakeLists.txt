@@ -3,14 +3,19 @@
 millimap_library(millimap_features ${CMAKE_CURRENT_SOURCE_DIR}/features
   PUBLIC_DEPS millimap_core)
 
+# millimap_model_options: the option structs of the networks and their training, and the model
+# sidecar's text, free of torch so that the config layer (tools/config) can fill them.
+millimap_library(millimap_model_options ${CMAKE_CURRENT_SOURCE_DIR}/options
+  PUBLIC_DEPS millimap_core)
+
 # millimap_models: libtorch networks, losses, training, inference.
 # The only target that compiles against torch; its public headers are torch-free. torch headers
 # come through one precompiled header to keep rebuilds quick.
 file(GLOB_RECURSE models_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(FILTER models_sources EXCLUDE REGEX "/models/features/")
+list(FILTER models_sources EXCLUDE REGEX "/models/(features|options)/")
 add_library(millimap_models STATIC ${models_sources})
 target_include_directories(millimap_models PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(millimap_models PUBLIC millimap_features millimap_mapping opencv_core
-  PRIVATE torch)
+target_link_libraries(millimap_models PUBLIC millimap_features millimap_model_options
+  millimap_mapping millimap_recording opencv_core PRIVATE torch)
 target_precompile_headers(millimap_models PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/internal/torch_pch.h)
 millimap_configure_target(millimap_models)

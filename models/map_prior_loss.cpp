@@ -12,14 +12,33 @@ torch::Tensor LineDetectorKernels() {
   return torch::from_blob(const_cast<float*>(&k[0][0]), {4, 1, 3, 3}, torch::kFloat32).clone();
 }
 
+torch::Tensor EdgeDetectorKernels() {
+  const float k[3][9] = {
+      {-1, 0, 1, -2, 0, 2, -1, 0, 1},  // Sobel x
+      {-1, -2, -1, 0, 0, 0, 1, 2, 1},  // Sobel y
+      {0, 1, 0, 1, -4, 1, 0, 1, 0},    // Laplacian
+  };
+  return torch::from_blob(const_cast<float*>(&k[0][0]), {3, 1, 3, 3}, torch::kFloat32).clone();
+}
+
+torch::Tensor KernelResponses(const torch::Tensor& images, const torch::Tensor& kernels) {
+  TORCH_CHECK(images.dim() == 4 && images.size(1) == 1, "KernelResponses expects [N, 1, H, W]");
+  return torch::conv2d(images, kernels.to(images.options()), /*bias=*/{}, /*stride=*/1,
+                       /*padding=*/1);
+}
+
 torch::Tensor LineResponses(const torch::Tensor& images) {
-  TORCH_CHECK(images.dim() == 4 && images.size(1) == 1, "LineResponses expects [N, 1, H, W]");
-  const torch::Tensor kernels = LineDetectorKernels().to(images.options());
-  return torch::conv2d(images, kernels, /*bias=*/{}, /*stride=*/1, /*padding=*/1);
+  return KernelResponses(images, LineDetectorKernels());
+}
+
+torch::Tensor KernelPriorLoss(const torch::Tensor& generated, const torch::Tensor& target,
+                              const torch::Tensor& kernels) {
+  return torch::l1_loss(KernelResponses(generated, kernels),
+                        KernelResponses(target.detach(), kernels));
 }
 
 torch::Tensor MapPriorLoss(const torch::Tensor& generated, const torch::Tensor& target) {
-  return torch::l1_loss(LineResponses(generated), LineResponses(target.detach()));
+  return KernelPriorLoss(generated, target, LineDetectorKernels());
 }
 
 }  // namespace millimap::models

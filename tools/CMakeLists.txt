@@ -3,7 +3,8 @@ file(GLOB config_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/config/*.
 add_library(millimap_config STATIC ${config_sources})
 target_include_directories(millimap_config PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(millimap_config PRIVATE MILLIMAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(millimap_config PUBLIC millimap_mapping millimap_sim millimap_core)
+target_link_libraries(millimap_config PUBLIC millimap_mapping millimap_model_options millimap_sim
+  millimap_core)
 millimap_configure_target(millimap_config)
 
 # Synthetic fixtures for the benchmarks and the tests (the box room of the mapping tests).

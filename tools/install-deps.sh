@@ -11,6 +11,7 @@ packages=(
   nlohmann-json3-dev                # the one JSON writer
   libpng-dev                        # PNG maps and patches (OpenCV's codecs load ~140 libraries)
   libtorch-dev                      # networks (only models/ links it)
+  libgloo-dev                       # headers of libtorch's Gloo backend (data-parallel training)
   libassimp-dev                     # mesh import
   libyaml-cpp-dev                   # configs and floor plans
   libcli11-dev                      # the millimap command line

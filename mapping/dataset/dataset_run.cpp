@@ -30,6 +30,7 @@ DatasetRun MakeDatasetRun(const std::string& name, const RecordingMap& radar,
   run.radar = radar.grid.ToRosMap(box);
   run.lidar = lidar.grid.ToRosMap(box);
   run.trajectory = TrajectoryRaster(run.radar, radar.trajectory);
+  run.positions = radar.trajectory;
   return run;
 }
 

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "mapping/recording_mapper.h"
 #include "sim/core/ros_map.h"
@@ -22,6 +23,7 @@ struct DatasetRun {
   RosMap radar;       // map_saver pixels (0 occupied, 254 free, 205 unknown)
   RosMap lidar;       // the same grid
   cv::Mat trajectory; // CV_8UC1 over the grid: 255 where the radar passed, 0 elsewhere
+  std::vector<Eigen::Vector2d> positions;  // the radar's world x, y per frame (m), in order
   cv::Mat truth;      // CV_8UC1 map_saver pixels over the grid, or empty (no truth)
   std::string ToString() const;
 };

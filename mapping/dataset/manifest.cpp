@@ -5,6 +5,7 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <stdexcept>
 
 #include "sim/core/atomic_file.h"
 #include "sim/core/error.h"
@@ -57,7 +58,62 @@ std::vector<std::string> RowsOf(const std::string& path) {
   return rows;
 }
 
+// The comma-separated fields of one row (its newline dropped), CSV quotes undone.
+std::vector<std::string> CsvFields(const std::string& row) {
+  std::vector<std::string> fields(1);
+  bool quoted = false;
+  const size_t end = !row.empty() && row.back() == '\n' ? row.size() - 1 : row.size();
+  for (size_t i = 0; i < end; ++i) {
+    const char c = row[i];
+    if (quoted && c == '"' && i + 1 < end && row[i + 1] == '"') {
+      fields.back() += '"';
+      ++i;
+    } else if (c == '"') {
+      quoted = !quoted;
+    } else if (c == ',' && !quoted) {
+      fields.emplace_back();
+    } else {
+      fields.back() += c;
+    }
+  }
+  return fields;
+}
+
 }  // namespace
+
+std::vector<ManifestRow> ReadManifest(const std::string& path) {
+  std::vector<ManifestRow> rows;
+  const std::vector<std::string> lines = RowsOf(path);
+  for (size_t i = 0; i < lines.size(); ++i) {
+    const std::string where = path + ":" + std::to_string(i + 2);
+    const std::vector<std::string> f = CsvFields(lines[i]);
+    RequireInput(f.size() == 9, where, "expected 9 fields (" +
+                                           ManifestHeader().substr(0, ManifestHeader().size() - 1) +
+                                           "), got " + std::to_string(f.size()));
+    ManifestRow row;
+    row.scene = f[0];
+    try {
+      size_t used = 0;
+      row.floor = std::stoi(f[1], &used);
+      RequireInput(used == f[1].size(), where, "floor: expected an integer");
+      row.pose_x = std::stod(f[2]);
+      row.pose_y = std::stod(f[3]);
+      row.pose_yaw = std::stod(f[4]);
+      row.smoke = std::stod(f[5]);
+      row.seed = std::stoull(f[6]);
+    } catch (const std::logic_error&) {
+      ThrowInputError(where, "expected numbers in floor, pose_x, pose_y, pose_yaw, smoke, seed");
+    }
+    row.split = f[7];
+    RequireInput(row.split == "train" || row.split == "test", where,
+                 "split: expected train or test, got '" + row.split + "'");
+    row.file = f[8];
+    RequireInput(!row.file.empty() && row.file.find('/') == std::string::npos, where,
+                 "file: expected a file name without a folder");
+    rows.push_back(row);
+  }
+  return rows;
+}
 
 std::string ManifestHeader() { return "scene,floor,pose_x,pose_y,pose_yaw,smoke,seed,split,file\n"; }
 

@@ -38,6 +38,11 @@ std::string ManifestLine(const ManifestRow& row);
 // The header and the rows.
 std::string ManifestText(const std::vector<ManifestRow>& rows);
 
+// The rows of the manifest at `path` (a complete dataset's manifest.csv), fields parsed back.
+// Throws InputError naming the file and line for a wrong header, a row without nine fields, a
+// number that does not parse, or a split other than train and test.
+std::vector<ManifestRow> ReadManifest(const std::string& path);
+
 // Merges the shard manifests manifest-k-of-N.csv in `dir` into manifest.csv (written
 // atomically) and removes them. Throws InputError naming `dir` when there are none, when they
 // disagree on N, when a shard is missing (naming it), or when a file's header or row count is

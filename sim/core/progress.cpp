@@ -30,6 +30,11 @@ void Progress::Advance(size_t n) {
   Print(false);
 }
 
+void Progress::SetDetail(const std::string& detail) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  detail_ = detail;
+}
+
 void Progress::Finish() {
   std::lock_guard<std::mutex> lock(mutex_);
   if (finished_) return;
@@ -41,15 +46,18 @@ void Progress::Print(bool final) {
   const double elapsed =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   const size_t done = done_;
-  char line[256];
+  char line[384];
+  const std::string detail = detail_.empty() ? "" : ", " + detail_;
   if (total_ > 0) {
     const double fraction = static_cast<double>(done) / static_cast<double>(total_);
     const double eta = fraction > 0 ? elapsed * (1 - fraction) / fraction : 0;
-    std::snprintf(line, sizeof line, "%s: %zu/%zu (%.0f%%) %.1f s%s", label_.c_str(), done,
+    std::snprintf(line, sizeof line, "%s: %zu/%zu (%.0f%%) %.1f s%s%s", label_.c_str(), done,
                   total_, 100 * fraction, elapsed,
-                  final ? "" : (", eta " + std::to_string(static_cast<int>(eta)) + " s").c_str());
+                  final ? "" : (", eta " + std::to_string(static_cast<int>(eta)) + " s").c_str(),
+                  detail.c_str());
   } else {
-    std::snprintf(line, sizeof line, "%s: %zu %.1f s", label_.c_str(), done, elapsed);
+    std::snprintf(line, sizeof line, "%s: %zu %.1f s%s", label_.c_str(), done, elapsed,
+                  detail.c_str());
   }
   if (tty_) {
     std::fprintf(stderr, "\r\033[K%s%s", line, final ? "\n" : "");

@@ -17,6 +17,8 @@ class Progress {
   ~Progress();  // Finishes the report if Finish was not called.
 
   void Advance(size_t n = 1);
+  // Text shown after the count, e.g. the current losses of a training ("G 3.2 D 0.41").
+  void SetDetail(const std::string& detail);
   // Prints the final line: items done and the time taken.
   void Finish();
 
@@ -26,6 +28,7 @@ class Progress {
   void Print(bool final);
 
   std::string label_;
+  std::string detail_;  // guarded by mutex_
   size_t total_;
   std::atomic<size_t> done_{0};
   std::chrono::steady_clock::time_point start_;

@@ -33,7 +33,8 @@ struct EvaluateOptions {
 void PrintJson(const mapping::MapMetrics& m, bool pass) {
   const Json json = {{"iou_occupied", m.iou_occupied}, {"iou_free", m.iou_free},
                      {"miou", m.miou},                 {"l1", m.l1},
-                     {"chamfer_m", m.chamfer_m},       {"mod_hausdorff_m", m.mod_hausdorff_m},
+                     {"chamfer_m", m.chamfer_m},       {"l1_dm", m.l1_dm},
+                     {"mod_hausdorff_m", m.mod_hausdorff_m},
                      {"cells_compared", m.cells_compared}, {"pass", pass}};
   std::printf("%s\n", JsonLine(json).c_str());
 }
@@ -44,6 +45,7 @@ void PrintTable(const mapping::MapMetrics& m) {
   std::printf("%-28s %10.4f\n", "mIoU (free, occupied)", m.miou);
   std::printf("%-28s %10.4f\n", "L1 (0 free, 1 occ, 0.5 unk)", m.l1);
   std::printf("%-28s %10.4f m\n", "Chamfer distance", m.chamfer_m);
+  std::printf("%-28s %10.4f dm\n", "L1 distance (milliMap)", m.l1_dm);
   std::printf("%-28s %10.4f m\n", "modified Hausdorff", m.mod_hausdorff_m);
   std::printf("%-28s %10lld\n", "cells compared", static_cast<long long>(m.cells_compared));
 }

@@ -36,6 +36,11 @@ std::string ModelsProgram() {
 const std::vector<ModelCommand>& ModelCommands() {
   static const std::vector<ModelCommand> commands = {
       {{"selfcheck"}, "Check that this build's libraries (libtorch included) work here"},
+      {{"train"}, "Train the reconstruction cGAN (radar + trajectory -> map) on a training set"},
+      {{"train-features"}, "Train the perceptual loss's feature network on a training set's maps"},
+      {{"reconstruct"}, "Reconstruct a run's dense map from its radar with a trained model"},
+      {{"bench", "reconstruct"}, "Inference ms per patch (1 and 2 cores)"},
+      {{"experiment", "reconstruction"}, "The paper's reconstruction tables in our setting"},
   };
   return commands;
 }

@@ -8,5 +8,10 @@ int main(int argc, char** argv) {
   using namespace millimap::tools;
   return RunCommandLine(argc, argv, [](CLI::App& app, CommandContext& context) {
     AddSelfcheckCommand(app, context);
+    AddTrainCommand(app, context);
+    AddTrainFeaturesCommand(app, context);
+    AddReconstructCommand(app, context);
+    AddBenchReconstructCommand(app, context);
+    AddExperimentReconstructionCommand(app, context);
   });
 }

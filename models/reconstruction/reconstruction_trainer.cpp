@@ -1,0 +1,279 @@
+// TrainReconstruction (training.h): the cGAN's training loop over one or several processes.
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "models/map_prior_loss.h"
+#include "models/reconstruction/checkpoint.h"
+#include "models/reconstruction/data_parallel.h"
+#include "models/reconstruction/discriminator.h"
+#include "models/reconstruction/feature_network.h"
+#include "models/reconstruction/gan_losses.h"
+#include "models/reconstruction/generator.h"
+#include "models/reconstruction/patch_dataset.h"
+#include "models/reconstruction/patch_scoring.h"
+#include "models/reconstruction/training.h"
+#include "models/reconstruction/training_common.h"
+#include "sim/core/error.h"
+#include "sim/core/log.h"
+#include "sim/core/progress.h"
+
+namespace millimap::models {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// The learning rate at `progress` in [0, 1] of the schedule: constant, then falling linearly
+// to 0 over the last decay_epochs / (epochs + decay_epochs) (pix2pixHD's niter, niter_decay).
+double ScheduledRate(const TrainOptions& o, double progress) {
+  const double decay = static_cast<double>(o.decay_epochs) / (o.epochs + o.decay_epochs);
+  if (decay <= 0) return o.learning_rate;
+  return o.learning_rate * std::clamp((1.0 - progress) / decay, 0.0, 1.0);
+}
+
+class ReconstructionTrainer {
+ public:
+  ReconstructionTrainer(const TrainOptions& options, const TrainRun& run)
+      : o_(options), run_(run), group_(run.distributed) {
+    torch::set_num_threads(o_.threads);
+    torch::manual_seed(o_.seed);
+    const int world = group_.world_size();
+    RequireInput(o_.batch % world == 0, "--world-size",
+                 "the batch of " + std::to_string(o_.batch) + " does not split evenly over " +
+                     std::to_string(world) + " processes");
+    generator_ = MakeGenerator(o_.generator);
+    const bool gan = o_.loss.gan > 0;
+    if (gan) {
+      discriminator_ = MultiscaleDiscriminator(
+          o_.discriminator, o_.generator.input_channels + o_.generator.output_channels);
+    }
+    if (o_.loss.perceptual > 0) {
+      LoadModule(*features_, o_.loss.feature_network + "/" + kFeatureNetworkFile,
+                 "feature network");
+      for (auto& p : features_->parameters()) p.requires_grad_(false);
+    }
+    prior_kernels_ = o_.loss.prior_kernels == PriorKernels::kEdge ? EdgeDetectorKernels()
+                                                                  : LineDetectorKernels();
+    const auto adam = [this](double lr) {
+      return torch::optim::AdamOptions(lr).betas({o_.beta1, o_.beta2});
+    };
+    g_optimizer_ = std::make_unique<torch::optim::Adam>(generator_->parameters(),
+                                                        adam(o_.learning_rate));
+    if (gan) {
+      d_optimizer_ = std::make_unique<torch::optim::Adam>(discriminator_->parameters(),
+                                                          adam(o_.learning_rate));
+    }
+    const bool truth = o_.target == TrainTarget::kTruth;
+    data_ = LoadPatchDataset(run.dataset_dir, o_.generator.patch_size, truth, o_.threads);
+    steps_per_epoch_ = data_.train.size() / o_.batch;
+    RequireInput(steps_per_epoch_ > 0, run.dataset_dir,
+                 "has " + std::to_string(data_.train.size()) + " train pairs, fewer than one batch (" +
+                     std::to_string(o_.batch) + ")");
+    total_steps_ = steps_per_epoch_ * (o_.epochs + o_.decay_epochs);
+    sidecar_ = NewSidecar(run, data_);
+    sidecar_.kind = ModelKind::kReconstruction;
+    sidecar_.options = o_;
+    sidecar_.world_size = world;
+    sidecar_.progress.total_steps = total_steps_;
+    if (run.resume != nullptr) {
+      Resume(*run.resume);
+    } else {
+      group_.Broadcast(generator_->parameters());
+      if (gan) group_.Broadcast(discriminator_->parameters());
+    }
+  }
+
+  ModelSidecar Run() {
+    const Clock::time_point start = Clock::now();
+    const double elapsed_before = sidecar_.progress.elapsed_s;
+    std::unique_ptr<Progress> progress;
+    if (group_.is_root()) {
+      progress = std::make_unique<Progress>("train " + run_.out_dir, total_steps_);
+      progress->Advance(step_);
+    }
+    double loss_g_sum = 0, loss_d_sum = 0;
+    int64_t epoch_steps = 0;
+    bool saved = false;
+    while (true) {
+      const double elapsed = elapsed_before + Seconds(start);
+      double schedule = static_cast<double>(step_) / total_steps_;
+      if (o_.max_minutes > 0) {
+        schedule = std::max(schedule, group_.BroadcastScalar(elapsed / (60.0 * o_.max_minutes)));
+      }
+      const bool limit = o_.max_steps > 0 && step_ >= o_.max_steps;
+      if (schedule >= 1.0 || limit) {
+        sidecar_.progress.finished = schedule >= 1.0;
+        if (saved) {
+          Checkpoint(sidecar_.progress.elapsed_s);  // the last epoch's, now marked finished
+        } else {
+          EndEpoch(loss_g_sum, loss_d_sum, epoch_steps, elapsed);
+        }
+        break;
+      }
+      const double rate = ScheduledRate(o_, schedule);
+      double loss_g = 0, loss_d = 0;
+      Step(ShardOfBatch(step_), rate, &loss_g, &loss_d);
+      ++step_;
+      ++epoch_steps;
+      loss_g_sum += loss_g;
+      loss_d_sum += loss_d;
+      saved = false;
+      if (progress) {
+        progress->SetDetail(LossText(loss_g, loss_d, rate));
+        progress->Advance();
+      }
+      if (step_ % steps_per_epoch_ == 0) {
+        EndEpoch(loss_g_sum, loss_d_sum, epoch_steps, elapsed_before + Seconds(start));
+        loss_g_sum = loss_d_sum = 0;
+        epoch_steps = 0;
+        saved = true;
+      }
+    }
+    if (progress) progress->Finish();
+    return sidecar_;
+  }
+
+ private:
+  static double Seconds(Clock::time_point since) {
+    return std::chrono::duration<double>(Clock::now() - since).count();
+  }
+
+  static std::string LossText(double loss_g, double loss_d, double rate) {
+    char text[96];
+    std::snprintf(text, sizeof text, "G %.4g D %.4g lr %.3g", loss_g, loss_d, rate);
+    return text;
+  }
+
+  // This rank's contiguous share of global batch `step` of the epoch's shuffled order.
+  std::vector<int64_t> ShardOfBatch(int64_t step) {
+    const int epoch = static_cast<int>(step / steps_per_epoch_);
+    if (epoch != order_epoch_) {
+      order_ = ShuffledOrder(data_.train.size(), o_.seed, static_cast<uint64_t>(epoch));
+      order_epoch_ = epoch;
+    }
+    const int64_t share = o_.batch / group_.world_size();
+    const int64_t first = (step % steps_per_epoch_) * o_.batch + group_.rank() * share;
+    return std::vector<int64_t>(order_.begin() + first, order_.begin() + first + share);
+  }
+
+  void Step(const std::vector<int64_t>& indices, double rate, double* loss_g, double* loss_d) {
+    SetLearningRate(*g_optimizer_, rate);
+    const bool truth = o_.target == TrainTarget::kTruth;
+    const torch::Tensor s = InputBatch(data_.train, indices);
+    const torch::Tensor x = TargetBatch(data_.train, indices, truth);
+    const torch::Tensor fake = generator_->forward(s);
+    const LossOptions& w = o_.loss;
+    torch::Tensor g_loss = torch::zeros({});
+    MultiscaleFeatures real;
+    if (w.gan > 0) {
+      real = discriminator_->forward(torch::cat({s, x}, 1));
+      const MultiscaleFeatures judged = discriminator_->forward(torch::cat({s, fake}, 1));
+      g_loss = g_loss + w.gan * LeastSquaresGanLoss(judged, /*real=*/true);
+      if (w.feature_matching > 0) {
+        g_loss = g_loss + w.feature_matching *
+                              FeatureMatchingLoss(judged, real, o_.discriminator.layers);
+      }
+    }
+    if (w.perceptual > 0) g_loss = g_loss + w.perceptual * PerceptualLoss(features_, fake, x);
+    if (w.prior > 0) g_loss = g_loss + w.prior * KernelPriorLoss(fake, x, prior_kernels_);
+    if (w.l1 > 0) g_loss = g_loss + w.l1 * torch::l1_loss(fake, x);
+    g_optimizer_->zero_grad();
+    g_loss.backward();
+    group_.AverageGradients(generator_->parameters());
+    g_optimizer_->step();
+    *loss_g = g_loss.item<double>();
+    if (w.gan <= 0) return;
+    SetLearningRate(*d_optimizer_, rate);
+    const MultiscaleFeatures judged = discriminator_->forward(torch::cat({s, fake.detach()}, 1));
+    const torch::Tensor d_loss =
+        0.5 * (LeastSquaresGanLoss(judged, /*real=*/false) + LeastSquaresGanLoss(real, true));
+    d_optimizer_->zero_grad();
+    d_loss.backward();
+    group_.AverageGradients(discriminator_->parameters());
+    d_optimizer_->step();
+    *loss_d = d_loss.item<double>();
+  }
+
+  void EndEpoch(double loss_g_sum, double loss_d_sum, int64_t steps, double elapsed) {
+    if (!group_.is_root()) return;
+    EpochMetrics m;
+    m.epoch = static_cast<int>(step_ / steps_per_epoch_);
+    m.step = step_;
+    m.loss_g = steps > 0 ? loss_g_sum / steps : 0;
+    m.loss_d = steps > 0 ? loss_d_sum / steps : 0;
+    m.elapsed_s = elapsed;
+    const std::vector<int64_t> validation = EvenlySpaced(data_.test.size(), o_.validation_patches);
+    if (validation.empty()) {
+      MM_LOG_WARN("{}: no test pairs, so no validation", run_.dataset_dir);
+    } else {
+      const PatchScores scores = ScoreGenerator(*generator_, data_.test, validation,
+                                                o_.target == TrainTarget::kTruth);
+      m.val_iou_occupied = scores.pooled_iou;
+      m.val_patch_iou = scores.mean_patch_iou;
+    }
+    MM_LOG_INFO("epoch {} (step {}): loss G {:.4g}, D {:.4g}; validation IoU {:.4f} pooled, "
+                "{:.4f} per patch ({} test pairs)",
+                m.epoch, m.step, m.loss_g, m.loss_d, m.val_iou_occupied, m.val_patch_iou,
+                validation.size());
+    sidecar_.metrics.push_back(m);
+    Checkpoint(elapsed);
+  }
+
+  // Rank 0 writes the weights and then the sidecar.
+  void Checkpoint(double elapsed) {
+    if (!group_.is_root()) return;
+    sidecar_.progress.epoch = static_cast<int>(step_ / steps_per_epoch_);
+    sidecar_.progress.step = step_;
+    sidecar_.progress.elapsed_s = elapsed;
+    TrainingState state{generator_.get(), discriminator_ ? discriminator_.get() : nullptr,
+                        g_optimizer_.get(), d_optimizer_.get(), step_};
+    WriteModelDirectory(run_.out_dir, sidecar_, [&](const std::string& dir) {
+      SaveTrainingState(state, dir + "/" + kTrainingStateFile);
+      SaveModule(*generator_, dir + "/" + kGeneratorFile);
+    });
+  }
+
+  void Resume(const ModelSidecar& from) {
+    RequireInput(from.dataset.manifest_fnv1a == data_.manifest_fnv1a, run_.dataset_dir,
+                 "is not the dataset " + run_.out_dir + " was trained on (" + from.dataset.path +
+                     ", manifest " + from.dataset.manifest_fnv1a + ")");
+    TrainingState state{generator_.get(), discriminator_ ? discriminator_.get() : nullptr,
+                        g_optimizer_.get(), d_optimizer_.get(), 0};
+    step_ = LoadTrainingState(state, run_.out_dir + "/" + kTrainingStateFile);
+    sidecar_.progress = from.progress;
+    sidecar_.progress.step = step_;
+    sidecar_.progress.total_steps = total_steps_;
+    for (const EpochMetrics& m : from.metrics) {
+      if (m.step <= step_) sidecar_.metrics.push_back(m);
+    }
+  }
+
+  TrainOptions o_;
+  TrainRun run_;
+  DataParallelGroup group_;
+  PatchDataset data_;
+  std::shared_ptr<Generator> generator_;
+  MultiscaleDiscriminator discriminator_{nullptr};
+  FeatureNetwork features_;
+  torch::Tensor prior_kernels_;
+  std::unique_ptr<torch::optim::Adam> g_optimizer_, d_optimizer_;
+  int64_t steps_per_epoch_ = 0, total_steps_ = 0, step_ = 0;
+  std::vector<int64_t> order_;
+  int order_epoch_ = -1;
+  ModelSidecar sidecar_;
+};
+
+}  // namespace
+
+ModelSidecar TrainReconstruction(const TrainOptions& options, const TrainRun& run) {
+  std::string error;
+  RequireInput(options.IsValid(&error), "training options", error);
+  return GuardTorch([&] { return ReconstructionTrainer(options, run).Run(); });
+}
+
+}  // namespace millimap::models

@@ -1,0 +1,56 @@
+#include "models/reconstruction/training_common.h"
+
+#include <stdexcept>
+#include <utility>
+
+#include "sim/core/atomic_file.h"
+#include "sim/core/error.h"
+#include "sim/core/random.h"
+
+namespace millimap::models {
+
+std::vector<int64_t> ShuffledOrder(int64_t n, uint64_t seed, uint64_t stream) {
+  std::vector<int64_t> order(static_cast<size_t>(n));
+  for (int64_t i = 0; i < n; ++i) order[i] = i;
+  Random random(seed, stream);
+  for (int64_t i = n - 1; i > 0; --i) {
+    std::swap(order[i], order[random.UniformInt(0, static_cast<int>(i))]);
+  }
+  return order;
+}
+
+void SetLearningRate(torch::optim::Optimizer& optimizer, double rate) {
+  for (auto& group : optimizer.param_groups()) {
+    static_cast<torch::optim::AdamOptions&>(group.options()).lr(rate);
+  }
+}
+
+ModelSidecar NewSidecar(const TrainRun& run, const PatchDataset& data) {
+  ModelSidecar sidecar;
+  sidecar.code_version = run.code_version;
+  sidecar.torch_version = TORCH_VERSION;
+  sidecar.dataset.path = run.dataset_dir;
+  sidecar.dataset.train_pairs = data.train.size();
+  sidecar.dataset.test_pairs = data.test.size();
+  sidecar.dataset.manifest_fnv1a = data.manifest_fnv1a;
+  return sidecar;
+}
+
+void WriteModelDirectory(const std::string& dir, const ModelSidecar& sidecar,
+                         const std::function<void(const std::string&)>& write_weights) {
+  CreateDirectories(dir);
+  write_weights(dir);
+  WriteFileAtomic(SidecarPath(dir), SidecarYaml(sidecar));
+}
+
+std::string FirstLine(const std::string& text) { return text.substr(0, text.find('\n')); }
+
+ModelSidecar GuardTorch(const std::function<ModelSidecar()>& body) {
+  try {
+    return body();
+  } catch (const c10::Error& e) {
+    throw std::runtime_error("libtorch: " + FirstLine(e.what()));
+  }
+}
+
+}  // namespace millimap::models

@@ -1,0 +1,71 @@
+// `millimap reconstruct`: a run's dense map from its radar (models/reconstruction/
+// map_reconstruction.h): the radar grid, patches along the trajectory, the network, stitching.
+// Works on any Recording, simulated or imported. Writes a ROS map (map.yaml + map.png).
+//
+//   millimap reconstruct --run RUN [--model MODEL_DIR] --out map.yaml [--poses odom|truth]
+//                        [--cover trajectory|observed] [--radar-out radar.yaml] [--threads N]
+
+#include <memory>
+#include <string>
+
+#include "models/reconstruction/map_reconstruction.h"
+#include "models/reconstruction/reconstruction_model.h"
+#include "sim/core/log.h"
+#include "sim/core/progress.h"
+#include "sim/core/ros_map_io.h"
+#include "sim/recording/recording_reader.h"
+#include "tools/cli/number_checks.h"
+#include "tools/config/config_paths.h"
+#include "tools/config/train_config.h"
+#include "tools/model_commands/model_commands.h"
+
+namespace millimap::tools {
+
+std::string DefaultModelDir() { return config::DataDir() + "/models/pretrained/reconstruction"; }
+
+void AddReconstructCommand(CLI::App& app, CommandContext& /*context*/) {
+  struct Flags {
+    std::string run, model = DefaultModelDir(), out, radar_out, poses = "odom",
+                     cover = "trajectory";
+    double resolution = 0.1, radius = 6.0;
+    int threads = 2;
+  };
+  auto flags = std::make_shared<Flags>();
+  CLI::App* cmd = app.add_subcommand(
+      "reconstruct", "Reconstruct a run's dense map from its radar with a trained model");
+  cmd->add_option("--run", flags->run, "Recording directory")->required();
+  cmd->add_option("--model", flags->model, "Model directory (default: the shipped model)");
+  cmd->add_option("--out", flags->out, "Output map YAML; the PNG image is written beside it")
+      ->required();
+  cmd->add_option("--radar-out", flags->radar_out, "Also write the padded radar grid here");
+  cmd->add_option("--poses", flags->poses, "Poses: odom (odometry, default) or truth");
+  cmd->add_option("--cover", flags->cover,
+                  "Patches: trajectory (along the path, default) or observed (every radar tile)");
+  cmd->add_option("--resolution", flags->resolution, "Cell size, m (default 0.1)")
+      ->check(Above(0));
+  cmd->add_option("--radius", flags->radius, "Radar sensing radius, m (default 6)")
+      ->check(Above(0));
+  cmd->add_option("--threads", flags->threads, "Inference threads (default 2)")->check(AtLeast(1));
+  cmd->callback([flags] {
+    const models::ModelSidecar sidecar =
+        config::LoadModelSidecar(flags->model, models::ModelKind::kReconstruction);
+    const models::ReconstructionModel model = models::ReconstructionModel::Load(flags->model, sidecar);
+    models::ReconstructionModel::SetThreads(flags->threads);
+    mapping::RecordingMapOptions map_options;
+    map_options.poses = mapping::ParsePoseSource(flags->poses, "--poses");
+    map_options.resolution = flags->resolution;
+    map_options.radar_sensing_radius = flags->radius;
+    models::MapReconstructionOptions options;
+    options.cover = models::ParsePatchCover(flags->cover, "--cover");
+    const RecordingReader reader = RecordingReader::Open(flags->run);
+    Progress progress("reconstruct " + flags->run + ": radar frames", reader.num_radar_frames());
+    const models::RunReconstruction result =
+        models::ReconstructRecording(reader, map_options, model, options, &progress);
+    progress.Finish();
+    SaveRosMap(flags->out, result.reconstruction.map, "png");
+    if (!flags->radar_out.empty()) SaveRosMap(flags->radar_out, result.radar, "png");
+    MM_LOG_INFO("{}: {} -> {}", flags->run, result.reconstruction.ToString(), flags->out);
+  });
+}
+
+}  // namespace millimap::tools

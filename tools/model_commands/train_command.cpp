@@ -1,0 +1,144 @@
+// `millimap train`: the reconstruction cGAN on a training set (models/reconstruction/training.h).
+//
+//   millimap train --data DS --config configs/train/default.yaml --out MODEL_DIR
+//                  [--resume] [--threads N] [--seed S] [--target lidar|truth]
+//                  [--max-steps N] [--max-minutes M] [--feature-network DIR]
+//                  [--world-size N --rank R --master ADDR:PORT]
+//
+// Data-parallel: start the same command once per process; --world-size, --rank and --master
+// default to torchrun's WORLD_SIZE, RANK, MASTER_ADDR and MASTER_PORT. --resume continues
+// MODEL_DIR from its checkpoint with the config in its sidecar (--max-steps and --max-minutes
+// may be given anew).
+
+#include <cstdlib>
+#include <memory>
+#include <string>
+
+#include "millimap_version.h"
+#include "models/reconstruction/training.h"
+#include "sim/core/error.h"
+#include "sim/core/log.h"
+#include "tools/cli/number_checks.h"
+#include "tools/config/config_paths.h"
+#include "tools/config/train_config.h"
+#include "tools/model_commands/model_commands.h"
+
+namespace millimap::tools {
+namespace {
+
+struct TrainFlags {
+  std::string data, config, out, target, feature_network, master;
+  bool resume = false;
+  int threads = 0;  // 0: the config's
+  int64_t seed = -1;
+  int max_steps = -1;
+  double max_minutes = -1;
+  int world_size = 0, rank = -1;
+};
+
+// An environment variable as an integer, or `fallback` when unset.
+int EnvironmentInt(const char* name, int fallback) {
+  const char* value = std::getenv(name);
+  if (value == nullptr || *value == '\0') return fallback;
+  char* end = nullptr;
+  const long parsed = std::strtol(value, &end, 10);
+  RequireInput(*end == '\0', std::string("$") + name, "expected an integer, got '" + value + "'");
+  return static_cast<int>(parsed);
+}
+
+models::DistributedOptions Distributed(const TrainFlags& flags) {
+  models::DistributedOptions d;
+  d.world_size = flags.world_size > 0 ? flags.world_size : EnvironmentInt("WORLD_SIZE", 1);
+  d.rank = flags.rank >= 0 ? flags.rank : EnvironmentInt("RANK", 0);
+  std::string master = flags.master;
+  if (master.empty()) {
+    const char* addr = std::getenv("MASTER_ADDR");
+    const char* port = std::getenv("MASTER_PORT");
+    master = std::string(addr ? addr : "127.0.0.1") + ":" + (port ? port : "29500");
+  }
+  const size_t colon = master.rfind(':');
+  RequireInput(colon != std::string::npos && colon > 0, "--master",
+               "expected ADDR:PORT, got '" + master + "'");
+  d.master_addr = master.substr(0, colon);
+  char* end = nullptr;
+  d.master_port = static_cast<int>(std::strtol(master.c_str() + colon + 1, &end, 10));
+  RequireInput(*end == '\0', "--master", "expected a port number after ':', got '" + master + "'");
+  std::string error;
+  RequireInput(d.IsValid(&error), "--world-size/--rank/--master", error);
+  return d;
+}
+
+void RunTrain(const TrainFlags& flags) {
+  RequireInput(!flags.data.empty(), "--data", "expected the training set (millimap dataset)");
+  RequireInput(!flags.out.empty(), "--out", "expected the model directory");
+  models::TrainRun run;
+  run.dataset_dir = flags.data;
+  run.out_dir = flags.out;
+  run.distributed = Distributed(flags);
+  run.code_version = std::string(MILLIMAP_VERSION) + " " + MILLIMAP_GIT_HASH;
+  models::ModelSidecar resume;
+  models::TrainOptions options;
+  if (flags.resume) {
+    RequireInput(flags.config.empty(), "--config",
+                 "not with --resume: the run goes on with the config of its sidecar");
+    resume = config::LoadModelSidecar(flags.out, models::ModelKind::kReconstruction);
+    run.resume = &resume;
+    options = resume.options;
+  } else {
+    options = config::LoadTrainConfig(flags.config.empty()
+                                          ? config::BundledConfig("train/default.yaml")
+                                          : flags.config);
+    if (!flags.target.empty()) options.target = models::ParseTrainTarget(flags.target, "--target");
+    if (flags.seed >= 0) options.seed = static_cast<uint64_t>(flags.seed);
+    if (!flags.feature_network.empty()) options.loss.feature_network = flags.feature_network;
+  }
+  if (flags.threads > 0) options.threads = flags.threads;
+  if (flags.max_steps >= 0) options.max_steps = flags.max_steps;
+  if (flags.max_minutes >= 0) options.max_minutes = flags.max_minutes;
+  if (options.loss.perceptual > 0) {
+    // Fails with one line when the feature network's directory or sidecar is missing.
+    config::LoadModelSidecar(options.loss.feature_network, models::ModelKind::kFeatures);
+  }
+  std::string error;
+  RequireInput(options.IsValid(&error), flags.config.empty() ? "training options" : flags.config,
+               error);
+  const models::ModelSidecar done = models::TrainReconstruction(options, run);
+  if (run.distributed.rank == 0) {
+    const double iou = done.metrics.empty() ? 0.0 : done.metrics.back().val_iou_occupied;
+    MM_LOG_INFO("{}: {} steps in {:.0f} s, validation occupied IoU {:.4f}{}", flags.out,
+                done.progress.step, done.progress.elapsed_s, iou,
+                done.progress.finished ? "" : " (stopped early; --resume continues)");
+  }
+}
+
+}  // namespace
+
+void AddTrainCommand(CLI::App& app, CommandContext& /*context*/) {
+  auto flags = std::make_shared<TrainFlags>();
+  CLI::App* cmd = app.add_subcommand(
+      "train", "Train the reconstruction cGAN (radar + trajectory -> map) on a training set");
+  cmd->add_option("--data", flags->data, "Training set (millimap dataset)")->required();
+  cmd->add_option("--config", flags->config,
+                  "Training config (default: configs/train/default.yaml)");
+  cmd->add_option("--out", flags->out, "Model directory (weights + model.yaml)")->required();
+  cmd->add_flag("--resume", flags->resume, "Continue the training in --out from its checkpoint");
+  cmd->add_option("--threads", flags->threads, "Threads of this process (default: the config's)")
+      ->check(AtLeast(1));
+  cmd->add_option("--seed", flags->seed, "Seed (default: the config's)")->check(AtLeast(0));
+  cmd->add_option("--target", flags->target, "Target: lidar (default) or truth");
+  cmd->add_option("--max-steps", flags->max_steps, "Stop after this many steps in all")
+      ->check(AtLeast(0));
+  cmd->add_option("--max-minutes", flags->max_minutes, "Stop after this many minutes")
+      ->check(AtLeast(0));
+  cmd->add_option("--feature-network", flags->feature_network,
+                  "Perceptual feature network (millimap train-features) instead of the config's");
+  cmd->add_option("--world-size", flags->world_size, "Processes in all (default $WORLD_SIZE or 1)")
+      ->check(AtLeast(1));
+  cmd->add_option("--rank", flags->rank, "This process's rank (default $RANK or 0)")
+      ->check(AtLeast(0));
+  cmd->add_option("--master", flags->master,
+                  "Rank 0's ADDR:PORT (default $MASTER_ADDR:$MASTER_PORT or 127.0.0.1:29500)");
+  cmd->callback([flags] { RunTrain(*flags); });
+}
+
+}  // namespace millimap::tools
