@@ -6,8 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -16,6 +15,7 @@
 #include "sim/core/ros_map_io.h"
 #include "tests/e2e/cli_runner.h"
 #include "tests/mapping/dataset/synthetic_run.h"
+#include "tests/support/test_folder.h"
 #include "tools/fixtures/box_room.h"
 
 namespace millimap {
@@ -30,15 +30,7 @@ constexpr const char* kTinyConfig =
 
 class ReconstructionCli : public ::testing::Test {
  protected:
-  void SetUp() override {
-    root_ = fs::temp_directory_path() /
-            ("millimap_e2e_recon_" +
-             std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
-             std::to_string(::getpid()));
-    fs::remove_all(root_);
-    fs::create_directories(root_);
-  }
-  void TearDown() override { fs::remove_all(root_); }
+  void SetUp() override { root_ = testing::TestFolder(); }
   std::string Path(const std::string& name) const { return (root_ / name).string(); }
 
   // A synthetic box-room run, its training set and a tiny model trained on it.

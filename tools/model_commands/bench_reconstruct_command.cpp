@@ -60,7 +60,8 @@ void AddBenchReconstructCommand(CLI::App& app, CommandContext& /*context*/) {
     bool json = false;
   };
   auto flags = std::make_shared<Flags>();
-  CLI::App* bench = CommandGroup(app, "bench", "Speed measurements");
+  CLI::App* bench = CommandGroup(
+      app, "bench", "Benchmarks: the speed of the simulators, the mapping and the dataset");
   CLI::App* cmd = bench->add_subcommand("reconstruct", "Inference ms per patch (1 and 2 cores)");
   cmd->add_option("--model", flags->model, "Model directory (default: the shipped model)");
   cmd->add_option("--patches", flags->patches, "Patches timed (default 64)")->check(AtLeast(1));

@@ -24,7 +24,8 @@ void AddExperimentReconstructionCommand(CLI::App& app, CommandContext& /*context
     int64_t seed = 1, pairs = 0;
   };
   auto flags = std::make_shared<Flags>();
-  CLI::App* group = CommandGroup(app, "experiment", "Reproduce the paper's experiments");
+  CLI::App* group =
+      CommandGroup(app, "experiment", "Reproduce the paper's experiments in our setting");
   CLI::App* cmd = group->add_subcommand(
       "reconstruction", "The paper's reconstruction tables in our setting (CSV and Markdown)");
   cmd->add_option("--out", flags->out, "Folder of the tables")->required();

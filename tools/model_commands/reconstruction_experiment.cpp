@@ -1,68 +1,42 @@
 #include "tools/model_commands/reconstruction_experiment.h"
 
-#include <spawn.h>
-#include <sys/wait.h>
-
 #include <algorithm>
-#include <cstring>
 #include <filesystem>
 #include <string>
 #include <vector>
 
 #include "mapping/dataset/dataset_runs.h"
+#include "mapping/dataset/dataset_writer.h"
 #include "mapping/dataset/manifest.h"
 #include "millimap_version.h"
 #include "models/reconstruction/training.h"
 #include "sim/core/atomic_file.h"
 #include "sim/core/error.h"
 #include "sim/core/log.h"
-#include "sim/core/number_text.h"
+#include "sim/core/progress.h"
 #include "sim/recording/recording_reader.h"
+#include "sim/scene/embree/embree_scene.h"
+#include "sim/scene/generator/building_files.h"
+#include "sim/scene/io/scene_loader.h"
+#include "sim/simulation/simulation.h"
 #include "tools/config/config_paths.h"
+#include "tools/config/construction_config.h"
 #include "tools/config/scene_truth.h"
+#include "tools/config/simulation_config.h"
 #include "tools/config/train_config.h"
 #include "tools/model_commands/experiment_scoring.h"
-
-extern char** environ;
 
 namespace millimap::tools {
 namespace {
 namespace fs = std::filesystem;
-
-// Runs `millimap ARGS...` (the program beside this one) and waits; a failure is an internal
-// error of the experiment, with the command in its message.
-void RunMillimap(const std::vector<std::string>& args) {
-  const std::string program = (fs::read_symlink("/proc/self/exe").parent_path() / "millimap").string();
-  std::vector<std::string> all = {program};
-  all.insert(all.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  std::string line;
-  for (std::string& a : all) {
-    argv.push_back(a.data());
-    line += (line.empty() ? "" : " ") + a;
-  }
-  argv.push_back(nullptr);
-  MM_LOG_INFO("experiment: {}", line);
-  pid_t pid = 0;
-  if (posix_spawn(&pid, program.c_str(), nullptr, nullptr, argv.data(), environ) != 0) {
-    throw std::runtime_error("cannot start " + program + ": " + std::strerror(errno));
-  }
-  int status = 0;
-  waitpid(pid, &status, 0);
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    throw std::runtime_error("experiment step failed (exit " +
-                             std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) +
-                             "): " + line);
-  }
-}
 
 bool CompleteRun(const std::string& dir) {
   if (!fs::is_regular_file(dir + "/recording.yaml")) return false;
   return RecordingReader::Open(dir).header().complete;
 }
 
-// The floor plans of a generated building, `millimap scene generate` skipped when present.
-std::vector<std::string> Building(const std::string& style, int floors, uint64_t seed,
+// The floor plans of a generated building, generated when they are not there yet.
+std::vector<std::string> Building(BuildingStyle style, int floors, uint64_t seed,
                                   const std::string& dir) {
   std::vector<std::string> plans;
   for (int level = 0; level < floors; ++level) {
@@ -70,26 +44,52 @@ std::vector<std::string> Building(const std::string& style, int floors, uint64_t
   }
   const bool present = std::all_of(plans.begin(), plans.end(),
                                     [](const std::string& p) { return fs::is_regular_file(p); });
-  if (!present) {
-    RunMillimap({"scene", "generate", "--style", style, "--floors", std::to_string(floors),
-                 "--seed", std::to_string(seed), "--out", dir, "--quiet"});
-  }
-  return plans;
+  if (present) return plans;
+  GeneratorOptions options;
+  options.style = style;
+  options.floors = floors;
+  options.seed = seed;
+  return SaveGeneratedBuilding(options, dir);
 }
 
+// A robot run through `scene` with the bundled configs in clear air, unless it is complete.
 std::string Simulate(const std::string& scene, const std::string& out, uint64_t seed,
                      double duration_s, int threads) {
-  if (!CompleteRun(out)) {
-    std::vector<std::string> args = {"simulate", "--scene", scene, "--seed", std::to_string(seed),
-                                     "--out", out, "--threads", std::to_string(threads),
-                                     "--force", "--quiet"};
-    if (duration_s > 0) {
-      args.push_back("--duration");
-      args.push_back(FormatNumber(duration_s));
-    }
-    RunMillimap(args);
-  }
+  if (CompleteRun(out)) return out;
+  config::SimulationConfigFiles files;
+  files.mode = "robot";
+  SimulationOptions options = config::LoadSimulationOptions(files);
+  options.scene_path = scene;
+  options.seed = seed;
+  options.duration_s = duration_s;
+  options.threads = threads;
+  const ConstructionLibrary library = config::LoadBundledConstructionLibrary();
+  const TriangleMesh mesh = LoadSceneMesh(scene, library);
+  fs::remove_all(out);
+  Progress progress("experiment: simulate " + out, 0);
+  const SimulationSummary summary =
+      RunSimulation(mesh, *EmbreeScene::Create(mesh), library, options, out, &progress);
+  progress.Finish();
+  MM_LOG_INFO("{}: {}", out, summary.ToString());
   return out;
+}
+
+// The training set of `runs` (about `pairs` augmented pairs), unless it is complete.
+void WriteTrainingSet(const std::vector<std::string>& runs, const ExperimentPlan& plan,
+                      const std::string& dir) {
+  if (fs::is_regular_file(dir + "/" + mapping::kManifestFile)) return;
+  mapping::DatasetRunOptions run_options;
+  run_options.threads = plan.threads;
+  const std::vector<mapping::DatasetRun> mapped =
+      mapping::BuildDatasetRuns(runs, run_options, config::DatasetSceneTruth());
+  mapping::DatasetOptions options;
+  options.threads = plan.threads;
+  options.patches.seed = plan.seed;
+  options.patches.augmentations = mapping::AugmentationsForPairs(mapped, options, plan.target_pairs);
+  fs::remove_all(dir);
+  Progress progress("experiment: training pairs", mapping::DatasetPairsInShard(mapped, options));
+  mapping::WriteDataset(mapped, dir, options, {}, &progress);
+  progress.Finish();
 }
 
 struct ExperimentData {
@@ -100,9 +100,9 @@ struct ExperimentData {
 ExperimentData PrepareData(const ExperimentPlan& plan) {
   const std::string runs = plan.work + "/runs";
   const std::vector<std::string> a =
-      Building("office", plan.office_floors, plan.seed, plan.work + "/building_a");
+      Building(BuildingStyle::kOffice, plan.office_floors, plan.seed, plan.work + "/building_a");
   const std::vector<std::string> b =
-      Building("rooms", plan.rooms_floors, plan.seed + 1, plan.work + "/building_b");
+      Building(BuildingStyle::kRooms, plan.rooms_floors, plan.seed + 1, plan.work + "/building_b");
   std::vector<std::string> train_runs, a_test, b_test, real;
   for (size_t i = 0; i < a.size(); ++i) {
     const std::string run = Simulate(a[i], runs + "/a_floor_" + std::to_string(i),
@@ -115,14 +115,7 @@ ExperimentData PrepareData(const ExperimentPlan& plan) {
   }
   ExperimentData data;
   data.training_set = plan.work + "/dataset_a";
-  if (!fs::is_regular_file(data.training_set + "/" + mapping::kManifestFile)) {
-    std::vector<std::string> args = {"dataset", "--runs"};
-    args.insert(args.end(), train_runs.begin(), train_runs.end());
-    args.insert(args.end(), {"--out", data.training_set, "--target-pairs",
-                             std::to_string(plan.target_pairs), "--seed", std::to_string(plan.seed),
-                             "--threads", std::to_string(plan.threads), "--quiet"});
-    RunMillimap(args);
-  }
+  WriteTrainingSet(train_runs, plan, data.training_set);
   data.tests.push_back({"cross-floor (office A, unseen floor)", a_test, {}});
   data.tests.push_back({"cross-building (rooms B)", b_test, {}});
   if (plan.real_plans) {

@@ -5,9 +5,10 @@
 // Protocol:
 //   1. Building A (office style, `office_floors` floors) and building B (rooms style) are
 //      generated; every floor is simulated (robot coverage route, clear air), and so are the
-//      two real floor plans of scenes/maps (willow-full, small_house), by running the
-//      `millimap` program's scene generate, simulate and dataset commands.
-//   2. The training set: every floor of A but its top one (`dataset --target-pairs`).
+//      two real floor plans of scenes/maps (willow-full, small_house), for a set time each,
+//      as `scene generate` and `simulate` do it.
+//   2. The training set: every floor of A but its top one, as `dataset --target-pairs` writes
+//      it.
 //   3. The perceptual loss's feature network is trained on it; then every network row is
 //      trained on it for the same budget of `minutes` (the schedule decays over the budget's
 //      second half), from the same seed.

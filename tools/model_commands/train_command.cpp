@@ -42,7 +42,8 @@ int EnvironmentInt(const char* name, int fallback) {
   if (value == nullptr || *value == '\0') return fallback;
   char* end = nullptr;
   const long parsed = std::strtol(value, &end, 10);
-  RequireInput(*end == '\0', std::string("$") + name, "expected an integer, got '" + value + "'");
+  RequireInput(*end == '\0', std::string("$") + name,
+               "expected an integer, got '" + std::string(value) + "'");
   return static_cast<int>(parsed);
 }
 

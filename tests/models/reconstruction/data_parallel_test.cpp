@@ -18,6 +18,7 @@
 #include "models/reconstruction/checkpoint.h"
 #include "models/reconstruction/generator.h"
 #include "models/reconstruction/training.h"
+#include "tests/support/test_folder.h"
 #include "tiny_dataset.h"
 
 extern char** environ;
@@ -89,8 +90,8 @@ pid_t StartWorker(const std::string& data, const std::string& out, int rank, int
 }
 
 TEST(DataParallel, TwoGlooProcessesMatchOneWithTheSameGlobalBatch) {
-  const std::string dir = testing::TestDir("parallel");
-  testing::WriteTinyDataset(dir + "/ds");
+  const std::string dir = ::millimap::testing::TestFolder();
+  tiny::WriteTinyDataset(dir + "/ds");
   const int port = FreePort();
   const pid_t rank0 = StartWorker(dir + "/ds", dir + "/two", 0, port);
   const pid_t rank1 = StartWorker(dir + "/ds", dir + "/two_rank1", 1, port);

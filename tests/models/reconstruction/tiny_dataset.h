@@ -4,27 +4,15 @@
 // (walls occupied, inside free, outside unknown), the same as truth, and a sparse radar map
 // (about a third of the wall cells dropped, a few ghost cells, seeded) along a straight path.
 
-#include <filesystem>
 #include <string>
 #include <vector>
-
-#include <unistd.h>
 
 #include "mapping/dataset/dataset_writer.h"
 #include "mapping/patches.h"
 #include "sim/core/random.h"
 #include "sim/core/ros_map.h"
 
-namespace millimap::models::testing {
-
-// A folder of this test process (ctest runs tests as parallel processes).
-inline std::string TestDir(const std::string& name) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
-                                    ("millimap_recon_test." + std::to_string(::getpid())) / name;
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir.string();
-}
+namespace millimap::models::tiny {
 
 inline mapping::DatasetRun TinyRun(const std::string& name, uint64_t seed) {
   const int width = 128, height = 96;
@@ -78,4 +66,4 @@ inline void WriteTinyDataset(const std::string& dir, int augmentations = 1, uint
   mapping::WriteDataset({TinyRun("room_a", seed), TinyRun("room_b", seed + 1)}, dir, options);
 }
 
-}  // namespace millimap::models::testing
+}  // namespace millimap::models::tiny

@@ -15,6 +15,7 @@
 #include "models/reconstruction/training.h"
 #include "sim/core/error.h"
 #include "sim/core/image_io.h"
+#include "tests/support/test_folder.h"
 #include "tiny_dataset.h"
 #include "tools/config/train_config.h"
 
@@ -61,8 +62,8 @@ double ReconstructionLoss(Generator& g, const PatchDataset& data) {
 }
 
 TEST(Training, AFewStepsOnATinySetLowerTheLoss) {
-  const std::string dir = testing::TestDir("lower");
-  testing::WriteTinyDataset(dir + "/ds");
+  const std::string dir = ::millimap::testing::TestFolder();
+  tiny::WriteTinyDataset(dir + "/ds");
   TrainOptions o = TinyOptions();
   o.learning_rate = 2e-3;
   o.epochs = 4;
@@ -79,7 +80,7 @@ TEST(Training, AFewStepsOnATinySetLowerTheLoss) {
 }
 
 TEST(Training, CheckpointRoundTripGivesIdenticalOutputs) {
-  const std::string dir = testing::TestDir("roundtrip");
+  const std::string dir = ::millimap::testing::TestFolder();
   GeneratorOptions o;
   o.ngf = 4;
   torch::manual_seed(5);
@@ -94,8 +95,8 @@ TEST(Training, CheckpointRoundTripGivesIdenticalOutputs) {
 }
 
 TEST(Training, ResumingEqualsNotStopping) {
-  const std::string dir = testing::TestDir("resume");
-  testing::WriteTinyDataset(dir + "/ds");
+  const std::string dir = ::millimap::testing::TestFolder();
+  tiny::WriteTinyDataset(dir + "/ds");
   const TrainOptions o = TinyOptions();
   TrainReconstruction(o, RunOn(dir + "/ds", dir + "/straight"));
   TrainOptions first = o;
@@ -118,8 +119,8 @@ TEST(Training, ResumingEqualsNotStopping) {
 }
 
 TEST(Training, SidecarDescribesTheRun) {
-  const std::string dir = testing::TestDir("sidecar");
-  testing::WriteTinyDataset(dir + "/ds");
+  const std::string dir = ::millimap::testing::TestFolder();
+  tiny::WriteTinyDataset(dir + "/ds");
   TrainOptions o = TinyOptions();
   o.seed = 42;
   o.loss.prior_kernels = PriorKernels::kEdge;
@@ -139,7 +140,7 @@ TEST(Training, SidecarDescribesTheRun) {
 }
 
 TEST(Checkpoint, WeightsOfAnotherArchitectureAreAnInputError) {
-  const std::string dir = testing::TestDir("arch");
+  const std::string dir = ::millimap::testing::TestFolder();
   GeneratorOptions small;
   small.ngf = 4;
   SaveModule(*MakeGenerator(small), dir + "/g.pt");
@@ -159,7 +160,7 @@ TEST(Checkpoint, WeightsOfAnotherArchitectureAreAnInputError) {
 }
 
 TEST(Checkpoint, TruncatedOrMissingWeightsAreAnInputError) {
-  const std::string dir = testing::TestDir("truncated");
+  const std::string dir = ::millimap::testing::TestFolder();
   GeneratorOptions o;
   o.ngf = 4;
   SaveModule(*MakeGenerator(o), dir + "/g.pt");
@@ -170,7 +171,7 @@ TEST(Checkpoint, TruncatedOrMissingWeightsAreAnInputError) {
 }
 
 TEST(Checkpoint, ModelDirectoryWithoutSidecarIsAnInputError) {
-  const std::string dir = testing::TestDir("nosidecar");
+  const std::string dir = ::millimap::testing::TestFolder();
   GeneratorOptions o;
   o.ngf = 4;
   SaveModule(*MakeGenerator(o), dir + "/" + kGeneratorFile);
@@ -183,8 +184,8 @@ TEST(Checkpoint, ModelDirectoryWithoutSidecarIsAnInputError) {
 }
 
 TEST(PatchDataset, MismatchedPairsAndSizesAreInputErrors) {
-  const std::string dir = testing::TestDir("baddata");
-  testing::WriteTinyDataset(dir + "/ds");
+  const std::string dir = ::millimap::testing::TestFolder();
+  tiny::WriteTinyDataset(dir + "/ds");
   const PatchDataset good = LoadPatchDataset(dir + "/ds", 64, true, 1);
   ASSERT_GT(good.train.size(), 0);
   const std::string name = good.train.files[0];
@@ -212,8 +213,8 @@ TEST(PatchDataset, MismatchedPairsAndSizesAreInputErrors) {
 }
 
 TEST(PatchDataset, EncodesTheInputChannelsAsTheAImageHoldsThem) {
-  const std::string dir = testing::TestDir("encode");
-  testing::WriteTinyDataset(dir + "/ds");
+  const std::string dir = ::millimap::testing::TestFolder();
+  tiny::WriteTinyDataset(dir + "/ds");
   const PatchDataset data = LoadPatchDataset(dir + "/ds", 64, true, 2);
   const cv::Mat a = ReadImage(dir + "/ds/train_A/" + data.train.files[0]);
   const torch::Tensor input = data.train.input[0];

@@ -5,10 +5,9 @@
 #include <filesystem>
 #include <string>
 
-#include <unistd.h>
-
 #include "sim/core/atomic_file.h"
 #include "sim/core/error.h"
+#include "tests/support/test_folder.h"
 
 namespace millimap::config {
 namespace {
@@ -58,9 +57,7 @@ TEST(TrainConfig, ErrorsNameFileLineAndKey) {
 }
 
 TEST(ModelSidecar, RoundTripsThroughItsYaml) {
-  const fs::path dir = fs::temp_directory_path() / ("millimap_sidecar." + std::to_string(getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = ::millimap::testing::TestFolder();
   models::ModelSidecar s;
   s.code_version = "0.1.0 abc";
   s.torch_version = "1.13.1";
@@ -98,7 +95,6 @@ TEST(ModelSidecar, RoundTripsThroughItsYaml) {
   EXPECT_THROW(LoadModelSidecar(dir.string(), models::ModelKind::kFeatures), InputError);
   fs::remove(dir / "model.yaml");
   EXPECT_THROW(LoadModelSidecar(dir.string(), models::ModelKind::kReconstruction), InputError);
-  fs::remove_all(dir);
 }
 
 }  // namespace

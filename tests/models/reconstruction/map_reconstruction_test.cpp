@@ -1,0 +1,82 @@
+// ReconstructMap: the patches along the trajectory, inferred and stitched back, give exactly
+// the model's patches where they lie and unknown elsewhere; --cover observed adds the tiles
+// the radar saw from afar.
+
+#include "models/reconstruction/map_reconstruction.h"
+
+#include <gtest/gtest.h>
+
+#include <set>
+#include <utility>
+
+#include "mapping/patches.h"
+#include "models/reconstruction/checkpoint.h"
+#include "models/reconstruction/generator.h"
+#include "tests/support/test_folder.h"
+#include "tiny_dataset.h"
+
+namespace millimap::models {
+namespace {
+
+// A model directory holding an untrained (seeded) generator, and its loaded model.
+ReconstructionModel UntrainedModel(const std::string& dir) {
+  ModelSidecar sidecar;
+  sidecar.options.generator.ngf = 4;
+  sidecar.options.generator.blocks = 1;
+  torch::manual_seed(11);
+  SaveModule(*MakeGenerator(sidecar.options.generator), dir + "/" + kGeneratorFile);
+  return ReconstructionModel::Load(dir, sidecar);
+}
+
+TEST(ReconstructMap, StitchesTheModelsPatchesAlongTheTrajectory) {
+  const ReconstructionModel model = UntrainedModel(::millimap::testing::TestFolder());
+  const mapping::DatasetRun run = tiny::TinyRun("room", 3);
+  const MapReconstruction result = ReconstructMap(run.radar, run.positions, model, {});
+  ASSERT_EQ(result.map.image.size(), run.radar.image.size());
+  EXPECT_EQ(result.map.resolution, run.radar.resolution);
+  ASSERT_FALSE(result.windows.empty());
+  // The path runs along one row across the room: the first patch is centred on the first pose,
+  // the next ones follow on the lattice, each once.
+  std::set<std::pair<int, int>> unique;
+  for (const auto& w : result.windows) unique.insert({w.col, w.row});
+  EXPECT_EQ(unique.size(), result.windows.size());
+  const cv::Mat trajectory = mapping::TrajectoryRaster(run.radar, run.positions);
+  cv::Mat covered(run.radar.image.size(), CV_8UC1, cv::Scalar(0));
+  for (const mapping::PatchWindow& w : result.windows) {
+    const cv::Mat radar = mapping::CutPatch(run.radar.image, w, kUnknownPixel);
+    const cv::Mat path = mapping::CutPatch(trajectory, w, 0);
+    const cv::Mat expected = model.Reconstruct({radar}, {path}).front();
+    for (int r = 0; r < w.size; ++r) {
+      for (int c = 0; c < w.size; ++c) {
+        const int y = w.row + r, x = w.col + c;
+        if (y < 0 || x < 0 || y >= run.radar.height() || x >= run.radar.width()) continue;
+        covered.at<uint8_t>(y, x) = 1;
+        ASSERT_EQ(result.map.image.at<uint8_t>(y, x), expected.at<uint8_t>(r, c))
+            << "pixel " << x << ", " << y;
+      }
+    }
+  }
+  for (int y = 0; y < covered.rows; ++y) {
+    for (int x = 0; x < covered.cols; ++x) {
+      if (covered.at<uint8_t>(y, x) == 0) {
+        ASSERT_EQ(result.map.image.at<uint8_t>(y, x), kUnknownPixel) << x << ", " << y;
+      }
+    }
+  }
+}
+
+TEST(ReconstructMap, ObservedCoverAddsTheTilesTheRadarSaw) {
+  const ReconstructionModel model = UntrainedModel(::millimap::testing::TestFolder());
+  const mapping::DatasetRun run = tiny::TinyRun("room", 3);
+  MapReconstructionOptions options;
+  options.cover = PatchCover::kObserved;
+  const MapReconstruction observed = ReconstructMap(run.radar, run.positions, model, options);
+  const MapReconstruction along = ReconstructMap(run.radar, run.positions, model, {});
+  std::set<std::pair<int, int>> tiles;
+  for (const auto& w : observed.windows) tiles.insert({w.col, w.row});
+  for (const auto& w : along.windows) EXPECT_EQ(tiles.count({w.col, w.row}), 1u);
+  EXPECT_GT(observed.windows.size(), along.windows.size());
+}
+
+}  // namespace
+}  // namespace millimap::models
