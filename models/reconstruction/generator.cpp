@@ -144,7 +144,7 @@ std::shared_ptr<Generator> MakeGenerator(const GeneratorOptions& options) {
 
 void InitialiseWeights(torch::nn::Module& module) {
   torch::NoGradGuard no_grad;
-  for (const auto& child : module.modules(/*include_self=*/true)) {
+  for (const auto& child : module.modules(/*include_self=*/false)) {
     const bool conv = child->as<nn::Conv2d>() != nullptr ||
                       child->as<nn::ConvTranspose2d>() != nullptr;
     if (!conv) continue;
