@@ -44,9 +44,8 @@ torch::serialize::InputArchive Open(const std::string& path, const std::string& 
   torch::serialize::InputArchive archive;
   try {
     archive.load_from(path);
-  } catch (const std::exception& e) {
-    ThrowInputError(path, "not a readable libtorch archive (truncated or another file?): " +
-                              FirstLine(e.what()));
+  } catch (const std::exception&) {
+    ThrowInputError(path, "not a readable model archive (truncated, or not a saved model)");
   }
   return archive;
 }
