@@ -23,7 +23,8 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(embree 3 REQUIRED)
 find_package(TBB REQUIRED)
 # imgcodecs: only the tests link it, as an independent reader of the PNGs we write with libpng.
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+# ml: the surface classifier's baselines (models/semantic).
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs ml)
 find_package(PNG REQUIRED)
 find_package(assimp REQUIRED)
 find_package(yaml-cpp REQUIRED)

@@ -26,6 +26,22 @@
 # Sources and assumptions
 #   - Layer build-ups: common European interior practice (12.5 mm gypsum board on 75 mm studs;
 #     rendered block; 40 mm door leaves; 6-12-6 insulated glazing units).
+#   - Variants per class and building style (sim/scene/generator): the office style (commercial
+#     fit-out) builds with stud_wall, concrete_block_plaster, concrete_wall, hollow_wood_door,
+#     solid_wood_door, fire_door_fd60, glass_6mm, glass_handrail, double_glazing and
+#     steel_lift_door; the rooms style (older residential or small-office stock) with
+#     timber_stud_wall, block_wall_wet_plaster, cavity_block_wall, hollow_panel_door,
+#     solid_pine_door, fire_door_fd30, glass_4mm, double_glazing_4_16_4 and
+#     painted_steel_lift_door. The two share no construction of the four surveyed classes, so a
+#     building of the other style is an unseen building for the surface classifier too.
+#   - Fire doors: EN 1634-1 rated leaves are 44 mm (FD30) or 54 mm (FD60) thick, a particle or
+#     flaxboard core (chipboard here) between hardwood facings (typical manufacturers' data).
+#   - Mineral wool and polyurethane foam (cavity insulation, upholstery) are ~95 % air; their
+#     permittivity is within a few per cent of 1, so they are modelled as air layers.
+#   - Out-of-set objects (class other; the surface classifier never trains on them): tables,
+#     chairs, sofas, washbasins and fridges. Vitreous china is not in ITU-R P.2040; it is
+#     modelled with P.2040 glass (eta' 6.31), within the 5.5-7 range of porcelain's permittivity
+#     at microwave frequencies (ASSUMED proxy).
 #   - Lidar reflectances are ASSUMED, of the order of near-infrared (900 nm) reflectance spectra
 #     of building materials in public spectral libraries (e.g. ECOSTRESS/ASTER): light paint
 #     0.7-0.9, bare concrete 0.3-0.4, wood 0.4-0.6, metals 0.5-0.6 (mostly specular).
@@ -126,6 +142,164 @@ constructions:
       reflectance: 0.55     # brushed stainless steel, largely specular (assumed)
       transmittance: 0.0    # opaque
     roughness_rms_mm: 0.002 # brushed finish, micrometre scale (assumed)
+
+  fire_door_fd60:           # 60-minute fire door leaf, 54 mm (office style)
+    class: door             # semantic class
+    layers:                 # front to back
+      - {material: wood, thickness_mm: 4}              # hardwood facing
+      - {material: chipboard, thickness_mm: 46}        # particleboard core
+      - {material: wood, thickness_mm: 4}              # hardwood facing
+    lidar:
+      reflectance: 0.50     # lacquered veneer (assumed)
+      transmittance: 0.0    # opaque
+    roughness_rms_mm: 0.1   # smooth factory finish (assumed)
+
+  # Rooms style: older residential or small-office stock.
+  timber_stud_wall:         # gypsum board on 100 mm timber studs, mineral-wool cavity
+    class: wall             # semantic class
+    layers:                 # front to back
+      - {material: plasterboard, thickness_mm: 12.5}   # gypsum board
+      - {material: air, thickness_mm: 100}             # cavity with mineral wool (air, see header)
+      - {material: plasterboard, thickness_mm: 12.5}   # gypsum board
+    lidar:
+      reflectance: 0.75     # emulsion over textured paper (assumed)
+      transmittance: 0.0    # opaque
+    roughness_rms_mm: 0.4   # textured wallpaper and repainting (assumed)
+
+  block_wall_wet_plaster:   # 140 mm concrete blockwork, 13 mm wet gypsum plaster both faces
+    class: wall             # semantic class
+    layers:                 # front to back
+      - {material: plasterboard, thickness_mm: 13}     # gypsum plaster (plasterboard's P.2040 fit)
+      - {material: concrete, thickness_mm: 140}        # block
+      - {material: plasterboard, thickness_mm: 13}     # gypsum plaster
+    lidar:
+      reflectance: 0.70     # painted plaster (assumed)
+      transmittance: 0.0    # opaque
+    roughness_rms_mm: 0.8   # hand-floated plaster (assumed)
+
+  cavity_block_wall:        # outer wall: plastered block, 50 mm cavity, outer block leaf
+    class: wall             # semantic class
+    layers:                 # front (inside) to back (outside)
+      - {material: plasterboard, thickness_mm: 13}     # gypsum plaster
+      - {material: concrete, thickness_mm: 100}        # inner leaf
+      - {material: air, thickness_mm: 50}              # cavity
+      - {material: concrete, thickness_mm: 100}        # outer leaf
+    lidar:
+      reflectance: 0.70     # painted plaster (assumed)
+      transmittance: 0.0    # opaque
+    roughness_rms_mm: 0.8   # hand-floated plaster (assumed)
+
+  hollow_panel_door:        # 35 mm residential flush door: hardboard skins on a hollow core
+    class: door             # semantic class
+    layers:                 # front to back
+      - {material: wood, thickness_mm: 3}              # hardboard skin
+      - {material: air, thickness_mm: 29}              # hollow (cardboard honeycomb) core
+      - {material: wood, thickness_mm: 3}              # skin
+    lidar:
+      reflectance: 0.70     # white gloss paint (assumed)
+      transmittance: 0.0    # opaque
+    roughness_rms_mm: 0.2   # brushed paint over moulded skin (assumed)
+
+  solid_pine_door:          # 35 mm solid softwood door
+    class: door             # semantic class
+    layers:                 # front to back
+      - {material: wood, thickness_mm: 35}
+    lidar:
+      reflectance: 0.55     # varnished pine (assumed)
+      transmittance: 0.0    # opaque
+    roughness_rms_mm: 0.3   # planed and varnished boards (assumed)
+
+  fire_door_fd30:           # 30-minute fire door leaf, 44 mm (rooms style)
+    class: door             # semantic class
+    layers:                 # front to back
+      - {material: wood, thickness_mm: 3}              # facing
+      - {material: chipboard, thickness_mm: 38}        # particleboard core
+      - {material: wood, thickness_mm: 3}              # facing
+    lidar:
+      reflectance: 0.65     # painted facing (assumed)
+      transmittance: 0.0    # opaque
+    roughness_rms_mm: 0.2   # painted (assumed)
+
+  glass_4mm:                # single 4 mm pane: glazed doors, sidelights, borrowed lights
+    class: glass            # semantic class
+    layers:                 # front to back
+      - {material: glass, thickness_mm: 4}
+    lidar:
+      reflectance: 0.05     # diffuse share of the 2 x 4 % face reflections (see header)
+      transmittance: 0.91   # 0.96^2 * 0.99 (see header)
+    roughness_rms_mm: 0.001 # float glass: optically smooth
+
+  double_glazing_4_16_4:    # insulated glazing unit 4-16-4 (French windows, patio doors)
+    class: glass            # semantic class
+    layers:                 # front to back
+      - {material: glass, thickness_mm: 4}             # pane
+      - {material: air, thickness_mm: 16}              # sealed gap (air or argon: eta ~ 1)
+      - {material: glass, thickness_mm: 4}             # pane
+    lidar:
+      reflectance: 0.08     # diffuse share of 4 face reflections (assumed)
+      transmittance: 0.84   # 0.96^4 * 0.99 (see header)
+    roughness_rms_mm: 0.001 # float glass: optically smooth
+
+  painted_steel_lift_door:  # lift landing door, painted mild-steel sheet (rooms style)
+    class: lift             # semantic class
+    layers:                 # front to back
+      - {material: metal, thickness_mm: 1.2}
+    lidar:
+      reflectance: 0.45     # satin paint (assumed)
+      transmittance: 0.0    # opaque
+    roughness_rms_mm: 0.02  # sprayed paint, tens of micrometres (assumed)
+
+  # Out-of-set objects (class other, see header).
+  wood_table:               # table or desk with a solid wood apron and pedestal
+    class: other            # semantic class
+    layers:                 # front to back
+      - {material: wood, thickness_mm: 28}
+    lidar:
+      reflectance: 0.50     # oiled oak (assumed)
+      transmittance: 0.0    # opaque
+    roughness_rms_mm: 0.2   # oiled wood (assumed)
+
+  wood_chair:               # chair with a wooden back and seat shell
+    class: other            # semantic class
+    layers:                 # front to back
+      - {material: wood, thickness_mm: 15}
+    lidar:
+      reflectance: 0.50     # lacquered beech (assumed)
+      transmittance: 0.0    # opaque
+    roughness_rms_mm: 0.1   # lacquered (assumed)
+
+  upholstered_sofa:         # sofa: foam cushions on a chipboard frame
+    class: other            # semantic class
+    layers:                 # front to back
+      - {material: air, thickness_mm: 120}             # polyurethane foam (air, see header)
+      - {material: chipboard, thickness_mm: 18}        # frame
+      - {material: air, thickness_mm: 300}             # void under the seat
+      - {material: chipboard, thickness_mm: 18}        # back frame
+    lidar:
+      reflectance: 0.40     # woven fabric (assumed)
+      transmittance: 0.0    # opaque to the lidar (fabric)
+    roughness_rms_mm: 0.0   # the foam's face is not a radar interface
+
+  ceramic_basin:            # washbasin on its pedestal: vitreous china shells (see header)
+    class: other            # semantic class
+    layers:                 # front to back
+      - {material: glass, thickness_mm: 9}             # vitreous china (P.2040 glass proxy)
+      - {material: air, thickness_mm: 150}             # hollow pedestal
+      - {material: glass, thickness_mm: 9}             # back shell
+    lidar:
+      reflectance: 0.80     # white glazed china (assumed)
+      transmittance: 0.0    # opaque
+    roughness_rms_mm: 0.01  # glazed (assumed)
+
+  fridge:                   # refrigerator: steel skin on polyurethane foam
+    class: other            # semantic class
+    layers:                 # front to back
+      - {material: metal, thickness_mm: 0.6}           # pre-painted steel door skin
+      - {material: air, thickness_mm: 50}              # foam insulation (air, see header)
+    lidar:
+      reflectance: 0.70     # white enamel (assumed)
+      transmittance: 0.0    # opaque
+    roughness_rms_mm: 0.005 # enamel (assumed)
 
   concrete_slab:            # floor and ceiling slab
     class: other            # semantic class (floors and ceilings are not mapped as walls)

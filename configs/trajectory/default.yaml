@@ -55,7 +55,8 @@ survey:                # stops in front of target surfaces for the surface class
   snap_radius_m: 0.3           # the stop may move this far to reach free space, m
   profile_rate_hz: 10          # range profiles recorded per second of dwell, Hz (milliMap: 10)
   targets:                     # which surfaces it stops at (sim/trajectory/survey_targets.h)
-    classes: [wall, door, glass, lift]  # surface classes to survey (also: other = furniture)
+    classes: [wall, door, glass, lift]  # classes to survey; add other for out-of-set objects
+                               # (furniture, tables, chairs, sofas, basins, fridges, pillars)
     spacing_m: 2.0             # one stop per this much face width at the radar's height, m
     min_face_width_m: 0.3      # narrower faces (wall ends, reveals) get no stop, m
     max_per_class: 0           # at most this many stops of one class (seeded subset); 0: all

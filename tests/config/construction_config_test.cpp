@@ -68,6 +68,16 @@ TEST(ConstructionConfigTest, BundledLibraryHasTheSharedNames) {
       {"concrete_pillar", SemanticClass::kOther, {{"concrete", 400}}},
       {"chipboard_furniture", SemanticClass::kOther, {{"chipboard", 18}}},
       {"metal_cabinet", SemanticClass::kOther, {{"metal", 1}}},
+      // The rooms style's own variants, the office's fire door, an out-of-set object.
+      {"fire_door_fd60", SemanticClass::kDoor, {{"wood", 4}, {"chipboard", 46}, {"wood", 4}}},
+      {"timber_stud_wall", SemanticClass::kWall,
+       {{"plasterboard", 12.5}, {"air", 100}, {"plasterboard", 12.5}}},
+      {"hollow_panel_door", SemanticClass::kDoor, {{"wood", 3}, {"air", 29}, {"wood", 3}}},
+      {"glass_4mm", SemanticClass::kGlass, {{"glass", 4}}},
+      {"double_glazing_4_16_4", SemanticClass::kGlass, {{"glass", 4}, {"air", 16}, {"glass", 4}}},
+      {"painted_steel_lift_door", SemanticClass::kLift, {{"metal", 1.2}}},
+      {"upholstered_sofa", SemanticClass::kOther,
+       {{"air", 120}, {"chipboard", 18}, {"air", 300}, {"chipboard", 18}}},
   };
   for (const auto& e : expected) {
     const Construction* c = library.Find(e.name);

@@ -31,11 +31,27 @@ std::string ModelsProgram() {
                            "); build it with `cmake --build build --target millimap-models`");
 }
 
+// Descriptions of the groups that only model commands add to (as millimap-models words them).
+std::string GroupDescription(const std::string& group) {
+  if (group == "classify") return "Surface classifier: train, evaluate, map";
+  if (group == "experiment") return "Experiments of the paper, end to end";
+  return "";
+}
+
 }  // namespace
 
 const std::vector<ModelCommand>& ModelCommands() {
   static const std::vector<ModelCommand> commands = {
       {{"selfcheck"}, "Check that this build's libraries (libtorch included) work here"},
+      {{"classify", "train"},
+       "Train a surface classifier on survey runs (grouped cross-validation by stop)"},
+      {{"classify", "eval"},
+       "Evaluate a surface classifier on survey runs (per-class F1, confusion, unknowns)"},
+      {{"classify", "map"},
+       "Classify a survey run's surfaces and draw them on a map, with a CSV beside it"},
+      {{"bench", "classify"}, "Time the surface classifier on one core: microseconds per SOI"},
+      {{"experiment", "semantic"},
+       "Surface classification table: every classifier cross-floor and cross-building"},
   };
   return commands;
 }
@@ -44,7 +60,7 @@ void AddModelCommandForwarding(CLI::App& app, int argc, char** argv) {
   for (const ModelCommand& command : ModelCommands()) {
     CLI::App* parent = &app;
     for (size_t i = 0; i + 1 < command.path.size(); ++i) {
-      parent = CommandGroup(*parent, command.path[i], "");
+      parent = CommandGroup(*parent, command.path[i], GroupDescription(command.path[i]));
     }
     CLI::App* placeholder = parent->add_subcommand(command.path.back(), command.description);
     // Everything after the name, --help included, is millimap-models' to parse.

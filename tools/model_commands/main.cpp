@@ -8,5 +8,10 @@ int main(int argc, char** argv) {
   using namespace millimap::tools;
   return RunCommandLine(argc, argv, [](CLI::App& app, CommandContext& context) {
     AddSelfcheckCommand(app, context);
+    AddClassifyTrainCommand(app, context);
+    AddClassifyEvalCommand(app, context);
+    AddClassifyMapCommand(app, context);
+    AddBenchClassifyCommand(app, context);
+    AddExperimentSemanticCommand(app, context);
   });
 }

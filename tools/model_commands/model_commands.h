@@ -9,5 +9,10 @@
 namespace millimap::tools {
 
 void AddSelfcheckCommand(CLI::App& app, CommandContext& context);
+void AddClassifyTrainCommand(CLI::App& app, CommandContext& context);
+void AddClassifyEvalCommand(CLI::App& app, CommandContext& context);
+void AddClassifyMapCommand(CLI::App& app, CommandContext& context);
+void AddBenchClassifyCommand(CLI::App& app, CommandContext& context);
+void AddExperimentSemanticCommand(CLI::App& app, CommandContext& context);
 
 }  // namespace millimap::tools

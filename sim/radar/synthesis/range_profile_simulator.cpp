@@ -40,6 +40,10 @@ bool RangeProfileOptions::IsValid(std::string* error) const {
     if (error != nullptr) *error = "spectral_dynamic_range_db, exact_spectral_range_db: expected >= 0";
     return false;
   }
+  if (!std::isfinite(adc_full_scale_dbm)) {
+    if (error != nullptr) *error = "adc_full_scale_dbm: expected a number";
+    return false;
+  }
   if (!(min_path_snr_db <= spectral_min_snr_db)) {
     if (error != nullptr) *error = "min_path_snr_db: expected <= spectral_min_snr_db";
     return false;
@@ -87,14 +91,29 @@ RangeProfileSimulator::RangeProfileSimulator(const EmbreeScene& scene,
       tables_.push_back(std::move(table));
     }
   }
-  // Noise per bin: per-sample variance k T fs F G_rx (if_synthesis.h) times sum w^2.
+  // The Doppler FFT's zero bin at rest (ti_range_profile.h, step 3): the chirp's echo times
+  // sum_l w_l, its noise times sqrt(sum_l w_l^2); both times the demo's 2 / N.
+  scaling_.adc_full_scale_dbm = options_.adc_full_scale_dbm;
+  scaling_.doppler_fft_size = config.DopplerFftSize();
+  scaling_.virtual_channels = phasors_.rows();
+  if (!scaling_.IsValid(&error)) ThrowInputError("range profile", error);
+  double loop_sum = 0, loop_sum_w2 = 0;
+  for (float w : HannWindow(config.frame.loops)) {
+    loop_sum += w;
+    loop_sum_w2 += double(w) * w;
+  }
+  signal_scale_ = loop_sum / std::sqrt(loop_sum_w2);
+  output_scale_ = std::sqrt(loop_sum_w2) * scaling_.DopplerScale() * scaling_.RangeCodesPerSqrtW();
+  // Noise per bin: per-sample variance k T fs F G_rx (if_synthesis.h) times sum w^2, against a
+  // signal amplified by signal_scale_.
   double sum_w2 = 0;
   for (float w : window_) {
     window_sum_ += w;
     sum_w2 += double(w) * w;
   }
   bin_noise_amplitude_ = std::sqrt(config_.NoisePowerW() *
-                                   std::pow(10.0, config_.profile.rx_gain_db / 10.0) * sum_w2);
+                                   std::pow(10.0, config_.profile.rx_gain_db / 10.0) * sum_w2) /
+                         signal_scale_;
 }
 
 bool RangeProfileSimulator::SpectralFactor(const RadarPath& path, bool exact,
@@ -172,24 +191,24 @@ std::vector<float> RangeProfileSimulator::ProfileOfPaths(const std::vector<Radar
       for (int n = 0; n < samples; ++n) x[n] += std::complex<float>(a * tone[n]);
     }
   }
+  for (std::complex<float>& x : adc.data) x *= static_cast<float>(signal_scale_);
   if (options_.thermal_noise) AddThermalNoise(config_, seed, &adc);
 
-  // Windowed, zero-padded range FFT per channel; mean magnitude over the channels, in dB.
+  // Windowed, zero-padded range FFT per channel, scaled to the zero-Doppler bin in codes; then
+  // TI's log2-magnitude mean over the channels, in dB.
   const int bins = fft_.size();
-  std::vector<double> sum(bins, 0.0);
+  std::vector<std::complex<double>> zero_doppler(size_t(num_channels) * bins);
   std::vector<std::complex<float>> line(bins);
   for (int v = 0; v < num_channels; ++v) {
     std::fill(line.begin(), line.end(), std::complex<float>(0, 0));
     const std::complex<float>* x = &adc.at(v, 0, 0);
     for (int n = 0; n < samples; ++n) line[n] = x[n] * window_[n];
     fft_.Forward(line.data());
-    for (int k = 0; k < bins; ++k) sum[k] += std::abs(line[k]);
+    for (int k = 0; k < bins; ++k) {
+      zero_doppler[size_t(v) * bins + k] = std::complex<double>(line[k]) * output_scale_;
+    }
   }
-  std::vector<float> profile(bins);
-  for (int k = 0; k < bins; ++k) {
-    profile[k] = static_cast<float>(20 * std::log10(sum[k] / num_channels + 1e-30));
-  }
-  return profile;
+  return TiRangeProfileDb(zero_doppler, num_channels, bins, scaling_);
 }
 
 std::vector<float> RangeProfileSimulator::Profile(const Eigen::Isometry3d& world_T_sensor,

@@ -20,12 +20,12 @@
 // and the roughness factor keep their carrier values; the echo's extra group delay inside a
 // construction comes from R(f)'s phase slope, so it is exact for the last surface.
 //
-// The profile is one chirp per virtual channel (slot 0 of loop 0), Hann-windowed and
-// zero-padded range FFT (range_doppler.h), magnitude averaged over the channels like TI's
-// "range profile" (logMagRange) output, in dB:
-//   P[k] = 20 log10( (1/V) sum_v |X_v[k]| / 1 sqrt(W) )
-// with X_v in sqrt(W) at the ADC (after the RX gain) times the window's coherent gain sum w.
-// Thermal noise (if_synthesis.h) is added from the seed, so the floor is the receiver's.
+// The profile is TI's range profile (ti_range_profile.h): the zero-Doppler bin of the 2-D FFT
+// of a radar at rest, per virtual channel, in the xWR14xx demo's fixed-point scaling; the mean
+// over the channels of log2 |X|, in Q9, stored as dB = 20 log10(2) Q9 / 512. One chirp per
+// channel is synthesised (slot 0 of loop 0): at rest every loop repeats it, so the Doppler
+// FFT's zero bin is the chirp's range FFT times (2/N) sum_l w_l, and its thermal noise (drawn
+// from the seed, if_synthesis.h) is one chirp's times (2/N) sqrt(sum_l w_l^2).
 
 #include <Eigen/Geometry>
 
@@ -38,6 +38,7 @@
 #include "sim/radar/config/radar_config.h"
 #include "sim/radar/detection/fft.h"
 #include "sim/radar/synthesis/if_synthesis.h"
+#include "sim/radar/synthesis/ti_range_profile.h"
 #include "sim/radar/tracer/path_tracer.h"
 #include "sim/scene/embree/embree_scene.h"
 
@@ -47,8 +48,8 @@ struct RangeProfileOptions {
   PathTracerOptions tracer;    // how paths are found
   bool spectral = true;        // apply each path's reflection spectrum (false: carrier gain only)
   bool thermal_noise = true;   // add the receiver's thermal noise before the FFT
-  // Cost gates, relative to the thermal noise of one range bin (rms, after the window), on a
-  // path's peak bin amplitude |A| sum w (carrier gain):
+  // Cost gates, relative to the thermal noise of one zero-Doppler bin of the profile (rms, after
+  // both windows), on a path's peak bin amplitude |A| sum w (carrier gain):
   // dB: paths below this get the carrier gain only: their internal echoes (weaker than the
   // front echo unless R(f_c) sits in a notch) stay far under the floor.
   double spectral_min_snr_db = -20.0;
@@ -66,12 +67,15 @@ struct RangeProfileOptions {
   // zero at normal incidence).
   double exact_spectral_range_db = 10.0;
   double spectral_table_step_deg = 0.1;  // deg; table memory 8 bytes x 2 pol x samples per step
+  // dBm at the ADC of a full-scale tone (TiRangeProfileScaling::adc_full_scale_dbm, cited there).
+  double adc_full_scale_dbm = 1.0;
 
   bool IsValid(std::string* error) const;
 };
 
-// Unit of RangeProfileSimulator::Profile values, for the recording's stream header.
-constexpr const char* kRangeProfileUnit = "dB re 1 sqrt(W) of |range FFT| (Hann), mean of channels";
+// Unit of RangeProfileSimulator::Profile values, for the recording's stream header: the quantity
+// of sim/recording/README.md ("Range profiles").
+constexpr const char* kRangeProfileUnit = "dB (TI range profile: 20 log10(2) Q9 / 512)";
 
 class RangeProfileSimulator {
  public:
@@ -109,8 +113,14 @@ class RangeProfileSimulator {
   std::vector<std::vector<std::complex<float>>> tables_;
   Fft fft_;
   std::vector<float> window_;
+  TiRangeProfileScaling scaling_;
   double window_sum_ = 0;          // sum w: a tone's peak bin gain
-  double bin_noise_amplitude_ = 0; // rms thermal noise of one bin, sqrt(W) at the ADC
+  // The chirp's signal is multiplied by this before the noise is added: the Doppler window's
+  // coherent gain over its noise gain, sum_l w_l / sqrt(sum_l w_l^2).
+  double signal_scale_ = 1;
+  double output_scale_ = 1;        // range-FFT output (sqrt(W)) to X2 codes, after signal_scale_
+  // rms thermal noise of one zero-Doppler bin relative to a chirp's signal: sqrt(W) at the ADC.
+  double bin_noise_amplitude_ = 0;
 };
 
 }  // namespace millimap

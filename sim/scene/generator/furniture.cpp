@@ -60,6 +60,18 @@ FloorObject Box(const CmRect& r, int height_cm, const std::string& construction)
 
 }  // namespace
 
+FurnitureStyle OutOfSetFurniture(int min_items, int max_items) {
+  FurnitureStyle style;
+  style.min_items = min_items;
+  style.max_items = max_items;
+  style.kinds = {{120, 180, 70, 90, 72, 76, "wood_table"},
+                 {42, 50, 42, 50, 80, 95, "wood_chair"},
+                 {150, 210, 80, 95, 75, 90, "upholstered_sofa"},
+                 {50, 60, 40, 48, 82, 88, "ceramic_basin"},
+                 {55, 60, 60, 65, 85, 185, "fridge"}};
+  return style;
+}
+
 void PlaceFurniture(PlanBuilder& builder, int room, const FurnitureStyle& style, Random& rng) {
   if (style.kinds.empty()) return;
   // The room's floor inside its walls, with 2 cm to spare.

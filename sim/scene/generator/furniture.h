@@ -26,6 +26,13 @@ struct FurnitureStyle {
   int door_clearance_cm = 110;       // free floor kept in front of and behind each doorway
 };
 
+// Objects that no surface classifier trains on (class other, configs/constructions.yaml):
+// tables, chairs, sofas, washbasins and fridges, `min_items` to `max_items` a room, sized as
+// common furniture (cm: table 120-180 x 70-90 x 72-76, chair 42-50 square x 80-95, sofa
+// 150-210 x 80-95 x 75-90, pedestal basin 50-60 x 40-48 x 82-88, fridge 55-60 x 60-65 x
+// 85-185).
+FurnitureStyle OutOfSetFurniture(int min_items, int max_items);
+
 // Puts boxes into room `room` of the builder's layout (some or none when it is too full).
 void PlaceFurniture(PlanBuilder& builder, int room, const FurnitureStyle& style, Random& rng);
 

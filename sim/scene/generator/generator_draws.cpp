@@ -49,7 +49,10 @@ Opening DrawDoor(Random& rng, const DoorStyle& style) {
   door.height = Metres(style.height_cm);
   door.sill = 0;
   door.panel_thickness = 0.04;
-  door.construction = rng.Bernoulli(style.p_solid) ? "solid_wood_door" : "hollow_wood_door";
+  const double u = rng.Uniform();  // one draw picks the variant
+  door.construction = u < style.p_solid                   ? style.solid
+                      : u < style.p_solid + style.p_fire ? style.fire
+                                                          : style.hollow;
   door.open = rng.Bernoulli(style.p_open);
   return door;
 }
@@ -65,13 +68,13 @@ Opening DrawGlazing(Random& rng, const GlazingStyle& style) {
   return pane;
 }
 
-Opening MakeLiftDoor(int width_cm) {
+Opening MakeLiftDoor(int width_cm, const std::string& construction) {
   Opening door;
   door.kind = OpeningKind::kLift;
   door.width = Metres(width_cm);
   door.height = 2.1;
   door.panel_thickness = 0.05;
-  door.construction = "steel_lift_door";
+  door.construction = construction;
   door.open = false;
   return door;
 }

@@ -21,7 +21,11 @@ std::vector<int> PartitionLength(Random& rng, int lo, int hi, int min_cm, int ma
 
 // How a building's doors look; each door draws from it.
 struct DoorStyle {
-  double p_solid = 0.5;  // probability that a door is solid_wood_door (else hollow_wood_door)
+  double p_solid = 0.5;  // probability that a door is `solid`
+  double p_fire = 0.0;   // probability that it is `fire` (else `hollow`); p_solid + p_fire <= 1
+  std::string hollow = "hollow_wood_door";  // constructions of the three variants
+  std::string solid = "solid_wood_door";
+  std::string fire = "fire_door_fd60";
   double p_open = 0.5;   // probability that a door stands open (no leaf in the hole)
   int min_width_cm = 80;
   int max_width_cm = 90;
@@ -42,6 +46,6 @@ struct GlazingStyle {
 Opening DrawGlazing(Random& rng, const GlazingStyle& style);
 
 // A steel lift door, closed.
-Opening MakeLiftDoor(int width_cm);
+Opening MakeLiftDoor(int width_cm, const std::string& construction = "steel_lift_door");
 
 }  // namespace millimap

@@ -15,6 +15,7 @@ constexpr int kMinAtriumCm = 300;
 constexpr int kRailInsetCm = 10;     // glass handrail line inside the atrium's edge
 constexpr int kRailThicknessCm = 2;  // glass_handrail panel
 constexpr int kRailHeightCm = 110;   // guard height
+constexpr uint64_t kOutOfSetStream = 1000;  // + level: the out-of-set objects' draws
 
 int CoreWidth(const OfficeBuilding& b) { return b.lifts * b.lift_width_cm + b.service_room_cm; }
 
@@ -144,6 +145,8 @@ OfficeBuilding DrawOfficeBuilding(uint64_t seed) {
   b.windows.height_cm = DrawCm(rng, 130, 170, 10);
   b.windows.min_width_cm = DrawCm(rng, 100, 150, 10);
   b.windows.max_width_cm = b.windows.min_width_cm + DrawCm(rng, 20, 80, 10);
+  // Drawn last, so the layout draws above stay those of earlier versions.
+  b.doors.p_fire = (1 - b.doors.p_solid) * rng.Uniform(0.3, 0.7);  // fire_door_fd60
   return b;
 }
 
@@ -282,6 +285,12 @@ GeneratedFloor GenerateOfficeFloor(const OfficeBuilding& b, uint64_t seed, int l
   for (int i = 0; i < static_cast<int>(layout.spaces.size()); ++i) {
     if (layout.spaces[i].kind == SpaceKind::kRoom && !core[i])
       PlaceFurniture(builder, i, furniture, rng);
+  }
+  // Out-of-set objects (meeting tables, chairs, sofas, basins, fridges) from their own stream.
+  Random extra(seed, kOutOfSetStream + static_cast<uint64_t>(level));
+  for (int i = 0; i < static_cast<int>(layout.spaces.size()); ++i) {
+    if (layout.spaces[i].kind == SpaceKind::kRoom && !core[i])
+      PlaceFurniture(builder, i, OutOfSetFurniture(0, 2), extra);
   }
 
   GeneratedFloor floor;

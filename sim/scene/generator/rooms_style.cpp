@@ -12,6 +12,7 @@ namespace {
 
 constexpr int kMinRoomCm = 240;  // narrowest room side
 constexpr int kMinPlotCm = 260;  // narrowest plot between corridors and walls
+constexpr uint64_t kAdditionsStream = 1000;  // + level: lift door, glazing, out-of-set objects
 
 // A plot beside the spine: rooms fill it in strips across, each strip a chain of rooms from
 // the spine outwards.
@@ -68,12 +69,36 @@ RoomsBuilding DrawRoomsBuilding(uint64_t seed) {
   b.doors.height_cm = DrawCm(rng, 200, 210, 5);
   b.windows.kind = OpeningKind::kWindow;
   const bool single = rng.Bernoulli(0.5);
-  b.windows.construction = single ? "glass_6mm" : "double_glazing";
-  b.windows.panel_thickness_m = single ? 0.006 : 0.024;
+  b.windows.construction = single ? "glass_4mm" : "double_glazing_4_16_4";
+  b.windows.panel_thickness_m = single ? 0.004 : 0.024;
   b.windows.sill_cm = DrawCm(rng, 85, 100, 5);
   b.windows.height_cm = DrawCm(rng, 100, 130, 10);
   b.windows.min_width_cm = DrawCm(rng, 70, 100, 10);
   b.windows.max_width_cm = b.windows.min_width_cm + DrawCm(rng, 20, 60, 10);
+  // Drawn last, so the draws above stay those of earlier versions.
+  b.doors.p_fire = (1 - b.doors.p_solid) * rng.Uniform(0.1, 0.4);
+  b.doors.hollow = "hollow_panel_door";
+  b.doors.solid = "solid_pine_door";
+  b.doors.fire = "fire_door_fd30";
+  b.french_windows.kind = OpeningKind::kWindow;
+  b.french_windows.construction = "double_glazing_4_16_4";
+  b.french_windows.panel_thickness_m = 0.024;
+  b.french_windows.sill_cm = 0;
+  b.french_windows.height_cm = DrawCm(rng, 200, 210, 5);
+  b.french_windows.min_width_cm = DrawCm(rng, 100, 140, 10);
+  b.french_windows.max_width_cm = b.french_windows.min_width_cm + DrawCm(rng, 20, 60, 10);
+  b.p_french = rng.Uniform(0.2, 0.5);
+  b.sidelights.kind = OpeningKind::kGlass;
+  b.sidelights.construction = "glass_4mm";
+  b.sidelights.panel_thickness_m = 0.004;
+  b.sidelights.sill_cm = DrawCm(rng, 5, 15, 5);
+  b.sidelights.height_cm = 190;
+  b.sidelights.min_width_cm = DrawCm(rng, 40, 50, 10);
+  b.sidelights.max_width_cm = b.sidelights.min_width_cm + DrawCm(rng, 0, 20, 10);
+  b.p_sidelight = rng.Uniform(0.2, 0.5);
+  b.lift_width_cm = DrawCm(rng, 170, 210, 10);
+  b.lift_door_cm = DrawCm(rng, 80, 90, 10);
+  b.lift_north = rng.Bernoulli(0.5);
   return b;
 }
 
@@ -84,22 +109,27 @@ GeneratedFloor GenerateRoomsFloor(const RoomsBuilding& b, uint64_t seed, int lev
   FloorLayout layout;
   layout.interior = in;
 
-  // The spine, end wall to end wall, at a random depth.
+  // The spine, end wall to end wall, at a random depth; the lift shaft at its west end fills
+  // the depth of the plot on its side, so that plot starts past it.
   const int y0 = in.y0 + DrawCm(rng, kMinPlotCm, in.Height() - c - kMinPlotCm, 10);
   const int y1 = y0 + c;
-  layout.Add(SpaceKind::kCorridor, {in.x0, y0, in.x1, y1});
+  const int spine = layout.Add(SpaceKind::kCorridor, {in.x0, y0, in.x1, y1});
+  const int lift_x1 = in.x0 + b.lift_width_cm;
+  const int lift = layout.Add(SpaceKind::kLift, b.lift_north ? CmRect{in.x0, y1, lift_x1, in.y1}
+                                                             : CmRect{in.x0, in.y0, lift_x1, y0});
   // Branches: none, one to a long wall (a T), or one to each (a cross).
   const int branches = rng.UniformInt(0, 2);
   const bool first_north = rng.Bernoulli(0.5);
   std::vector<Plot> plots;
   for (bool north : {true, false}) {
-    const CmRect side = north ? CmRect{in.x0, y1, in.x1, in.y1} : CmRect{in.x0, in.y0, in.x1, y0};
+    CmRect side = north ? CmRect{in.x0, y1, in.x1, in.y1} : CmRect{in.x0, in.y0, in.x1, y0};
+    if (north == b.lift_north) side.x0 = lift_x1;
     const bool branch = branches == 2 || (branches == 1 && north == first_north);
     if (!branch) {
       plots.push_back({side, north});
       continue;
     }
-    const int xb = DrawCm(rng, in.x0 + kMinPlotCm, in.x1 - kMinPlotCm - c, 10);
+    const int xb = DrawCm(rng, side.x0 + kMinPlotCm, in.x1 - kMinPlotCm - c, 10);
     layout.Add(SpaceKind::kCorridor, {xb, side.y0, xb + c, side.y1});
     plots.push_back({{side.x0, side.y0, xb, side.y1}, north});
     plots.push_back({{xb + c, side.y0, side.x1, side.y1}, north});
@@ -113,20 +143,44 @@ GeneratedFloor GenerateRoomsFloor(const RoomsBuilding& b, uint64_t seed, int lev
 
   const bool block_corridor = rng.Bernoulli(0.5);
   const bool block_partitions = rng.Bernoulli(0.15);
+  const WallSpec block{"block_wall_wet_plaster", 17}, stud{"timber_stud_wall", 13};
   const auto rule = [&](int i, int j) -> std::optional<WallSpec> {
-    const bool ci = layout.spaces[i].kind == SpaceKind::kCorridor;
-    const bool cj = layout.spaces[j].kind == SpaceKind::kCorridor;
+    const SpaceKind ki = layout.spaces[i].kind, kj = layout.spaces[j].kind;
+    const bool ci = ki == SpaceKind::kCorridor, cj = kj == SpaceKind::kCorridor;
     if (ci && cj) return std::nullopt;
-    const bool block = (ci || cj) ? block_corridor : block_partitions;
-    return block ? WallSpec{"concrete_block_plaster", 15} : WallSpec{"stud_wall", 10};
+    if (ki == SpaceKind::kLift || kj == SpaceKind::kLift) return block;  // the shaft
+    return ((ci || cj) ? block_corridor : block_partitions) ? block : stud;
   };
   PlanBuilder builder(layout, Metres(b.ceiling_cm));
-  builder.AddOuterWall({"concrete_block_plaster", b.outer_wall_cm});
+  builder.AddOuterWall({"cavity_block_wall", b.outer_wall_cm});
   builder.AddInteriorWalls(rule);
   PlaceRoomDoors(builder, b.doors, rng);
+  Random extra(seed, kAdditionsStream + static_cast<uint64_t>(level));
+  const std::vector<int> lift_spans = builder.SpansBetween(lift, spine);
+  if (!lift_spans.empty()) {
+    builder.PlaceOpening(lift_spans.front(),
+                         MakeLiftDoor(b.lift_door_cm, "painted_steel_lift_door"), extra, 20);
+  }
   for (int i = 0; i < static_cast<int>(layout.spaces.size()); ++i) {
-    const bool room = layout.spaces[i].kind == SpaceKind::kRoom;
-    if (rng.Bernoulli(room ? b.p_window : 0.3)) PlaceWindows(builder, i, b.windows, 1, false, rng);
+    const Space& space = layout.spaces[i];
+    const bool room = space.kind == SpaceKind::kRoom;
+    if (space.kind == SpaceKind::kLift) continue;
+    const bool french = room && extra.Bernoulli(b.p_french);
+    if (rng.Bernoulli(room ? b.p_window : 0.3)) {
+      PlaceWindows(builder, i, french ? b.french_windows : b.windows, 1, false, rng);
+    }
+    // A sidelight in a wall the room shares with a corridor (rooms off the corridor have no
+    // door_to: their door went into such a wall).
+    if (room && space.door_to < 0 && extra.Bernoulli(b.p_sidelight)) {
+      for (int other = 0; other < static_cast<int>(layout.spaces.size()); ++other) {
+        if (layout.spaces[other].kind != SpaceKind::kCorridor) continue;
+        const std::vector<int> spans = builder.SpansBetween(i, other);
+        if (!spans.empty() &&
+            builder.PlaceOpening(spans.front(), DrawGlazing(extra, b.sidelights), extra)) {
+          break;
+        }
+      }
+    }
   }
   FurnitureStyle furniture;
   furniture.min_items = 2;
@@ -137,6 +191,11 @@ GeneratedFloor GenerateRoomsFloor(const RoomsBuilding& b, uint64_t seed, int lev
                      {40, 70, 40, 70, 40, 80, "chipboard_furniture"}};    // crate
   for (int i = 0; i < static_cast<int>(layout.spaces.size()); ++i) {
     if (layout.spaces[i].kind == SpaceKind::kRoom) PlaceFurniture(builder, i, furniture, rng);
+  }
+  for (int i = 0; i < static_cast<int>(layout.spaces.size()); ++i) {
+    if (layout.spaces[i].kind == SpaceKind::kRoom) {
+      PlaceFurniture(builder, i, OutOfSetFurniture(0, 2), extra);
+    }
   }
 
   GeneratedFloor floor;

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <map>
+#include <set>
 #include <string>
 
 #include "sim/core/error.h"
@@ -126,8 +128,9 @@ TEST(BuildingGenerator, RejectsBadOptions) {
   EXPECT_THROW(GenerateBuilding(options), InputError);
 }
 
-// The two styles differ clearly: lifts, an atrium and handrails only in offices; narrower
-// corridors, smaller floors and more clutter per room in the rooms style.
+// The two styles differ clearly: an atrium and handrails only in offices, two or three lifts
+// there and one in the rooms style; narrower corridors, smaller floors and more clutter per room
+// in the rooms style.
 TEST(BuildingGenerator, StylesDiffer) {
   const GeneratedFloor office = GenerateBuildingFloors(Options(BuildingStyle::kOffice, 5, 1))[0];
   const GeneratedFloor rooms = GenerateBuildingFloors(Options(BuildingStyle::kRooms, 5, 1))[0];
@@ -140,11 +143,47 @@ TEST(BuildingGenerator, StylesDiffer) {
                          [&](const FloorObject& o) { return o.kind == kind; });
   };
   EXPECT_GE(count_openings(office.plan, OpeningKind::kLift), 2);
-  EXPECT_EQ(count_openings(rooms.plan, OpeningKind::kLift), 0);
+  EXPECT_EQ(count_openings(rooms.plan, OpeningKind::kLift), 1);
   EXPECT_GE(count_objects(office.plan, ObjectKind::kHandrail), 4);
   EXPECT_GE(count_objects(office.plan, ObjectKind::kPillar), 4);
   EXPECT_EQ(count_objects(rooms.plan, ObjectKind::kHandrail), 0);
   EXPECT_GT(GrossAreaM2(office.plan), GrossAreaM2(rooms.plan));
+}
+
+// Every style builds all four surface classes where a survey reaches them (at the radar's
+// 0.35 m): lift doors, doors, and glass whose sill is below it; and each uses its own
+// constructions for them (a building of the other style is an unseen building).
+TEST(BuildingGenerator, EveryStyleHasEverySurfaceClassInItsOwnVariants) {
+  std::map<BuildingStyle, std::set<std::string>> constructions;
+  for (BuildingStyle style : {BuildingStyle::kOffice, BuildingStyle::kRooms}) {
+    for (uint64_t seed = 1; seed <= 10; ++seed) {
+      const std::vector<FloorPlan> plans = GenerateBuilding(Options(style, seed));
+      int lifts = 0, doors = 0, low_glass = 0;
+      for (const FloorPlan& plan : plans) {
+        for (const Opening& o : plan.openings) {
+          lifts += o.kind == OpeningKind::kLift ? 1 : 0;
+          doors += o.kind == OpeningKind::kDoor && !o.open ? 1 : 0;
+          const bool glazed = o.kind == OpeningKind::kGlass || o.kind == OpeningKind::kWindow;
+          low_glass += glazed && o.sill < 0.3 && o.sill + o.height > 0.4 ? 1 : 0;
+          if (!o.open) constructions[style].insert(o.construction);
+        }
+        for (const Wall& w : plan.walls) {
+          if (w.construction.find("glass") != std::string::npos) ++low_glass;
+          constructions[style].insert(w.construction);
+        }
+      }
+      EXPECT_GE(lifts, static_cast<int>(plans.size())) << ToString(style) << " seed " << seed;
+      EXPECT_GE(doors, 4) << ToString(style) << " seed " << seed;
+      EXPECT_GE(low_glass, 1) << ToString(style) << " seed " << seed;
+    }
+  }
+  // No door, glass, lift or wall construction of one style in the other.
+  for (const std::string& name : constructions[BuildingStyle::kOffice]) {
+    EXPECT_EQ(constructions[BuildingStyle::kRooms].count(name), 0u) << name;
+  }
+  EXPECT_TRUE(constructions[BuildingStyle::kOffice].count("fire_door_fd60"));
+  EXPECT_TRUE(constructions[BuildingStyle::kRooms].count("fire_door_fd30"));
+  EXPECT_TRUE(constructions[BuildingStyle::kRooms].count("painted_steel_lift_door"));
 }
 
 struct StyleCase {

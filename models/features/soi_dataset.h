@@ -1,0 +1,65 @@
+#pragma once
+// The surface classifier's samples: the SOI (soi.h) of every labelled range profile of one or
+// more Recordings, simulated or imported, with the stop each profile belongs to.
+//
+// Stops: a survey records a burst of profiles at 10 Hz in front of each surface (milliMap,
+// Lu et al. 2020, section 5); profiles closer in time than `group_gap_s` and of the same label
+// are one stop. A stop's profiles are near-duplicates, so cross-validation splits by stop
+// (grouped_folds.h), never by profile.
+//
+// Search window: the steepest rise is looked for between search_min_m and search_max_m, which
+// keeps out the bins next to the radar (a real board's TX-to-RX leakage lives there) and echoes
+// of other objects far behind the surveyed one (the stop is 0.5 m in front of it).
+
+#include <array>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "sim/core/semantic_class.h"
+
+namespace millimap {
+
+struct SoiOptions {
+  int width = 6;               // W, bins (milliMap: 6, about 24 cm at 4.1 cm a bin)
+  double search_min_m = 0.15;  // range window of the steepest-rise search, m
+  double search_max_m = 1.5;
+  double group_gap_s = 0.5;  // profiles further apart than this start a new stop, s
+
+  bool IsValid(std::string* error) const;
+};
+
+struct SoiSample {
+  std::vector<float> soi;  // `width` values, the profile's unit (dB)
+  SemanticClass label = SemanticClass::kOther;
+  int group = 0;       // stop, numbered across the whole dataset
+  int run = 0;         // index into SoiDataset::runs
+  size_t profile = 0;  // index of the profile in its run
+  double time = 0;     // s
+  int start_bin = 0;   // the SOI's first bin
+  int peak_bin = 0;    // the profile's largest bin inside the SOI
+};
+
+struct SoiDataset {
+  SoiOptions options;
+  double bin_m = 0;  // range per bin of every run's profiles, m
+  std::string unit;  // the profiles' unit (first run's)
+  std::vector<std::string> runs;
+  std::vector<SoiSample> samples;
+  int num_groups = 0;
+  size_t skipped = 0;  // profiles without an SOI (too short, or no rise in the window)
+
+  std::array<size_t, kNumSemanticClasses> CountByClass() const;
+  // "812 SOIs of 27 stops from 1 run (wall 500, door 120, ...)".
+  std::string ToString() const;
+};
+
+// Appends the SOIs of the Recording at `run_dir` to `dataset` (its options must be set).
+// InputError naming the run when it has no profiles stream or no profiles, or when its bin size
+// differs from the dataset's by more than 0.1 %.
+void AddRunSois(const std::string& run_dir, SoiDataset* dataset);
+
+// A dataset of `runs` (at least one). Same errors; InputError on invalid options.
+SoiDataset LoadSoiDataset(const std::vector<std::string>& runs, const SoiOptions& options);
+
+}  // namespace millimap

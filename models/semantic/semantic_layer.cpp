@@ -1,0 +1,119 @@
+#include "models/semantic/semantic_layer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <opencv2/imgproc.hpp>
+#include <sstream>
+
+#include "mapping/recording_mapper.h"
+#include "sim/core/number_text.h"
+#include "sim/scene/drawing/top_view.h"
+
+namespace millimap::models {
+namespace {
+
+const cv::Vec3b kUnknownColour{200, 40, 200};  // magenta
+
+cv::Scalar Colour(int label) {
+  const cv::Vec3b c =
+      label < 0 ? kUnknownColour : ClassColour(KnownSurfaceClasses()[static_cast<size_t>(label)]);
+  return cv::Scalar(c[0], c[1], c[2]);
+}
+
+}  // namespace
+
+std::string SemanticSurface::ClassName() const {
+  return label < 0 ? "unknown" : ToString(KnownSurfaceClasses()[static_cast<size_t>(label)]);
+}
+
+std::vector<SemanticSurface> ClassifyStops(const SurfaceModel& model, const SoiDataset& data) {
+  const size_t k = KnownSurfaceClasses().size();
+  const std::vector<float> p = model.Probabilities(SoiFeatures(data));
+  std::map<int, std::vector<size_t>> rows_of_stop;
+  for (size_t i = 0; i < data.samples.size(); ++i) rows_of_stop[data.samples[i].group].push_back(i);
+  std::vector<SemanticSurface> out;
+  for (const auto& [stop, rows] : rows_of_stop) {
+    SemanticSurface s;
+    s.stop = stop;
+    s.profiles = static_cast<int>(rows.size());
+    s.t_begin = data.samples[rows.front()].time;
+    s.t_end = data.samples[rows.back()].time;
+    s.truth = data.samples[rows.front()].label;
+    std::vector<double> mean(k, 0.0);
+    for (size_t r : rows) {
+      for (size_t c = 0; c < k; ++c) mean[c] += p[r * k + c] / rows.size();
+      s.range_m += data.samples[r].peak_bin * data.bin_m / rows.size();
+    }
+    const size_t best = std::max_element(mean.begin(), mean.end()) - mean.begin();
+    s.confidence = mean[best];
+    s.label =
+        s.confidence < model.info().unknown_threshold ? kUnknownLabel : static_cast<int>(best);
+    out.push_back(s);
+  }
+  return out;
+}
+
+void PlaceSurfaces(const std::vector<PoseStamped>& poses, const Eigen::Isometry3d& body_T_sensor,
+                   std::vector<SemanticSurface>* surfaces) {
+  for (SemanticSurface& s : *surfaces) {
+    Eigen::Isometry3d world_T_body;
+    s.placed = mapping::InterpolatePose(poses, 0.5 * (s.t_begin + s.t_end), 0.05, &world_T_body);
+    if (!s.placed) continue;
+    const Eigen::Isometry3d world_T_sensor = world_T_body * body_T_sensor;
+    Eigen::Vector2d boresight = world_T_sensor.linear().col(0).head<2>();
+    if (boresight.norm() < 1e-9) {
+      s.placed = false;  // looking straight up or down: no place on the floor
+      continue;
+    }
+    boresight.normalize();
+    s.position = world_T_sensor.translation().head<2>() + s.range_m * boresight;
+  }
+}
+
+cv::Mat DrawSemanticLayer(const RosMap& map, const std::vector<SemanticSurface>& surfaces,
+                          int scale) {
+  scale = std::max(1, scale);
+  cv::Mat grey;
+  cv::cvtColor(map.image, grey, cv::COLOR_GRAY2BGR);
+  cv::Mat body;
+  cv::resize(grey, body, cv::Size(), scale, scale, cv::INTER_NEAREST);
+  const int radius = std::max(2, static_cast<int>(std::lround(0.12 / map.resolution * scale)));
+  for (const SemanticSurface& s : surfaces) {
+    if (!s.placed) continue;
+    const Eigen::Vector2i px = map.WorldToPixel(s.position);
+    const cv::Point centre(px.x() * scale + scale / 2, px.y() * scale + scale / 2);
+    cv::circle(body, centre, radius, Colour(s.label), cv::FILLED, cv::LINE_AA);
+    cv::circle(body, centre, radius, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  }
+  // Legend strip along the top: the four classes and "unknown".
+  const int strip = 28;
+  const int entries = static_cast<int>(KnownSurfaceClasses().size()) + 1;
+  cv::Mat out(body.rows + strip, std::max(body.cols, entries * 80 + 12), CV_8UC3,
+              cv::Scalar(255, 255, 255));
+  body.copyTo(out(cv::Rect(0, strip, body.cols, body.rows)));
+  for (int e = 0; e < entries; ++e) {
+    const int label = e < entries - 1 ? e : kUnknownLabel;
+    const int x = 6 + 80 * e;
+    cv::circle(out, {x + 7, 14}, 7, Colour(label), cv::FILLED, cv::LINE_AA);
+    SemanticSurface named;
+    named.label = label;
+    cv::putText(out, named.ClassName(), {x + 18, 19}, cv::FONT_HERSHEY_SIMPLEX, 0.45,
+                cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  }
+  return out;
+}
+
+std::string SemanticSurfacesCsv(const std::vector<SemanticSurface>& surfaces) {
+  std::ostringstream s;
+  s << "stop,t_begin_s,t_end_s,profiles,x_m,y_m,class,confidence,recorded_label\n";
+  for (const SemanticSurface& v : surfaces) {
+    s << v.stop << "," << FormatNumber(v.t_begin) << "," << FormatNumber(v.t_end) << ","
+      << v.profiles << "," << (v.placed ? FormatNumber(v.position.x()) : "") << ","
+      << (v.placed ? FormatNumber(v.position.y()) : "") << "," << v.ClassName() << ","
+      << FormatNumber(v.confidence) << "," << ToString(v.truth) << "\n";
+  }
+  return s.str();
+}
+
+}  // namespace millimap::models

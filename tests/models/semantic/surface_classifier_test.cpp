@@ -1,0 +1,141 @@
+#include "models/semantic/surface_classifier.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+
+#include "models/semantic/rsa_classifier.h"
+#include "models/semantic/surface_evaluation.h"
+#include "models/semantic/surface_training.h"
+#include "sim/core/error.h"
+#include "tests/models/semantic/synthetic_sois.h"
+
+namespace millimap::models {
+namespace {
+
+namespace fs = std::filesystem;
+
+class EveryClassifier : public ::testing::TestWithParam<ClassifierKind> {};
+
+TEST_P(EveryClassifier, TrainsOnASmallSetAndBeatsChanceByFar) {
+  // 8 stops per class for training, 4 other stops per class for testing: chance is 0.25.
+  const SoiDataset train = testing::SyntheticSois(8, 10, 1);
+  const SoiDataset test = testing::SyntheticSois(4, 10, 2);
+  SurfaceTrainingOptions options;
+  options.kind = GetParam();
+  options.folds = 4;
+  options.quick = true;
+  const SurfaceTrainingResult result = TrainSurfaceModel(train, options);
+  EXPECT_GT(result.validation.accuracy, 0.7) << ToString(GetParam());
+  const SurfaceEvaluation e = EvaluateSurfaceModel(result.model, test);
+  EXPECT_GT(e.closed_set.accuracy, 0.8) << ToString(GetParam());
+  EXPECT_GT(e.closed_set.macro_f1, 0.75) << ToString(GetParam());
+}
+
+TEST_P(EveryClassifier, CheckpointRoundTripGivesIdenticalOutputs) {
+  const SoiDataset train = testing::SyntheticSois(4, 5, 3);
+  const SurfaceModel model = TrainFixedSurfaceModel(
+      train, GetParam(), HyperparameterGrid(GetParam(), true).front(), 7, 0.92);
+  const fs::path dir =
+      fs::temp_directory_path() /
+      ("millimap_model_" + std::string(ToString(GetParam())) + "_" + std::to_string(::getpid()));
+  model.Save(dir.string());
+  const SurfaceModel back = SurfaceModel::Load(dir.string());
+  EXPECT_EQ(back.info().kind, GetParam());
+  const FeatureMatrix x = SoiFeatures(testing::SyntheticSois(2, 5, 4));
+  EXPECT_EQ(back.Probabilities(x), model.Probabilities(x));
+  // The same seed trains the same model.
+  const SurfaceModel again = TrainFixedSurfaceModel(
+      train, GetParam(), HyperparameterGrid(GetParam(), true).front(), 7, 0.92);
+  EXPECT_EQ(again.Probabilities(x), model.Probabilities(x));
+  fs::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(Kinds, EveryClassifier,
+                         ::testing::Values(ClassifierKind::kCnn, ClassifierKind::kRsa,
+                                           ClassifierKind::kKnn, ClassifierKind::kSvm,
+                                           ClassifierKind::kRf, ClassifierKind::kMlp),
+                         [](const auto& info) { return std::string(ToString(info.param)); });
+
+TEST(SurfaceClassifier, RsaThresholdsSeparateThePeakLevels) {
+  // Peaks: door 52, wall 58, glass 64, lift 76 (+-2 per stop): thresholds between them, in
+  // that order.
+  RsaClassifier rsa;
+  const SoiDataset train = testing::SyntheticSois(10, 10, 5, 0.5);
+  std::vector<int> labels;
+  for (const SoiSample& s : train.samples) labels.push_back(KnownClassIndex(s.label));
+  rsa.Train(SoiFeatures(train), labels, 4, 0);
+  EXPECT_EQ(rsa.order(), (std::vector<int>{1, 0, 2, 3}));
+  ASSERT_EQ(rsa.thresholds().size(), 3u);
+  EXPECT_NEAR(rsa.thresholds()[0], 55, 2.5);
+  EXPECT_NEAR(rsa.thresholds()[1], 61, 2.5);
+  EXPECT_NEAR(rsa.thresholds()[2], 70, 3.5);
+}
+
+TEST(SurfaceClassifier, UnknownUnderTheThreshold) {
+  // Decide: the most probable class, or unknown when its probability is under 0.92.
+  SurfaceModelInfo info;
+  info.soi.width = 6;
+  info.unknown_threshold = 0.92;
+  const SurfaceModel model(info, MakeClassifier(ClassifierKind::kRsa));
+  const std::vector<float> p = {0.95f, 0.03f, 0.01f, 0.01f,   // wall
+                                0.50f, 0.45f, 0.03f, 0.02f,   // unknown
+                                0.00f, 0.00f, 0.08f, 0.92f,   // lift (at the threshold)
+                                0.02f, 0.91f, 0.05f, 0.02f};  // unknown
+  EXPECT_EQ(model.Decide(p), (std::vector<int>{0, kUnknownLabel, 3, kUnknownLabel}));
+}
+
+TEST(SurfaceClassifier, OutOfSetSamplesCountedAsDetectedWhenUnknown) {
+  // A KNN (k = 5) on the four classes, tested on stops of the four and of "other" (a flat
+  // slope no class has): the other samples are counted apart, detected when called unknown;
+  // known test stops, close to their class, get 5 of 5 votes and are seldom rejected.
+  const SoiDataset train = testing::SyntheticSois(6, 10, 6, 0.5);
+  const SoiDataset test = testing::SyntheticSois(3, 10, 7, 0.5, true);
+  SurfaceModel model = TrainFixedSurfaceModel(train, ClassifierKind::kKnn, {{"k", 5}}, 1, 0.92);
+  const SurfaceEvaluation e = EvaluateSurfaceModel(model, test);
+  EXPECT_EQ(e.out_of_set, 30);
+  EXPECT_EQ(e.closed_set.samples, 120);
+  EXPECT_LE(e.known_rejected_rate, 0.1);
+  EXPECT_EQ(e.open_set.unknown, e.known_rejected);
+  // Raising the threshold above 1 makes everything unknown.
+  model.info().unknown_threshold = 1.01;
+  const SurfaceEvaluation all = EvaluateSurfaceModel(model, test);
+  EXPECT_EQ(all.out_of_set_detected, 30);
+  EXPECT_EQ(all.known_rejected, 120);
+}
+
+TEST(SurfaceClassifier, AnEmptyClassOrTooFewStopsIsBadInput) {
+  SoiDataset data = testing::SyntheticSois(6, 3, 8);
+  SurfaceTrainingOptions options;
+  options.kind = ClassifierKind::kKnn;
+  options.quick = true;
+  options.folds = 7;
+  try {
+    TrainSurfaceModel(data, options);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("6 stops"), std::string::npos) << e.what();
+  }
+  data.samples.erase(
+      std::remove_if(data.samples.begin(), data.samples.end(),
+                     [](const SoiSample& s) { return s.label == SemanticClass::kGlass; }),
+      data.samples.end());
+  options.folds = 3;
+  try {
+    TrainSurfaceModel(data, options);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("class 'glass': no samples"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(SurfaceClassifier, UnknownHyperparameterIsBadInput) {
+  EXPECT_THROW(MakeClassifier(ClassifierKind::kKnn, {{"neighbours", 3}}), InputError);
+  EXPECT_THROW(MakeClassifier(ClassifierKind::kCnn, {{"kernel", 4}}), InputError);
+}
+
+}  // namespace
+}  // namespace millimap::models

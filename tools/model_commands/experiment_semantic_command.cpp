@@ -1,0 +1,41 @@
+// `millimap experiment semantic --out DIR [--quick] [--seed 1] [--threads N]`: milliMap's
+// surface-classification table in our setting, as CSV and Markdown (semantic_experiment.h).
+
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <thread>
+
+#include "tools/cli/number_checks.h"
+#include "tools/model_commands/model_commands.h"
+#include "tools/model_commands/semantic_experiment.h"
+
+namespace millimap::tools {
+
+void AddExperimentSemanticCommand(CLI::App& app, CommandContext& context) {
+  CLI::App* experiment = CommandGroup(app, "experiment", "Experiments of the paper, end to end");
+  CLI::App* cmd = experiment->add_subcommand(
+      "semantic",
+      "Surface classification: every classifier cross-floor and cross-building, confusion, "
+      "SOI-width sweep 1..9, out-of-set detection");
+  auto options = std::make_shared<SemanticExperimentOptions>();
+  options->threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  cmd->add_option("--out", options->out, "Output folder (scenes, runs, models, tables)")
+      ->required();
+  cmd->add_flag("--quick", options->quick, "Small buildings and surveys, quick grids (CI)");
+  cmd->add_option("--seed", options->seed, "Seed of the buildings, surveys and training")
+      ->capture_default_str();
+  cmd->add_option("--threads", options->threads, "Profiles simulated at once (same output)")
+      ->check(Above(0))
+      ->capture_default_str();
+  cmd->callback([options, &context] {
+    RunSemanticExperiment(*options);
+    std::printf(
+        "%s/table.md written (table.csv, width_sweep.csv, confusion_*.csv, "
+        "summary.json beside it)\n",
+        options->out.c_str());
+    context.exit_code = 0;
+  });
+}
+
+}  // namespace millimap::tools
