@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <sstream>
 
+#include "models/semantic/cnn_inference.h"
 #include "sim/core/error.h"
 #include "sim/core/random.h"
 
@@ -57,6 +58,25 @@ torch::Tensor Inputs(const FeatureMatrix& x) {
 struct CnnClassifier::Net {
   int width = 0, classes = 0;
   SurfaceCnn module{nullptr};
+  CnnWeights weights;  // a copy of the module's, for CnnForward
+
+  void CopyWeights(int kernel) {
+    weights.width = width;
+    weights.classes = classes;
+    weights.kernel = kernel;
+    weights.filters = kFilters;
+    const auto copy = [](const torch::Tensor& t) {
+      const torch::Tensor c = t.detach().contiguous();
+      return std::vector<float>(c.data_ptr<float>(), c.data_ptr<float>() + c.numel());
+    };
+    const torch::nn::Conv1d convs[3] = {module->conv1, module->conv2, module->conv3};
+    for (int l = 0; l < 3; ++l) {
+      weights.conv_weight[l] = copy(convs[l]->weight);
+      weights.conv_bias[l] = copy(convs[l]->bias);
+    }
+    weights.dense_weight = copy(module->dense->weight);
+    weights.dense_bias = copy(module->dense->bias);
+  }
 };
 
 CnnClassifier::CnnClassifier(const Json& hyperparameters)
@@ -118,11 +138,20 @@ void CnnClassifier::Train(const FeatureMatrix& x, const std::vector<int>& labels
       }
     }
     net_->module->eval();
+    net_->CopyWeights(hyperparameters_["kernel"].get<int>());
     return 0;
   });
 }
 
 std::vector<float> CnnClassifier::Predict(const FeatureMatrix& x) const {
+  if (net_->module.is_empty()) throw std::logic_error("CnnClassifier: not trained");
+  std::vector<float> out;
+  out.reserve(static_cast<size_t>(x.rows) * net_->classes);
+  CnnForward(net_->weights, x.values.data(), x.rows, &out);
+  return out;
+}
+
+std::vector<float> CnnClassifier::PredictLibtorch(const FeatureMatrix& x) const {
   if (net_->module.is_empty()) throw std::logic_error("CnnClassifier: not trained");
   std::vector<float> out(static_cast<size_t>(x.rows) * net_->classes);
   if (x.rows == 0) return out;
@@ -156,6 +185,7 @@ void CnnClassifier::Deserialise(const std::string& bytes, int num_classes, int s
                      " inputs, expected 32 x SOI width " + std::to_string(soi_width));
   }
   net_->module->eval();
+  net_->CopyWeights(hyperparameters_["kernel"].get<int>());
 }
 
 long CnnClassifier::NumParameters() const {

@@ -8,7 +8,10 @@
 // Training: Adam, cross-entropy weighted by inverse class frequency (walls dominate survey
 // sets), mini-batches of `batch` drawn from a permutation seeded per epoch, `epochs` passes,
 // learning rate `lr`; torch::manual_seed(seed) for the initial weights and one intra-op thread,
-// so a seed gives the same weights whatever the machine's thread count. Torch-free header.
+// so a seed gives the same weights whatever the machine's thread count.
+// Inference: the trained weights run through cnn_inference.h's plain forward pass (one SOI in
+// a few microseconds); PredictLibtorch runs the same through libtorch, for tests.
+// Torch-free header.
 
 #include <memory>
 #include <string>
@@ -35,6 +38,8 @@ class CnnClassifier : public SurfaceClassifier {
 
   // Trainable parameters of the network (0 before Train or Deserialise).
   long NumParameters() const;
+  // Predict through libtorch's own forward pass.
+  std::vector<float> PredictLibtorch(const FeatureMatrix& x) const;
 
  private:
   struct Net;

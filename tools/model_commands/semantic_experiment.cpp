@@ -50,14 +50,21 @@ struct Plan {
 };
 
 Plan MakePlan(bool quick) {
-  if (quick) return {2, 1, {0}, 1, 1.0, 12, 8, 2};
-  return {4, 2, {0, 1, 2}, 3, 3.0, 50, 30, 5};
+  if (quick) return {2, 1, {0}, 1, 0.5, 12, 8, 2};
+  return {4, 2, {0, 1, 2}, 3, 1.0, 50, 30, 5};
 }
 
-// A survey of one floor (reused when a complete one is there).
-std::string Survey(const std::string& floor_yaml, const std::string& run_dir, bool out_of_set,
+struct SavedFloor {
+  std::string path;
+  Pose2D start;  // the centre of its first corridor (the office's south one, the rooms' spine)
+};
+
+// A survey of one floor (reused when a complete one is there), starting in its corridor so that
+// the doors, lift doors and glazing along it are reached whichever doors stand open.
+std::string Survey(const SavedFloor& floor, const std::string& run_dir, bool out_of_set,
                    int cap, double dwell_s, uint64_t seed, int threads,
                    const ConstructionLibrary& library) {
+  const std::string& floor_yaml = floor.path;
   if (fs::exists(fs::path(run_dir) / kRecordingHeaderFile)) {
     try {
       if (RecordingReader::Open(run_dir).header().complete) {
@@ -74,6 +81,7 @@ std::string Survey(const std::string& floor_yaml, const std::string& run_dir, bo
       config::LoadTrajectoryConfig(config::BundledConfig("trajectory/default.yaml"));
   options.trajectory.mode = "survey";
   options.trajectory.survey.dwell_s = dwell_s;
+  options.trajectory.survey.route.start = floor.start;
   options.trajectory.survey_targets.max_per_class = cap;
   if (out_of_set) options.trajectory.survey_targets.classes.push_back(SemanticClass::kOther);
   const std::string radar = config::BundledConfig("radar/awr1443.yaml");
@@ -180,12 +188,15 @@ Json RunSemanticExperiment(const SemanticExperimentOptions& options) {
     g.seed = seed;
     const std::string dir = out + "/scenes/" + ToString(style) + "_s" + std::to_string(seed);
     CreateDirectories(dir);
-    std::vector<std::string> paths;
-    for (const FloorPlan& plan_of_floor : GenerateBuilding(g)) {
-      paths.push_back(dir + "/floor_" + std::to_string(plan_of_floor.level) + ".yaml");
-      SaveFloorPlan(paths.back(), plan_of_floor);
+    std::vector<SavedFloor> floors_saved;
+    for (const GeneratedFloor& floor : GenerateBuildingFloors(g)) {
+      const CmRect& corridor = floor.layout.spaces.front().rect;
+      floors_saved.push_back({dir + "/floor_" + std::to_string(floor.plan.level) + ".yaml",
+                              {Metres(corridor.x0 + corridor.x1) / 2,
+                               Metres(corridor.y0 + corridor.y1) / 2, 0}});
+      SaveFloorPlan(floors_saved.back().path, floor.plan);
     }
-    return paths;
+    return floors_saved;
   };
   const uint64_t office_seed = options.seed, rooms_seed = options.seed + 10;
   const auto office = save_building(BuildingStyle::kOffice, plan.office_floors, office_seed);
@@ -193,7 +204,7 @@ Json RunSemanticExperiment(const SemanticExperimentOptions& options) {
 
   // 2. Surveys.
   Split train{"train", {}}, cross_floor{"cross_floor", {}}, cross_building{"cross_building", {}};
-  auto survey = [&](const std::string& floor, const std::string& name, bool out_of_set, int cap,
+  auto survey = [&](const SavedFloor& floor, const std::string& name, bool out_of_set, int cap,
                     uint64_t seed) {
     return Survey(floor, out + "/runs/" + name, out_of_set, cap, plan.dwell_s, seed,
                   options.threads, library);

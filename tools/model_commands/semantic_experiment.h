@@ -18,7 +18,10 @@
 //  5. Outputs in the folder: table.md (all tables, beside the paper's figures), table.csv,
 //     width_sweep.csv, confusion_<split>.csv, datasets.csv, summary.json, and the trained
 //     models under models/<classifier>.
-// --quick: one training floor, small surveys, the quick grids: for CI, minutes not hours.
+// Full: office floors 0-2 train, floor 3 cross-floor, two rooms floors cross-building; 1 s
+// dwells (11 profiles a stop), at most 50 stops a class on training floors and 30 on test floors.
+// --quick: office floor 0 trains, floor 1 tests, one rooms floor; 0.5 s dwells, at most 12 and 8
+// stops a class, 2 folds and the quick grids: for CI, a few minutes.
 
 #include <cstdint>
 #include <string>

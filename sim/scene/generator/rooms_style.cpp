@@ -47,6 +47,38 @@ void FillPlot(const Plot& plot, const FloorDraws& draws, Random& rng, FloorLayou
   }
 }
 
+// A sidelight in a wall the room shares with a corridor; false when none fits.
+bool PlaceSidelight(PlanBuilder& builder, int room, const GlazingStyle& style, Random& rng) {
+  const FloorLayout& layout = builder.layout();
+  for (int other = 0; other < static_cast<int>(layout.spaces.size()); ++other) {
+    if (layout.spaces[other].kind != SpaceKind::kCorridor) continue;
+    for (int span : builder.SpansBetween(room, other)) {
+      if (builder.PlaceOpening(span, DrawGlazing(rng, style), rng)) return true;
+    }
+  }
+  return false;
+}
+
+// Sidelights beside the doors of rooms off a corridor (those have no door_to: their door went
+// into a corridor wall), each with p_sidelight, and at least one a floor, so that every floor
+// has glass a survey of its corridor reaches.
+void PlaceSidelights(PlanBuilder& builder, const RoomsBuilding& b, Random& rng) {
+  const FloorLayout& layout = builder.layout();
+  std::vector<int> rooms;
+  for (int i = 0; i < static_cast<int>(layout.spaces.size()); ++i) {
+    if (layout.spaces[i].kind == SpaceKind::kRoom && layout.spaces[i].door_to < 0) {
+      rooms.push_back(i);
+    }
+  }
+  int placed = 0;
+  for (int room : rooms) {
+    if (rng.Bernoulli(b.p_sidelight)) placed += PlaceSidelight(builder, room, b.sidelights, rng);
+  }
+  for (size_t k = 0; placed == 0 && k < rooms.size(); ++k) {
+    placed += PlaceSidelight(builder, rooms[k], b.sidelights, rng);
+  }
+}
+
 }  // namespace
 
 RoomsBuilding DrawRoomsBuilding(uint64_t seed) {
@@ -169,19 +201,8 @@ GeneratedFloor GenerateRoomsFloor(const RoomsBuilding& b, uint64_t seed, int lev
     if (rng.Bernoulli(room ? b.p_window : 0.3)) {
       PlaceWindows(builder, i, french ? b.french_windows : b.windows, 1, false, rng);
     }
-    // A sidelight in a wall the room shares with a corridor (rooms off the corridor have no
-    // door_to: their door went into such a wall).
-    if (room && space.door_to < 0 && extra.Bernoulli(b.p_sidelight)) {
-      for (int other = 0; other < static_cast<int>(layout.spaces.size()); ++other) {
-        if (layout.spaces[other].kind != SpaceKind::kCorridor) continue;
-        const std::vector<int> spans = builder.SpansBetween(i, other);
-        if (!spans.empty() &&
-            builder.PlaceOpening(spans.front(), DrawGlazing(extra, b.sidelights), extra)) {
-          break;
-        }
-      }
-    }
   }
+  PlaceSidelights(builder, b, extra);
   FurnitureStyle furniture;
   furniture.min_items = 2;
   furniture.max_items = 5;

@@ -54,8 +54,10 @@ TEST(TiRangeProfile, ThermalFloorIsTheExpectedLog2OfRayleighNoise) {
   // No path reaches the radar (one small box 30 m behind it): every bin is thermal noise. At the
   // zero-Doppler bin its rms is sigma = sqrt(k T fs F G) * 2^15 / sqrt(P_fs) / 4 * sqrt(sum w^2)
   // * sqrt(sum_l w_l^2) * 2 / 16 codes, and for circular Gaussian noise E[log2 |X|] =
-  // log2 sigma - gamma / (2 ln 2) (gamma = 0.5772, Euler's constant). Mean over 256 bins of 8
-  // channels each: within 0.2 dB of 20 log10(2) times that.
+  // log2 sigma - gamma / (2 ln 2) (gamma = 0.5772, Euler's constant), with a spread of
+  // pi / (2 sqrt 6) / ln 2 = 0.93 (5.6 dB) per channel. Mean over 4 profiles of 256 bins of 8
+  // channels (neighbouring bins correlate through the window): within 0.3 dB of 20 log10(2)
+  // times that (about 4 standard errors).
   TriangleMesh mesh;
   AddBox({-31, -0.1f, -0.1f}, {-30, 0.1f, 0.1f}, "slab", "box", SemanticClass::kWall, &mesh);
   const auto scene = EmbreeScene::Create(mesh);
@@ -63,8 +65,11 @@ TEST(TiRangeProfile, ThermalFloorIsTheExpectedLog2OfRayleighNoise) {
   library.Add({"slab", SemanticClass::kWall, {{"concrete", 0.2}}, {}, 0.0});
   const RadarConfig config;
   const RangeProfileSimulator simulator(*scene, library, config, RangeProfileOptions{});
-  const std::vector<float> p = simulator.Profile(Eigen::Isometry3d::Identity(), 5);
-  const double mean_db = std::accumulate(p.begin(), p.end(), 0.0) / p.size();
+  double mean_db = 0;
+  for (uint64_t seed = 5; seed < 9; ++seed) {
+    const std::vector<float> p = simulator.Profile(Eigen::Isometry3d::Identity(), seed);
+    mean_db += std::accumulate(p.begin(), p.end(), 0.0) / p.size() / 4;
+  }
   double sum_w2 = 0, loop_w2 = 0;
   for (float w : HannWindow(config.profile.adc_samples)) sum_w2 += double(w) * w;
   for (float w : HannWindow(config.frame.loops)) loop_w2 += double(w) * w;
@@ -72,7 +77,7 @@ TEST(TiRangeProfile, ThermalFloorIsTheExpectedLog2OfRayleighNoise) {
   const double sigma = std::sqrt(noise_w) * 32768 / std::sqrt(1.2589254e-3) / 4 *
                        std::sqrt(sum_w2) * std::sqrt(loop_w2) * 2.0 / 16;
   const double expected = 6.0206 * (std::log2(sigma) - 0.5772157 / (2 * std::log(2.0)));
-  EXPECT_NEAR(mean_db, expected, 0.2) << "sigma " << sigma << " codes";
+  EXPECT_NEAR(mean_db, expected, 0.3) << "sigma " << sigma << " codes";
 }
 
 }  // namespace

@@ -35,6 +35,23 @@ inline ConstructionLibrary TestLibrary() {
   lib.Add(MakeConstruction("concrete_pillar", wall, "concrete", 0.4));
   lib.Add(MakeConstruction("chipboard_furniture", other, "chipboard", 0.02));
   lib.Add(MakeConstruction("metal_cabinet", other, "metal", 0.002));
+  // The generator's further variants (office fire doors, the rooms style's own constructions)
+  // and its out-of-set objects.
+  lib.Add(MakeConstruction("fire_door_fd60", door, "chipboard", 0.054));
+  lib.Add(MakeConstruction("timber_stud_wall", wall, "plasterboard", 0.125));
+  lib.Add(MakeConstruction("block_wall_wet_plaster", wall, "concrete", 0.17));
+  lib.Add(MakeConstruction("cavity_block_wall", wall, "concrete", 0.25));
+  lib.Add(MakeConstruction("hollow_panel_door", door, "wood", 0.035));
+  lib.Add(MakeConstruction("solid_pine_door", door, "wood", 0.035));
+  lib.Add(MakeConstruction("fire_door_fd30", door, "chipboard", 0.044));
+  lib.Add(MakeConstruction("glass_4mm", glass, "glass", 0.004));
+  lib.Add(MakeConstruction("double_glazing_4_16_4", glass, "glass", 0.024));
+  lib.Add(MakeConstruction("painted_steel_lift_door", lift, "metal", 0.0012));
+  lib.Add(MakeConstruction("wood_table", other, "wood", 0.028));
+  lib.Add(MakeConstruction("wood_chair", other, "wood", 0.015));
+  lib.Add(MakeConstruction("upholstered_sofa", other, "chipboard", 0.018));
+  lib.Add(MakeConstruction("ceramic_basin", other, "glass", 0.009));
+  lib.Add(MakeConstruction("fridge", other, "metal", 0.0006));
   return lib;
 }
 

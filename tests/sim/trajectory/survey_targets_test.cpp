@@ -114,6 +114,35 @@ TEST(SurveyTargetsTest, GeneratedOfficeFloorHasEveryClassOnItsSurfacesFacingFree
   EXPECT_EQ(run.stops.size(), set.targets.size());
 }
 
+// Every building style gives a survey all four classes from its corridor (where the doors, lift
+// doors and glazing are, whichever room doors stand open), and out-of-set objects when asked.
+TEST(SurveyTargetsTest, EveryStyleReachesEveryClassFromItsCorridor) {
+  for (BuildingStyle style : {BuildingStyle::kOffice, BuildingStyle::kRooms}) {
+    for (uint64_t seed = 1; seed <= 4; ++seed) {
+      GeneratorOptions g;
+      g.style = style;
+      g.floors = 1;
+      g.seed = seed;
+      const GeneratedFloor floor = GenerateBuildingFloors(g).front();
+      const SurveyScene s = MakeSurveyScene(floor.plan);
+      const CmRect& corridor = floor.layout.spaces.front().rect;  // south corridor, or spine
+      SurveyOptions survey;
+      survey.route.start =
+          Pose2D{0.005 * (corridor.x0 + corridor.x1), 0.005 * (corridor.y0 + corridor.y1), 0};
+      SurveyTargetOptions options;
+      options.classes.push_back(SemanticClass::kOther);
+      const SurveyTargetSet set = SelectSurveyTargets(*s.scene, s.truth.occupancy, survey,
+                                                      options, kSensorHeight, 1);
+      SCOPED_TRACE(std::string(ToString(style)) + " seed " + std::to_string(seed) + ": " +
+                   set.ToString());
+      for (int c = 0; c < kNumSemanticClasses; ++c) {
+        EXPECT_GT(set.per_class[static_cast<size_t>(c)], 0u)
+            << ToString(static_cast<SemanticClass>(c));
+      }
+    }
+  }
+}
+
 TEST(SurveyTargetsTest, CapPerClassIsASeededSubset) {
   const SurveyScene office = MakeOfficeFloor(3);
   const SurveyTargetSet all = Select(office);

@@ -1,0 +1,67 @@
+// `millimap experiment semantic --quick` end to end: buildings, surveys, every classifier, the
+// tables. Slow (a few minutes: it simulates three survey floors).
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <unistd.h>
+
+#include "tests/e2e/cli_runner.h"
+
+namespace millimap {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::RunMillimap;
+
+std::vector<std::string> Lines(const fs::path& file) {
+  std::ifstream in(file);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+TEST(SemanticExperimentCli, SlowQuickRunWritesTheTables) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("millimap_semantic_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const auto r = RunMillimap("-q experiment semantic --quick --threads 2 --out " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  // Six classifiers, two splits each, every figure a fraction.
+  const auto table = Lines(dir / "table.csv");
+  ASSERT_EQ(table.size(), 13u);
+  EXPECT_EQ(table[0].rfind("classifier,split,accuracy,macro_f1", 0), 0u);
+  for (size_t i = 1; i < table.size(); ++i) {
+    std::stringstream fields(table[i]);
+    std::vector<std::string> f;
+    for (std::string v; std::getline(fields, v, ',');) f.push_back(v);
+    ASSERT_EQ(f.size(), 9u) << table[i];
+    for (size_t k = 2; k < f.size(); ++k) {
+      if (k == 6) continue;  // the out-of-set count
+      EXPECT_GE(std::stod(f[k]), 0.0) << table[i];
+      EXPECT_LE(std::stod(f[k]), 1.0) << table[i];
+    }
+  }
+  // The CNN beats chance (0.25 for four classes) on the unseen floor.
+  std::stringstream cnn(table[1]);
+  std::vector<std::string> f;
+  for (std::string v; std::getline(cnn, v, ',');) f.push_back(v);
+  EXPECT_EQ(f[0] + "," + f[1], "cnn,cross_floor");
+  EXPECT_GT(std::stod(f[2]), 0.5) << table[1];
+  EXPECT_EQ(Lines(dir / "width_sweep.csv").size(), 10u);  // header and widths 1 to 9
+  EXPECT_EQ(Lines(dir / "confusion_cross_floor.csv").size(), 5u);
+  EXPECT_TRUE(fs::exists(dir / "table.md"));
+  EXPECT_TRUE(fs::exists(dir / "models" / "cnn" / "model.json"));
+  // A second run reuses the complete surveys and gives the same table.
+  const auto again = RunMillimap("experiment semantic --quick --threads 1 --out " + dir.string());
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_NE(again.output.find("reusing the complete survey"), std::string::npos);
+  EXPECT_EQ(Lines(dir / "table.csv"), table);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace millimap
