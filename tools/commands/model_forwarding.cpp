@@ -64,7 +64,10 @@ void AddModelCommandForwarding(CLI::App& app, int argc, char** argv) {
     }
     CLI::App* placeholder = parent->add_subcommand(command.path.back(), command.description);
     // Everything after the name, --help included, is millimap-models' to parse.
+    // Its options are not millimap's either: none falls through to the app's (see
+    // RunCommandLine), where they would be unexpected arguments.
     placeholder->prefix_command();
+    placeholder->fallthrough(false);
     placeholder->set_help_flag();
     placeholder->callback([argc, argv] { ForwardToModels(argc, argv); });
   }
