@@ -22,12 +22,22 @@ bool CoverageOptions::IsValid(std::string* error) const {
   return true;
 }
 
-int ChooseStartCell(const GridPlanner& planner, const std::optional<Pose2D>& start) {
+int ChooseStartCell(const GridPlanner& planner, const std::optional<Pose2D>& start,
+                    const std::optional<Eigen::Vector2d>& start_near) {
   const std::string clearance = FormatNumber(planner.options().clearance_m);
   if (start) {
     const int cell = planner.CellOf({start->x, start->y});
     RequireInput(planner.Traversable(cell), "start " + start->ToString(),
                  "is not in free space with " + clearance + " m clearance");
+    return cell;
+  }
+  if (start_near) {
+    const int cell = planner.NearestTraversable(*start_near, kStartSnapM);
+    RequireInput(cell >= 0,
+                 "start near (" + FormatNumber(start_near->x()) + ", " +
+                     FormatNumber(start_near->y()) + ")",
+                 "no free space within " + FormatNumber(kStartSnapM) + " m keeps " + clearance +
+                     " m clearance");
     return cell;
   }
   // The largest connected free region; in it, the cell with the most clearance.
@@ -85,7 +95,7 @@ CoverageRoute PlanCoverageRoute(const RosMap& map, const CoverageOptions& option
   if (!options.IsValid(&error)) ThrowInputError("CoverageOptions", error);
   const ClearanceMap clearance(map);
   const GridPlanner planner(clearance, options.planner);
-  const int start_cell = ChooseStartCell(planner, options.start);
+  const int start_cell = ChooseStartCell(planner, options.start, options.start_near);
 
   CoverageRoute route;
   route.start = options.start.value_or(Pose2D{});

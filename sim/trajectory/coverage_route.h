@@ -32,6 +32,9 @@ struct CoverageOptions {
   double body_height_m = 0;        // z of the body frame (robot base on the floor: 0), m
   std::optional<Pose2D> start;     // start pose; default: the most open reachable cell of the
                                    // largest free region, heading +x
+  // Without `start`: the traversable cell nearest this point (within kStartSnapM), heading +x;
+  // for a start "in this corridor" where its exact centre may not keep the clearance.
+  std::optional<Eigen::Vector2d> start_near;
 
   bool IsValid(std::string* error) const;
 };
@@ -52,7 +55,9 @@ CoverageRoute PlanCoverageRoute(const RosMap& map, const CoverageOptions& option
 
 // The parts shared with the other modes: the start cell (explicit or automatic) and drive paths
 // between two points. Both throw InputError naming `what` when there is no way.
-int ChooseStartCell(const GridPlanner& planner, const std::optional<Pose2D>& start);
+constexpr double kStartSnapM = 1.0;  // how far start_near may lie from the chosen cell, m
+int ChooseStartCell(const GridPlanner& planner, const std::optional<Pose2D>& start,
+                    const std::optional<Eigen::Vector2d>& start_near = std::nullopt);
 std::vector<Eigen::Vector2d> PlanLeg(const GridPlanner& planner, int from, int to,
                                      const std::string& what);
 

@@ -199,7 +199,7 @@ SurveyTargetSet SelectSurveyTargets(const EmbreeScene& scene, const RosMap& map,
   if (!survey.IsValid(&error)) ThrowInputError("survey", error);
   const ClearanceMap clearance(map);
   const GridPlanner planner(clearance, survey.route.planner);
-  const int start_cell = ChooseStartCell(planner, survey.route.start);
+  const int start_cell = ChooseStartCell(planner, survey.route.start, survey.route.start_near);
   SurveyTargetSet set;
   if (survey.route.start) {
     set.start = *survey.route.start;

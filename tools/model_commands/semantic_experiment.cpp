@@ -1,5 +1,6 @@
 #include "tools/model_commands/semantic_experiment.h"
 
+#include <Eigen/Core>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -56,7 +57,9 @@ Plan MakePlan(bool quick) {
 
 struct SavedFloor {
   std::string path;
-  Pose2D start;  // the centre of its first corridor (the office's south one, the rooms' spine)
+  // The survey starts near the centre of its first corridor (the office's south one, the
+  // rooms' spine): the traversable cell nearest it.
+  Eigen::Vector2d start;
 };
 
 // A survey of one floor (reused when a complete one is there), starting in its corridor so that
@@ -81,7 +84,7 @@ std::string Survey(const SavedFloor& floor, const std::string& run_dir, bool out
       config::LoadTrajectoryConfig(config::BundledConfig("trajectory/default.yaml"));
   options.trajectory.mode = "survey";
   options.trajectory.survey.dwell_s = dwell_s;
-  options.trajectory.survey.route.start = floor.start;
+  options.trajectory.survey.route.start_near = floor.start;
   options.trajectory.survey_targets.max_per_class = cap;
   if (out_of_set) options.trajectory.survey_targets.classes.push_back(SemanticClass::kOther);
   const std::string radar = config::BundledConfig("radar/awr1443.yaml");
@@ -192,8 +195,8 @@ Json RunSemanticExperiment(const SemanticExperimentOptions& options) {
     for (const GeneratedFloor& floor : GenerateBuildingFloors(g)) {
       const CmRect& corridor = floor.layout.spaces.front().rect;
       floors_saved.push_back({dir + "/floor_" + std::to_string(floor.plan.level) + ".yaml",
-                              {Metres(corridor.x0 + corridor.x1) / 2,
-                               Metres(corridor.y0 + corridor.y1) / 2, 0}});
+                              Eigen::Vector2d(Metres(corridor.x0 + corridor.x1) / 2,
+                                              Metres(corridor.y0 + corridor.y1) / 2)});
       SaveFloorPlan(floors_saved.back().path, floor.plan);
     }
     return floors_saved;

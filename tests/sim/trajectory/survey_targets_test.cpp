@@ -127,8 +127,8 @@ TEST(SurveyTargetsTest, EveryStyleReachesEveryClassFromItsCorridor) {
       const SurveyScene s = MakeSurveyScene(floor.plan);
       const CmRect& corridor = floor.layout.spaces.front().rect;  // south corridor, or spine
       SurveyOptions survey;
-      survey.route.start =
-          Pose2D{0.005 * (corridor.x0 + corridor.x1), 0.005 * (corridor.y0 + corridor.y1), 0};
+      survey.route.start_near = Eigen::Vector2d(0.005 * (corridor.x0 + corridor.x1),
+                                                0.005 * (corridor.y0 + corridor.y1));
       SurveyTargetOptions options;
       options.classes.push_back(SemanticClass::kOther);
       const SurveyTargetSet set = SelectSurveyTargets(*s.scene, s.truth.occupancy, survey,
