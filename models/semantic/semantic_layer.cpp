@@ -7,8 +7,8 @@
 #include <sstream>
 
 #include "mapping/recording_mapper.h"
+#include "sim/core/class_colour.h"
 #include "sim/core/number_text.h"
-#include "sim/scene/drawing/top_view.h"
 
 namespace millimap::models {
 namespace {
