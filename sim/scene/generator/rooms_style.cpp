@@ -91,7 +91,9 @@ RoomsBuilding DrawRoomsBuilding(uint64_t seed) {
   const int half = b.outer_wall_cm / 2;
   b.interior = {half, half, outer_width - (b.outer_wall_cm - half),
                 outer_depth - (b.outer_wall_cm - half)};
-  b.corridor_cm = DrawCm(rng, 100, 140, 10);
+  // Centre lines 140-170 cm apart: at least 1200 mm unobstructed between 13-17 cm walls (UK
+  // Approved Document M vol. 2, 2015, para 3.14), which a robot keeping 0.35 m clearance drives.
+  b.corridor_cm = DrawCm(rng, 140, 170, 10);
   b.ceiling_cm = DrawCm(rng, 250, 270, 10);
   b.p_window = rng.Uniform(0.5, 0.9);
   b.doors.p_solid = rng.Uniform(0.1, 0.5);

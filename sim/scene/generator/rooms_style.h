@@ -1,6 +1,6 @@
 #pragma once
 // The "rooms" style: a smaller block of about 200 m^2 a floor, cut into rooms and suites off a
-// narrow corridor spine that runs from end wall to end wall, with one branch corridor to a long
+// corridor spine that runs from end wall to end wall, with one branch corridor to a long
 // wall on some floors (a T) or one to each (a cross). Rooms along the corridor have their doors
 // on it; deeper plots are split into suites whose inner rooms open off the outer ones. Stud or
 // block walls, wood doors, single rooms' windows (some of them full-height French windows),
@@ -22,7 +22,7 @@ namespace millimap {
 struct RoomsBuilding {
   int outer_wall_cm = 25;  // cavity_block_wall
   CmRect interior;         // the outer wall's centre line
-  int corridor_cm = 120;   // corridor width
+  int corridor_cm = 150;   // corridor width between wall centre lines
   int ceiling_cm = 260;
   double p_window = 0.7;  // probability that a room with an outer wall gets a window
   DoorStyle doors;
