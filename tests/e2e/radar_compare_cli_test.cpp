@@ -5,11 +5,11 @@
 
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 #include "sim/core/image_io.h"
 #include "tests/e2e/cli_runner.h"
+#include "tests/support/test_folder.h"
 
 namespace millimap {
 namespace {
@@ -17,20 +17,18 @@ namespace {
 namespace fs = std::filesystem;
 using testing::RunMillimap;
 
-std::string TempDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() /
-                       ("millimap_compare_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  return dir.string();
-}
-
 // The bundled radar YAML with the range CFAR's threshold set to `threshold_ti` (Q9 log2).
 std::string RadarWithThreshold(const std::string& dir, int threshold_ti) {
   std::ifstream in(std::string(MILLIMAP_SOURCE_DIR) + "/configs/radar/awr1443.yaml");
   std::stringstream text;
   text << in.rdbuf();
-  const std::string yaml = std::regex_replace(text.str(), std::regex("threshold_ti: 768"),
-                                              "threshold_ti: " + std::to_string(threshold_ti));
+  std::string yaml = text.str();
+  const std::string bundled = "threshold_ti: 768";
+  const size_t at = yaml.find(bundled);
+  EXPECT_NE(at, std::string::npos) << "the bundled radar YAML has no '" << bundled << "'";
+  if (at != std::string::npos) {
+    yaml.replace(at, bundled.size(), "threshold_ti: " + std::to_string(threshold_ti));
+  }
   const std::string path = dir + "/radar_" + std::to_string(threshold_ti) + ".yaml";
   std::ofstream(path) << yaml;
   return path;
@@ -43,7 +41,7 @@ std::string Simulate(const std::string& radar, const std::string& out) {
 }
 
 TEST(RadarCompareCli, DifferentCfarThresholdsDifferAndARunMatchesItself) {
-  const std::string dir = TempDir("cfar");
+  const std::string dir = testing::TestFolder("cfar");
   fs::create_directories(dir);
   const std::string low = dir + "/low", high = dir + "/high";
   auto r = RunMillimap(Simulate(RadarWithThreshold(dir, 768), low));  // 9 dB

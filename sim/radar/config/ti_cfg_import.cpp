@@ -21,8 +21,8 @@ double Number(const Line& line, size_t i) {
   char* end = nullptr;
   const double value = std::strtod(text.c_str(), &end);
   if (end == text.c_str() || *end != '\0' || !std::isfinite(value)) {
-    ThrowInputError(line.where, "value " + std::to_string(i + 1) + " '" + text +
-                                    "' is not a number");
+    ThrowInputError(line.where,
+                    "value " + std::to_string(i + 1) + " '" + text + "' is not a number");
   }
   return value;
 }
@@ -42,8 +42,8 @@ void RequireCount(const Line& line, std::initializer_list<size_t> counts) {
     if (line.values.size() == c) return;
     expected += (expected.empty() ? "" : " or ") + std::to_string(c);
   }
-  ThrowInputError(line.where, "expected " + expected + " values, got " +
-                                  std::to_string(line.values.size()));
+  ThrowInputError(line.where,
+                  "expected " + expected + " values, got " + std::to_string(line.values.size()));
 }
 
 void ReadCfar(const Line& line, RadarConfig* config) {
@@ -56,8 +56,8 @@ void ReadCfar(const Line& line, RadarConfig* config) {
   CfarConfig& c = direction == 0 ? config->cfar_range : config->cfar_doppler;
   const int mode = Integer(line, o + 1);
   if (mode < 0 || mode > 2) {
-    ThrowInputError(line.where, "averageMode " + std::to_string(mode) +
-                                    " is unknown (0 CA, 1 CAGO, 2 CASO)");
+    ThrowInputError(line.where,
+                    "averageMode " + std::to_string(mode) + " is unknown (0 CA, 1 CAGO, 2 CASO)");
   }
   c.enabled = true;
   c.mode = static_cast<CfarMode>(mode);
@@ -68,11 +68,25 @@ void ReadCfar(const Line& line, RadarConfig* config) {
   c.threshold_ti = Number(line, o + 6);
 }
 
+// profileCfg's hpfCornerFreq code (0..3) as the corner in kHz (TI mmwavelink rlProfileCfg_t:
+// HPF1 175, 235, 350, 700 kHz; HPF2 350, 700, 1400, 2800 kHz).
+double HighPassCorner(const Line& line, size_t i, std::initializer_list<double> corners_khz) {
+  const int code = Integer(line, i);
+  if (code < 0 || code >= static_cast<int>(corners_khz.size())) {
+    ThrowInputError(line.where, "value " + std::to_string(i + 1) + " (hpfCornerFreq" +
+                                    (i == 11 ? "1" : "2") + ") must be 0, 1, 2 or 3, got " +
+                                    line.values[i]);
+  }
+  return corners_khz.begin()[code];
+}
+
 }  // namespace
 
 TiCfgImport ImportTiCfgText(const std::string& text, const std::string& name) {
   TiCfgImport result;
   RadarConfig& config = result.config;
+  // A Doppler-direction CFAR pass runs only where a cfarCfg line with procDirection 1 asks.
+  config.cfar_doppler.enabled = false;
   std::map<int, int> chirp_tx;  // chirp index -> TX index
   int chirp_start = -1, chirp_end = -1;
   std::string where_frame;
@@ -96,6 +110,8 @@ TiCfgImport ImportTiCfgText(const std::string& text, const std::string& name) {
       p.slope_mhz_per_us = Number(line, 7);
       p.adc_samples = Integer(line, 9);
       p.sample_rate_ksps = Number(line, 10);
+      p.hpf1_corner_khz = HighPassCorner(line, 11, {175, 235, 350, 700});
+      p.hpf2_corner_khz = HighPassCorner(line, 12, {350, 700, 1400, 2800});
       p.rx_gain_db = Number(line, 13);
     } else if (command == "chirpCfg") {
       RequireCount(line, {8});
@@ -129,13 +145,16 @@ TiCfgImport ImportTiCfgText(const std::string& text, const std::string& name) {
       const size_t o = line.values.size() - 5;
       config.processing.peak_grouping_range = Integer(line, o + 1) != 0;
       config.processing.peak_grouping_doppler = Integer(line, o + 2) != 0;
-      config.processing.peak_grouping = Integer(line, o) != 0 &&
+      config.processing.peak_grouping =
+          Integer(line, o) != 0 &&
           (config.processing.peak_grouping_range || config.processing.peak_grouping_doppler);
     } else if (command == "multiObjBeamForming") {
       RequireCount(line, {2, 3});
       const size_t o = line.values.size() - 2;
-      if (Integer(line, o) != 0) config.processing.multi_peak_fraction = Number(line, o + 1);
-      else config.processing.multi_peak_fraction = 1.0;  // off: the strongest peak only
+      if (Integer(line, o) != 0)
+        config.processing.multi_peak_fraction = Number(line, o + 1);
+      else
+        config.processing.multi_peak_fraction = 1.0;  // off: the strongest peak only
     } else {
       result.ignored_commands.push_back("line " + std::to_string(number) + ": " + command);
     }
@@ -150,7 +169,8 @@ TiCfgImport ImportTiCfgText(const std::string& text, const std::string& name) {
     }
   }
   std::string error;
-  if (!config.IsValid(&error)) ThrowInputError(name, "the imported configuration is invalid: " + error);
+  if (!config.IsValid(&error))
+    ThrowInputError(name, "the imported configuration is invalid: " + error);
   return result;
 }
 
@@ -174,8 +194,8 @@ TiVisualizerFigures ComputeTiVisualizerFigures(const RadarConfig& config) {
   f.max_range_m = ceil_to(end, 0.01) - 0.01;
   const double f0 = config.profile.start_frequency_ghz * 1e9;
   f.max_velocity_mps = floor_to(c / (4.0 * f0 * config.NumTx() * config.ChirpTime()), 0.01);
-  f.velocity_resolution_mps =
-      ceil_to(2.0 * c / (4.0 * f0 * config.NumTx() * config.ChirpTime()) / config.frame.loops, 0.01);
+  f.velocity_resolution_mps = ceil_to(
+      2.0 * c / (4.0 * f0 * config.NumTx() * config.ChirpTime()) / config.frame.loops, 0.01);
   return f;
 }
 
