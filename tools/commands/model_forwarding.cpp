@@ -31,6 +31,13 @@ std::string ProgramBeside(const std::string& name) {
                            "); build it with `cmake --build build --target " + name + "`");
 }
 
+// Descriptions of the groups that only model commands add to (as millimap-models words them).
+std::string GroupDescription(const std::string& group) {
+  if (group == "classify") return "Surface classifier: train, evaluate, map";
+  if (group == "experiment") return "Experiments of the paper, end to end";
+  return "";
+}
+
 }  // namespace
 
 const std::vector<ModelCommand>& ModelCommands() {
@@ -41,6 +48,15 @@ const std::vector<ModelCommand>& ModelCommands() {
       {{"reconstruct"}, "Reconstruct a run's dense map from its radar with a trained model"},
       {{"bench", "reconstruct"}, "Inference ms per patch (1 and 2 cores)"},
       {{"experiment", "reconstruction"}, "The paper's reconstruction tables in our setting"},
+      {{"classify", "train"},
+       "Train a surface classifier on survey runs (grouped cross-validation by stop)"},
+      {{"classify", "eval"},
+       "Evaluate a surface classifier on survey runs (per-class F1, confusion, unknowns)"},
+      {{"classify", "map"},
+       "Classify a survey run's surfaces and draw them on a map, with a CSV beside it"},
+      {{"bench", "classify"}, "Time the surface classifier on one core: microseconds per SOI"},
+      {{"experiment", "semantic"},
+       "Surface classification table: every classifier cross-floor and cross-building"},
       {{"import", "bag"}, "A ROS 1 bag (rosbag_storage: none, bz2, lz4 chunks)", "millimap-import"},
       {{"import", "mcap"}, "A ROS 2 bag in MCAP storage (file or bag folder)", "millimap-import"},
       {{"import", "db3"}, "A ROS 2 bag in SQLite storage (file or bag folder)", "millimap-import"},
@@ -54,7 +70,7 @@ void AddModelCommandForwarding(CLI::App& app, int argc, char** argv) {
   for (const ModelCommand& command : ModelCommands()) {
     CLI::App* parent = &app;
     for (size_t i = 0; i + 1 < command.path.size(); ++i) {
-      parent = CommandGroup(*parent, command.path[i], "");
+      parent = CommandGroup(*parent, command.path[i], GroupDescription(command.path[i]));
     }
     CLI::App* placeholder = parent->add_subcommand(command.path.back(), command.description);
     // Everything after the name, --help included, is millimap-models' to parse.

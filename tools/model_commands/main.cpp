@@ -13,5 +13,10 @@ int main(int argc, char** argv) {
     AddReconstructCommand(app, context);
     AddBenchReconstructCommand(app, context);
     AddExperimentReconstructionCommand(app, context);
+    AddClassifyTrainCommand(app, context);
+    AddClassifyEvalCommand(app, context);
+    AddClassifyMapCommand(app, context);
+    AddBenchClassifyCommand(app, context);
+    AddExperimentSemanticCommand(app, context);
   });
 }

@@ -15,6 +15,11 @@ void AddTrainFeaturesCommand(CLI::App& app, CommandContext& context);
 void AddReconstructCommand(CLI::App& app, CommandContext& context);
 void AddBenchReconstructCommand(CLI::App& app, CommandContext& context);
 void AddExperimentReconstructionCommand(CLI::App& app, CommandContext& context);
+void AddClassifyTrainCommand(CLI::App& app, CommandContext& context);
+void AddClassifyEvalCommand(CLI::App& app, CommandContext& context);
+void AddClassifyMapCommand(CLI::App& app, CommandContext& context);
+void AddBenchClassifyCommand(CLI::App& app, CommandContext& context);
+void AddExperimentSemanticCommand(CLI::App& app, CommandContext& context);
 
 // The shipped reconstruction model's directory (models/pretrained/reconstruction in the data
 // folder), the default of --model.

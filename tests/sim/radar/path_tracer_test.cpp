@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -20,8 +21,11 @@ ConstructionLibrary TestLibrary() {
   Construction plate{"smooth_metal", SemanticClass::kOther, {{"metal", 0.002}}, {}, 0.0};
   Construction rough{"rough_concrete", SemanticClass::kWall, {{"concrete", 0.2}}, {}, 0.001};
   Construction smooth{"smooth_concrete", SemanticClass::kWall, {{"concrete", 0.2}}, {}, 0.0};
-  Construction stud{"stud_wall", SemanticClass::kWall,
-                    {{"plasterboard", 0.0125}, {"air", 0.075}, {"plasterboard", 0.0125}}, {}, 0.0};
+  Construction stud{"stud_wall",
+                    SemanticClass::kWall,
+                    {{"plasterboard", 0.0125}, {"air", 0.075}, {"plasterboard", 0.0125}},
+                    {},
+                    0.0};
   for (const Construction& c : {plate, rough, smooth, stud}) library.Add(c);
   return library;
 }
@@ -36,7 +40,8 @@ PathTracerOptions Options() {
 const RadarPath* Strongest(const std::vector<RadarPath>& paths, int bounces) {
   const RadarPath* best = nullptr;
   for (const RadarPath& p : paths) {
-    if (p.bounces == bounces && (best == nullptr || std::abs(p.gain) > std::abs(best->gain))) best = &p;
+    if (p.bounces == bounces && (best == nullptr || std::abs(p.gain) > std::abs(best->gain)))
+      best = &p;
   }
   return best;
 }
@@ -73,7 +78,8 @@ TEST(RadarPathTracer, FlatPlateAtNormalIncidenceFollowsTheImageMethod) {
   ASSERT_NE(echo, nullptr);
   const double gamma = std::abs(Coefficients("smooth_metal", 0.0).reflection);
   EXPECT_NEAR(echo->length_m, 6.0, 0.005);
-  EXPECT_NEAR(std::abs(echo->gain), gamma * kLambda / (4 * M_PI * 6.0), 1e-3 * kLambda / (4 * M_PI * 6.0));
+  EXPECT_NEAR(std::abs(echo->gain), gamma * kLambda / (4 * M_PI * 6.0),
+              1e-3 * kLambda / (4 * M_PI * 6.0));
   EXPECT_NEAR(echo->arrival.x(), 1.0, 1e-3);
   // Exactly one coherent single-bounce path survives the reception-sphere de-duplication.
   int single = 0;
@@ -136,19 +142,22 @@ TEST(RadarPathTracer, DiffusePowerMatchesTheLobeIntegral) {
       const double el = (-80 + 160 * (j + 0.5) / n) * M_PI / 180;
       const double d_el = 160.0 / n * M_PI / 180;
       const double d_omega = d_el * d_el * std::cos(el);
-      const Eigen::Vector3d dir(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+      const Eigen::Vector3d dir(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az),
+                                std::sin(el));
       const double cos_i = dir.x();
       const double d = R / cos_i;
       const double theta = std::acos(cos_i);
       const auto te = ConstructionCoefficients(c, kFrequency, theta, Polarization::kTE).reflection;
       const auto tm = ConstructionCoefficients(c, kFrequency, theta, Polarization::kTM).reflection;
       const Eigen::Vector3d s = dir.cross(Eigen::Vector3d(-1, 0, 0));
-      const double share = s.norm() < 1e-9 ? 1.0 : std::pow(Eigen::Vector3d(0, 0, 1).dot(s.normalized()), 2);
+      const double share =
+          s.norm() < 1e-9 ? 1.0 : std::pow(Eigen::Vector3d(0, 0, 1).dot(s.normalized()), 2);
       const double r2 = std::norm(share * te + (1 - share) * tm);
       const double rho = RoughnessSpecularFactor(c.roughness_rms_m, kFrequency, theta);
       const double cos_psi = 2 * cos_i * cos_i - 1;  // psi = 2 delta
       const double lobe = (4 + 1) / (4 * M_PI) * std::pow(0.5 * (1 + cos_psi), 4);
-      expected += kLambda * kLambda * r2 * (1 - rho * rho) * lobe * d_omega / std::pow(4 * M_PI * d, 2);
+      expected +=
+          kLambda * kLambda * r2 * (1 - rho * rho) * lobe * d_omega / std::pow(4 * M_PI * d, 2);
     }
   }
   EXPECT_NEAR(total / expected, 1.0, 0.03);
@@ -172,7 +181,8 @@ TEST(RadarPathTracer, CorridorGivesMultibounceGhostsBehindTheWalls) {
   for (const RadarPath& p : paths) {
     if (p.bounces < 2) continue;
     const Eigen::Vector3d apparent = pose * (0.5 * p.length_m * p.arrival);
-    RayHit first = scene->Intersect({Eigen::Vector3f::Zero(), (pose.linear() * p.arrival).cast<float>()});
+    RayHit first =
+        scene->Intersect({Eigen::Vector3f::Zero(), (pose.linear() * p.arrival).cast<float>()});
     ASSERT_TRUE(first.hit);
     EXPECT_GT(apparent.norm(), first.distance - 1e-3) << p.ToString();
     ghosts_behind += apparent.norm() > first.distance + 0.3;
@@ -203,6 +213,60 @@ TEST(RadarPathTracer, TransmissionThroughStudWallReachesThePlateBehind) {
     EXPECT_EQ(p.last_class, SemanticClass::kOther);
   }
   EXPECT_EQ(found, 1);
+}
+
+TEST(RadarPathTracer, DiffuseTargetBehindAGlassPaneComesBackThroughIt) {
+  // A rough concrete wall 4 m ahead, seen through a 6 mm glass pane at 2 m (a 4 m x 4 m sheet
+  // for the diffuse returns of the wall, which reach the sensor only through it). A diffuse
+  // return of the wall leaves along the launch ray and comes back along the same line, so it
+  // crosses the pane twice at one angle theta and one share te of the (vertical) field across
+  // the plane of incidence, so its power is |T|^4 of the same return without the pane, with
+  // T = te T_TE(theta) + (1 - te) T_TM(theta): |T|^2 each way.
+  ConstructionLibrary library = TestLibrary();
+  library.Add({"glass_6mm", SemanticClass::kGlass, {{"glass", 0.006}}, {}, 0.0});
+  const Construction& glass = *library.Find("glass_6mm");
+  TriangleMesh wall, behind_pane;
+  AddBox({4, -3, -3}, {4.2f, 3, 3}, "rough_concrete", "wall", SemanticClass::kWall, &wall);
+  behind_pane = wall;
+  AddBox({2, -2, -2}, {2.006f, 2, 2}, "glass_6mm", "pane", SemanticClass::kGlass, &behind_pane);
+  PathTracerOptions options = Options();
+  options.specular = false;
+  auto diffuse_of_wall = [&](const TriangleMesh& mesh) {
+    const auto scene = EmbreeScene::Create(mesh);
+    const RadarPathTracer tracer(*scene, library, kFrequency, options);
+    std::vector<RadarPath> out;
+    for (const RadarPath& p :
+         tracer.Trace(Eigen::Isometry3d::Identity(), Eigen::Vector3d::Zero())) {
+      // Single-bounce returns of the wall whose line crosses the pane well inside its edges.
+      const Eigen::Vector3d& d = p.departure;
+      if (p.bounces == 1 && p.last_class == SemanticClass::kWall && std::abs(d.y() / d.x()) < 0.9 &&
+          std::abs(d.z() / d.x()) < 0.9) {
+        out.push_back(p);
+      }
+    }
+    return out;
+  };
+  const std::vector<RadarPath> free = diffuse_of_wall(wall);
+  const std::vector<RadarPath> through = diffuse_of_wall(behind_pane);
+  ASSERT_GT(through.size(), 100u);  // none came back before shadow rays crossed thin panes
+  size_t compared = 0;
+  for (const RadarPath& p : through) {
+    for (const RadarPath& q : free) {
+      if ((p.departure - q.departure).norm() > 1e-9) continue;  // its twin without the pane
+      const double theta = std::acos(std::abs(p.departure.x()));
+      const Eigen::Vector3d s = p.departure.cross(Eigen::Vector3d::UnitX());
+      const double te = s.squaredNorm() < 1e-18 ? 1.0 : s.z() * s.z() / s.squaredNorm();
+      const std::complex<double> t =
+          te * ConstructionCoefficients(glass, kFrequency, theta, Polarization::kTE).transmission +
+          (1 - te) *
+              ConstructionCoefficients(glass, kFrequency, theta, Polarization::kTM).transmission;
+      const double expected = std::norm(t) * std::norm(t);
+      EXPECT_NEAR(std::norm(p.gain) / std::norm(q.gain), expected, 0.01 * expected)
+          << "theta " << theta * 180 / M_PI << " deg, te " << te;
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 100u);
 }
 
 TEST(RadarPathTracer, SlabStepGivesTheSamePathsAsFindingTheFarFace) {
@@ -242,14 +306,25 @@ TEST(RadarPathTracer, SlabStepGivesTheSamePathsAsFindingTheFarFace) {
   const std::vector<RadarPath> b = trace(searched, &without);
   EXPECT_LT(with_step.rays_intersected, without.rays_intersected);
   ASSERT_EQ(a.size(), b.size());
+  // A ray through a wall reaches what lies beyond one query later without the step, so the paths
+  // come out in another order: each path of one trace has its twin in the other (the same launch,
+  // bounces and last element), the same to the float precision of Embree's hit distances.
+  std::vector<uint8_t> used(b.size(), 0);
   size_t through_stud = 0;  // paths whose last reflection is off the concrete shell
-  for (size_t i = 0; i < a.size(); ++i) {
-    // The same to the float precision of Embree's hit distances.
-    EXPECT_NEAR(a[i].length_m, b[i].length_m, 1e-5) << i;
-    EXPECT_NEAR(std::abs(a[i].gain - b[i].gain), 0.0, 1e-4 * std::abs(b[i].gain)) << i;
-    EXPECT_EQ(a[i].bounces, b[i].bounces);
-    EXPECT_EQ(a[i].last_element, b[i].last_element);
-    through_stud += a[i].last_element != 0;
+  for (const RadarPath& p : a) {
+    size_t twin = b.size();
+    for (size_t j = 0; j < b.size(); ++j) {
+      if (!used[j] && b[j].bounces == p.bounces && b[j].last_element == p.last_element &&
+          (b[j].departure - p.departure).norm() < 1e-9 &&
+          (b[j].arrival - p.arrival).norm() < 1e-4 && std::abs(b[j].length_m - p.length_m) < 1e-5) {
+        twin = j;
+        break;
+      }
+    }
+    ASSERT_LT(twin, b.size()) << "no twin for " << p.ToString();
+    used[twin] = 1;
+    EXPECT_NEAR(std::abs(p.gain - b[twin].gain), 0.0, 1e-4 * std::abs(b[twin].gain));
+    through_stud += p.last_element != 0;
   }
   EXPECT_GT(through_stud, 0u);
 }

@@ -23,7 +23,8 @@ void ExpectSame(const RadarConfig& a, const RadarConfig& b) {
 }
 
 TEST(RadarConfigLoader, BundledFileHoldsTheDefaults) {
-  const RadarConfig c = LoadRadarConfig(std::string(MILLIMAP_SOURCE_DIR) + "/configs/radar/awr1443.yaml");
+  const RadarConfig c =
+      LoadRadarConfig(std::string(MILLIMAP_SOURCE_DIR) + "/configs/radar/awr1443.yaml");
   ExpectSame(c, RadarConfig());
   EXPECT_EQ(c.profile.adc_samples, 240);
 }
@@ -45,7 +46,9 @@ TEST(RadarConfigLoader, BundledSimulationSectionHoldsTheSimulatorDefaults) {
   EXPECT_EQ(o.tracer.transmission, d.tracer.transmission);
   EXPECT_DOUBLE_EQ(o.tracer.diffuse_lobe_alpha, d.tracer.diffuse_lobe_alpha);
   EXPECT_DOUBLE_EQ(o.ghost_distance_m, d.ghost_distance_m);
+  EXPECT_DOUBLE_EQ(o.opaque_below_db, d.opaque_below_db);
   EXPECT_DOUBLE_EQ(o.min_path_snr_db, d.min_path_snr_db);
+  EXPECT_EQ(o.layered_spectra, d.layered_spectra);
 }
 
 TEST(RadarConfigLoader, SimulationSectionErrorsNameTheKey) {
@@ -57,13 +60,17 @@ TEST(RadarConfigLoader, SimulationSectionErrorsNameTheKey) {
     }
     return std::string();
   };
-  EXPECT_EQ(ParseRadarSimulatorOptions(ConfigNode::FromString("simulation:\n  min_path_snr_db: -40\n",
-                                                              "radar.yaml")).min_path_snr_db, -40);
+  EXPECT_EQ(ParseRadarSimulatorOptions(
+                ConfigNode::FromString("simulation:\n  min_path_snr_db: -40\n", "radar.yaml"))
+                .min_path_snr_db,
+            -40);
   EXPECT_EQ(error_of("simulation:\n  max_bounces: 0\n"),
             "radar.yaml:2: key 'simulation.max_bounces': expected 1 to 8");
   EXPECT_EQ(error_of("simulation:\n  min_path_snr_db: .nan\n"),
             "radar.yaml:2: key 'simulation.min_path_snr_db': expected a finite number of dB");
-  EXPECT_EQ(error_of("simulation:\n  beam_spacing_deg: 0\n").rfind("radar.yaml:2: key 'simulation.beam_spacing_deg'", 0), 0u);
+  EXPECT_EQ(error_of("simulation:\n  beam_spacing_deg: 0\n")
+                .rfind("radar.yaml:2: key 'simulation.beam_spacing_deg'", 0),
+            0u);
 }
 
 TEST(RadarConfigLoader, WriterRoundTrips) {
@@ -72,35 +79,50 @@ TEST(RadarConfigLoader, WriterRoundTrips) {
   c.frame.tx_order = {0, 1, 2};
   c.channels.tx_mask = 7;
   c.cfar_range.mode = CfarMode::kOs;
-  c.cfar_doppler.enabled = false;
+  c.cfar_doppler.enabled = true;
+  c.profile.hpf1_corner_khz = 700;
+  c.profile.hpf2_corner_khz = 2800;
+  c.if_chain.passband_fraction = 0.8;
+  c.if_chain.alias_rejection_db = 45;
+  c.antenna.azimuth_half_power_deg = 35;
+  c.antenna.elevation_half_power_deg = 11.5;
   c.antenna.tx_positions_half_wavelengths[1] = {0, -2.5, 1};
   c.sensing_radius_m = 4.5;
   const RadarConfig back = ParseRadarConfig(RadarConfigToYaml(c), "written.yaml");
   ExpectSame(back, c);
   EXPECT_EQ(back.cfar_range.mode, CfarMode::kOs);
   EXPECT_DOUBLE_EQ(back.antenna.tx_positions_half_wavelengths[1].y(), -2.5);
+  EXPECT_TRUE(back.cfar_doppler.enabled);
+  EXPECT_DOUBLE_EQ(back.profile.hpf2_corner_khz, 2800);
+  EXPECT_DOUBLE_EQ(back.if_chain.alias_rejection_db, 45);
+  EXPECT_DOUBLE_EQ(back.antenna.elevation_half_power_deg, 11.5);
 }
 
 TEST(RadarConfigLoader, ImportedCfgWritesAsLoadableYaml) {
-  const TiCfgImport imported =
-      ImportTiCfgFile(std::string(MILLIMAP_SOURCE_DIR) + "/tests/sim/radar/data/awr1443_best_range_res.cfg");
-  ExpectSame(ParseRadarConfig(RadarConfigToYaml(imported.config), "imported.yaml"), imported.config);
+  const TiCfgImport imported = ImportTiCfgFile(std::string(MILLIMAP_SOURCE_DIR) +
+                                               "/tests/sim/radar/data/awr1443_best_range_res.cfg");
+  ExpectSame(ParseRadarConfig(RadarConfigToYaml(imported.config), "imported.yaml"),
+             imported.config);
 }
 
 TEST(RadarConfigLoader, ErrorsNameFileLineAndKey) {
   EXPECT_EQ(ErrorOf("cfar_range:\n  mode: CAXX\n"),
             "radar.yaml:2: key 'cfar_range.mode': unknown CFAR mode 'CAXX'; expected CA, CAGO, "
             "CASO or OS");
-  EXPECT_EQ(ErrorOf("profile:\n  slope: 3\n").rfind("radar.yaml:2: key 'profile.slope': unknown key", 0), 0u);
+  EXPECT_EQ(
+      ErrorOf("profile:\n  slope: 3\n").rfind("radar.yaml:2: key 'profile.slope': unknown key", 0),
+      0u);
   EXPECT_EQ(ErrorOf("profile:\n  adc_samples: many\n"),
             "radar.yaml:2: key 'profile.adc_samples': expected an integer, got 'many'");
   // IsValid's findings get the line of the key they name.
   EXPECT_EQ(ErrorOf("frame:\n  loops: 16\nprofile:\n  adc_samples: 256\n")
                 .rfind("radar.yaml:4: key 'profile.adc_samples': the ADC window ends at", 0),
-            0u) << ErrorOf("frame:\n  loops: 16\nprofile:\n  adc_samples: 256\n");
-  EXPECT_EQ(ErrorOf("antenna:\n  tx_positions_half_wavelengths: [[0, 0, 0], [0, -90, 1], [0, -4, 0]]\n")
-                .rfind("radar.yaml:2: key 'antenna.tx_positions[1]': outside the board", 0),
-            0u);
+            0u)
+      << ErrorOf("frame:\n  loops: 16\nprofile:\n  adc_samples: 256\n");
+  EXPECT_EQ(
+      ErrorOf("antenna:\n  tx_positions_half_wavelengths: [[0, 0, 0], [0, -90, 1], [0, -4, 0]]\n")
+          .rfind("radar.yaml:2: key 'antenna.tx_positions[1]': outside the board", 0),
+      0u);
 }
 
 }  // namespace
