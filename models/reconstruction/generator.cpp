@@ -149,7 +149,9 @@ void InitialiseWeights(torch::nn::Module& module) {
                       child->as<nn::ConvTranspose2d>() != nullptr;
     if (!conv) continue;
     for (auto& p : child->named_parameters(/*recurse=*/false)) {
-      if (p.key() == "weight") p.value().normal_(0.0, 0.02);
+      // init::normal_ is compiled in libtorch: Tensor::normal_ inlined here trips GCC 12's
+      // -Wmaybe-uninitialized on its defaulted optional generator under the sanitizers.
+      if (p.key() == "weight") nn::init::normal_(p.value(), 0.0, 0.02);
       if (p.key() == "bias") p.value().zero_();
     }
   }
