@@ -1,7 +1,7 @@
 // `millimap bench classify [--model MODEL_DIR] [--sois 20000] [--batch 30] [--json]`: the speed
 // of a surface classifier on one core, in microseconds per SOI: one SOI at a time (as a robot
 // classifies each frame), and a stop's profiles at once (--batch). Default model: the shipped
-// CNN (models/trained/surface_cnn). The SOIs are drawn from the model's own standardisation
+// CNN (models/pretrained/surface_cnn). The SOIs are drawn from the model's own standardisation
 // statistics (seeded), so no run is needed. milliMap: 0.02 ms a frame on a netbook.
 
 #include <chrono>
@@ -13,7 +13,6 @@
 #include "sim/core/error.h"
 #include "sim/core/random.h"
 #include "tools/cli/number_checks.h"
-#include "tools/config/config_paths.h"
 #include "tools/model_commands/model_commands.h"
 
 namespace millimap::tools {
@@ -44,7 +43,7 @@ void AddBenchClassifyCommand(CLI::App& app, CommandContext& context) {
   CLI::App* cmd = bench->add_subcommand(
       "classify", "Time the surface classifier on one core: microseconds per SOI");
   struct Flags {
-    std::string model = config::DataDir() + "/models/trained/surface_cnn";
+    std::string model = DefaultSurfaceModelDir();
     int sois = 20000, batch = 30;
     bool json = false;
   };

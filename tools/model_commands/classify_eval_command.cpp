@@ -21,13 +21,13 @@ void AddClassifyEvalCommand(CLI::App& app, CommandContext& context) {
   CLI::App* cmd = classify->add_subcommand(
       "eval", "Evaluate a surface classifier on survey runs (per-class F1, confusion, unknowns)");
   struct Flags {
-    std::string model;
+    std::string model = DefaultSurfaceModelDir();
     std::vector<std::string> runs;
     int soi_width = 0;
     bool json = false;
   };
   auto flags = std::make_shared<Flags>();
-  cmd->add_option("--model", flags->model, "Model folder (classify train)")->required();
+  cmd->add_option("--model", flags->model, "Model folder (classify train; default: the shipped CNN)");
   cmd->add_option("--runs", flags->runs, "Survey Recordings")->required();
   cmd->add_option("--soi-width", flags->soi_width,
                   "SOI width, bins; must be the model's (default: the model's)")

@@ -28,11 +28,11 @@ void AddClassifyMapCommand(CLI::App& app, CommandContext& context) {
   CLI::App* cmd = classify->add_subcommand(
       "map", "Classify a survey run's surfaces and draw them on a map, with a CSV beside it");
   struct Flags {
-    std::string model, run, map, out, poses = "truth";
+    std::string model = DefaultSurfaceModelDir(), run, map, out, poses = "truth";
     int scale = 4;
   };
   auto flags = std::make_shared<Flags>();
-  cmd->add_option("--model", flags->model, "Model folder (classify train)")->required();
+  cmd->add_option("--model", flags->model, "Model folder (classify train; default: the shipped CNN)");
   cmd->add_option("--run", flags->run, "Survey Recording")->required();
   cmd->add_option("--map", flags->map, "ROS map YAML to draw on")->required();
   cmd->add_option("--out", flags->out, "Picture to write (PNG); the CSV goes beside it")

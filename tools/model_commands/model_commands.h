@@ -21,8 +21,10 @@ void AddClassifyMapCommand(CLI::App& app, CommandContext& context);
 void AddBenchClassifyCommand(CLI::App& app, CommandContext& context);
 void AddExperimentSemanticCommand(CLI::App& app, CommandContext& context);
 
-// The shipped reconstruction model's directory (models/pretrained/reconstruction in the data
-// folder), the default of --model.
+// The shipped models' directories in the data folder, the defaults of --model:
+// models/pretrained/reconstruction (reconstruct, bench reconstruct) and
+// models/pretrained/surface_cnn (classify eval and map, bench classify).
 std::string DefaultModelDir();
+std::string DefaultSurfaceModelDir();
 
 }  // namespace millimap::tools

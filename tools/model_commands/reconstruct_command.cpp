@@ -21,8 +21,6 @@
 
 namespace millimap::tools {
 
-std::string DefaultModelDir() { return config::DataDir() + "/models/pretrained/reconstruction"; }
-
 void AddReconstructCommand(CLI::App& app, CommandContext& /*context*/) {
   struct Flags {
     std::string run, model = DefaultModelDir(), out, radar_out, poses = "odom",
