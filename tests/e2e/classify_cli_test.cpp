@@ -12,6 +12,7 @@
 #include "sim/core/ros_map_io.h"
 #include "sim/recording/recording_writer.h"
 #include "tests/e2e/cli_runner.h"
+#include "tests/support/test_folder.h"
 
 namespace millimap {
 namespace {
@@ -109,6 +110,22 @@ TEST(ClassifyCli, TrainEvalMapAndBench) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_GT(testing::LastJsonObject(r.output)["us_per_soi_single"].get<double>(), 0);
   fs::remove_all(dir);
+}
+
+// The shipped CNN (models/pretrained/surface_cnn, trained on office seed 1) on the first stops
+// of a survey of an office floor it never saw.
+TEST(ClassifyCli, ShippedCnnClassifiesTheSurfacesOfAnUnseenOfficeFloor) {
+  const std::string dir = testing::TestFolder();
+  ASSERT_EQ(RunMillimap("-q scene generate --style office --floors 1 --seed 77 --out " + dir +
+                        "/b").exit_code, 0);
+  auto r = RunMillimap("-q simulate --mode survey --duration 40 --seed 5 --scene " + dir +
+                       "/b/floor_0.yaml --out " + dir + "/survey");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = RunMillimap("-q classify eval --runs " + dir + "/survey --json");  // no --model: shipped
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const Json closed = testing::LastJsonObject(r.output)["closed_set"];
+  EXPECT_GE(closed.value("samples", 0), 100) << r.output;
+  EXPECT_GE(closed.value("accuracy", 0.0), 0.8) << r.output;
 }
 
 TEST(ClassifyCli, BadInputsGetOneLineAndExit2) {

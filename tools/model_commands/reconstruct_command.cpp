@@ -32,7 +32,9 @@ void AddReconstructCommand(CLI::App& app, CommandContext& /*context*/) {
   CLI::App* cmd = app.add_subcommand(
       "reconstruct", "Reconstruct a run's dense map from its radar with a trained model");
   cmd->add_option("--run", flags->run, "Recording directory")->required();
-  cmd->add_option("--model", flags->model, "Model directory (default: the shipped model)");
+  cmd->add_option("--model", flags->model,
+                  "Model directory (default: models/pretrained/reconstruction, where a model "
+                  "would ship; none does yet)");
   cmd->add_option("--out", flags->out, "Output map YAML; the PNG image is written beside it")
       ->required();
   cmd->add_option("--radar-out", flags->radar_out, "Also write the padded radar grid here");
