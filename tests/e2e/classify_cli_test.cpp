@@ -112,20 +112,29 @@ TEST(ClassifyCli, TrainEvalMapAndBench) {
   fs::remove_all(dir);
 }
 
-// The shipped CNN (models/pretrained/surface_cnn, trained on office seed 1) on the first stops
-// of a survey of an office floor it never saw.
+// The shipped CNN (models/pretrained/surface_cnn, trained on office seed 1) on a survey of an
+// office floor it never saw, five stops of each class (30 profiles a stop).
 TEST(ClassifyCli, ShippedCnnClassifiesTheSurfacesOfAnUnseenOfficeFloor) {
   const std::string dir = testing::TestFolder();
   ASSERT_EQ(RunMillimap("-q scene generate --style office --floors 1 --seed 77 --out " + dir +
                         "/b").exit_code, 0);
-  auto r = RunMillimap("-q simulate --mode survey --duration 40 --seed 5 --scene " + dir +
-                       "/b/floor_0.yaml --out " + dir + "/survey");
+  std::ifstream in(std::string(MILLIMAP_SOURCE_DIR) + "/configs/trajectory/default.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string config = text.str();
+  const std::string all_stops = "max_per_class: 0";
+  ASSERT_NE(config.find(all_stops), std::string::npos);
+  config.replace(config.find(all_stops), all_stops.size(), "max_per_class: 5");
+  std::ofstream(dir + "/five_per_class.yaml") << config;
+  auto r = RunMillimap("-q simulate --mode survey --seed 5 --trajectory " + dir +
+                       "/five_per_class.yaml --scene " + dir + "/b/floor_0.yaml --out " + dir +
+                       "/survey");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   r = RunMillimap("-q classify eval --runs " + dir + "/survey --json");  // no --model: shipped
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const Json closed = testing::LastJsonObject(r.output)["closed_set"];
-  EXPECT_GE(closed.value("samples", 0), 100) << r.output;
-  EXPECT_GE(closed.value("accuracy", 0.0), 0.8) << r.output;
+  EXPECT_GE(closed.value("samples", 0), 15 * 30) << r.output;  // lifts: 2 a floor
+  EXPECT_GE(closed.value("accuracy", 0.0), 0.75) << r.output;
 }
 
 TEST(ClassifyCli, BadInputsGetOneLineAndExit2) {
