@@ -117,6 +117,71 @@ MapMetrics CompareStates(const cv::Mat& predicted, const cv::Mat& truth, double 
   return m;
 }
 
+std::string SurfaceMetrics::ToString() const {
+  std::ostringstream s;
+  s << "SurfaceMetrics{";
+  for (const SurfaceFScore& f : fscores) {
+    s << "tau " << f.tau_m << " m: P " << f.precision << " R " << f.recall << " F " << f.fscore
+      << "; ";
+  }
+  s << "chamfer " << chamfer_m << " m, mod_hausdorff " << mod_hausdorff_m << " m, "
+    << map_occupied << " map cells, " << observed_surface << " observed surface cells}";
+  return s.str();
+}
+
+SurfaceMetrics CompareSurfaces(const cv::Mat& predicted, const cv::Mat& truth,
+                               const cv::Mat& observed, double resolution,
+                               const std::vector<double>& taus_m) {
+  RequireInput(predicted.size() == truth.size() && observed.size() == truth.size() &&
+                   predicted.type() == CV_8UC1 && truth.type() == CV_8UC1 &&
+                   observed.type() == CV_8UC1,
+               "CompareSurfaces", "expected three CV_8UC1 state rasters of one size");
+  RequireInput(resolution > 0, "CompareSurfaces", "expected a positive resolution");
+  for (const double tau : taus_m) {
+    RequireInput(tau > 0 && std::isfinite(tau), "tau", "expected positive tolerances in metres");
+  }
+  const cv::Mat map_cells = predicted == kOccupied;
+  const cv::Mat truth_cells = truth == kOccupied;
+  const cv::Mat seen_cells = observed == kOccupied;
+  SurfaceMetrics m;
+  m.map_occupied = cv::countNonZero(map_cells);
+  m.observed_surface = cv::countNonZero(seen_cells);
+  const bool has_truth = cv::countNonZero(truth_cells) > 0;
+  // Distances in cells; an empty target leaves every distance infinite.
+  const std::vector<double> map_to_truth =
+      has_truth ? NearestDistances(map_cells, truth_cells)
+                : std::vector<double>(static_cast<size_t>(m.map_occupied),
+                                      std::numeric_limits<double>::infinity());
+  const std::vector<double> seen_to_map =
+      m.map_occupied > 0 ? NearestDistances(seen_cells, map_cells)
+                         : std::vector<double>(static_cast<size_t>(m.observed_surface),
+                                               std::numeric_limits<double>::infinity());
+  const auto share_within = [resolution](const std::vector<double>& d, double tau) {
+    if (d.empty()) return 0.0;
+    const double limit = tau / resolution + 1e-6;
+    size_t n = 0;
+    for (const double x : d) n += x <= limit ? 1 : 0;
+    return static_cast<double>(n) / static_cast<double>(d.size());
+  };
+  for (const double tau : taus_m) {
+    SurfaceFScore f;
+    f.tau_m = tau;
+    f.precision = share_within(map_to_truth, tau);
+    f.recall = share_within(seen_to_map, tau);
+    const double sum = f.precision + f.recall;
+    f.fscore = sum > 0 ? 2 * f.precision * f.recall / sum : 0.0;
+    m.fscores.push_back(f);
+  }
+  if (map_to_truth.empty() || seen_to_map.empty()) {
+    const bool both_empty = map_to_truth.empty() && seen_to_map.empty();
+    m.chamfer_m = m.mod_hausdorff_m = both_empty ? 0.0 : std::numeric_limits<double>::infinity();
+  } else {
+    m.chamfer_m = (0.5 * Mean(map_to_truth) + 0.5 * Mean(seen_to_map)) * resolution;
+    m.mod_hausdorff_m = std::max(Median(map_to_truth), Median(seen_to_map)) * resolution;
+  }
+  return m;
+}
+
 MapMetrics CompareMaps(const RosMap& predicted, const RosMap& truth, TruthCells cells) {
   cv::Mat truth_states = StatesOf(truth, "truth map");
   if (cells == TruthCells::kVisibleSurface) truth_states = VisibleSurfaceStates(truth_states);

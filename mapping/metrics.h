@@ -19,6 +19,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "sim/core/ros_map.h"
 
@@ -48,5 +49,40 @@ enum class TruthCells { kAll, kVisibleSurface };
 // (AlignStates), which throws InputError when that is impossible.
 MapMetrics CompareMaps(const RosMap& predicted, const RosMap& truth,
                        TruthCells cells = TruthCells::kAll);
+
+// Accuracy and completeness apart, as the Tanks and Temples benchmark scores reconstructions
+// (Knapitsch et al., "Tanks and Temples", ACM TOG 36(4), 2017), on cells: at a tolerance tau,
+// - precision: the share of the map's occupied cells (every one of them, wherever it lies, so
+//   ghosts behind walls count against the map) within tau of a true occupied cell;
+// - recall: the share of the observed true surface cells (mapping/visible_truth.h: what the
+//   sensor could have seen from the route) within tau of an occupied map cell;
+// - F-score: 2 P R / (P + R), 0 when both are 0.
+// Distances are between cell centres (exact Euclidean distance transform), a cell within tau
+// when its distance is at most tau: at 0.1 m cells a wall one cell off is a hit at 0.1 m, two
+// cells off is not.
+struct SurfaceFScore {
+  double tau_m = 0;
+  double precision = 0;  // 0 when the map has no occupied cell
+  double recall = 0;     // 0 when nothing was observed
+  double fscore = 0;
+};
+
+struct SurfaceMetrics {
+  std::vector<SurfaceFScore> fscores;  // one per tau, in the order asked
+  // The same two directions as distances, m: 0.5 mean NN(map -> truth) + 0.5 mean NN(observed
+  // -> map), and max(median, median). Infinite when one side is empty, 0 when both are.
+  double chamfer_m = 0;
+  double mod_hausdorff_m = 0;
+  int64_t map_occupied = 0;       // precision's denominator
+  int64_t observed_surface = 0;   // recall's denominator
+  std::string ToString() const;
+};
+
+// `predicted` and `truth`: CellState rasters of one grid (cells `resolution` m); `observed`: a
+// CellState raster of the same grid whose occupied cells are the observed true surface.
+// `taus_m`: tolerances, m, each > 0.
+SurfaceMetrics CompareSurfaces(const cv::Mat& predicted, const cv::Mat& truth,
+                               const cv::Mat& observed, double resolution,
+                               const std::vector<double>& taus_m);
 
 }  // namespace millimap::mapping

@@ -15,6 +15,7 @@
 #include <cstdlib>
 #include <limits>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace millimap::mapping {
@@ -33,15 +34,25 @@ inline GridCell CellOf(const Eigen::Vector2d& point) {
 }
 
 // Calls visit(x, y) for each cell from the cell of `start` to the cell of `end` (both in cell
-// units), in order, both included. Header-only so the grid's inner loop inlines.
+// units), in order, both included. A visitor that returns bool stops the walk by returning
+// false (a ray cast that ends at the first solid cell). Header-only so the grid's inner loop
+// inlines.
 template <typename Visitor>
 inline void VisitRayCells(const Eigen::Vector2d& start, const Eigen::Vector2d& end,
                           Visitor&& visit) {
+  const auto keep_going = [&visit](int cx, int cy) {
+    if constexpr (std::is_same_v<std::invoke_result_t<Visitor&, int, int>, bool>) {
+      return visit(cx, cy);
+    } else {
+      visit(cx, cy);
+      return true;
+    }
+  };
   const GridCell first = CellOf(start);
   const GridCell last = CellOf(end);
   int x = first.x;
   int y = first.y;
-  visit(x, y);
+  if (!keep_going(x, y)) return;
   if (first == last) return;
   const double dx = end.x() - start.x();
   const double dy = end.y() - start.y();
@@ -81,7 +92,7 @@ inline void VisitRayCells(const Eigen::Vector2d& start, const Eigen::Vector2d& e
       t_max_y = y == last.y ? kInf : t_max_y + t_delta_y;
       steps_left -= 2;
     }
-    visit(x, y);
+    if (!keep_going(x, y)) return;
   }
 }
 

@@ -13,6 +13,10 @@ int main(int argc, char** argv) {
     AddMapCommand(app, context);
     AddDatasetCommand(app, context);
     AddEvaluateCommand(app, context);
+    AddLocalizeCommand(app, context);
+    AddStressCommand(app, context);
+    AddSuiteExportCommand(app, context);
+    AddSuiteScoreCommand(app, context);
     AddSceneGenerateCommand(app, context);
     AddSceneImportCommand(app, context);
     AddSceneRasterCommand(app, context);

@@ -28,5 +28,9 @@ void AddDatasetCommand(CLI::App& app, CommandContext& context);
 void AddRadarFrameCommand(CLI::App& app, CommandContext& context);
 void AddBenchRadarCommand(CLI::App& app, CommandContext& context);
 void AddRadarStatsCommand(CLI::App& app, CommandContext& context);
+void AddLocalizeCommand(CLI::App& app, CommandContext& context);
+void AddStressCommand(CLI::App& app, CommandContext& context);
+void AddSuiteExportCommand(CLI::App& app, CommandContext& context);
+void AddSuiteScoreCommand(CLI::App& app, CommandContext& context);
 
 }  // namespace millimap::tools

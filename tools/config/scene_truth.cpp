@@ -5,6 +5,7 @@
 #include "sim/core/config_node.h"
 #include "sim/core/error.h"
 #include "sim/core/log.h"
+#include "sim/core/semantic_class.h"
 #include "sim/recording/run_scene.h"
 #include "sim/scene/io/scene_loader.h"
 #include "tools/config/config_paths.h"
@@ -28,17 +29,47 @@ std::optional<RosMap> RasteriseRunScene(const RecordingReader& run,
   return RasteriseGroundTruth(LoadSceneMesh(*scene, library), options).occupancy;
 }
 
+namespace {
+
+// The run's scene file; InputError naming the run's `scene` key, with `hint`, otherwise.
+std::string RequireRunScene(const RecordingReader& run, const std::string& hint) {
+  const std::string where = run.directory() + "/recording.yaml: key 'scene'";
+  RequireInput(!run.header().scene.empty(), where, "the run names no scene; " + hint);
+  const std::optional<std::string> scene = RunScenePath(run);
+  RequireInput(scene.has_value(), where,
+               "scene file '" + run.header().scene + "' not found (as given, beside the run, " +
+                   "or in " + DataDir() + "); " + hint);
+  return *scene;
+}
+
+}  // namespace
+
+ScoringTruth SceneScoringTruth(const std::string& scene, double resolution, double z_min,
+                               double z_max) {
+  GroundTruthOptions options;
+  options.resolution = resolution;
+  options.band_min_z = z_min;
+  options.band_max_z = z_max;
+  const GroundTruth truth =
+      RasteriseGroundTruth(LoadSceneMesh(scene, LoadBundledConstructionLibrary()), options);
+  ScoringTruth out;
+  out.scene_path = scene;
+  out.occupancy = truth.occupancy;
+  out.glass = truth.labels == static_cast<uint8_t>(SemanticClass::kGlass);
+  return out;
+}
+
+ScoringTruth RunScoringTruth(const RecordingReader& run, double resolution, double z_min,
+                             double z_max, const std::string& hint) {
+  return SceneScoringTruth(RequireRunScene(run, hint), resolution, z_min, z_max);
+}
+
 mapping::SceneTruthFunction DatasetSceneTruth() {
   // Loaded once, shared read-only by the threads that map runs.
   auto library = std::make_shared<const ConstructionLibrary>(LoadBundledConstructionLibrary());
   return [library](const RecordingReader& run, const RosMap& grid, double z_min, double z_max) {
-    const std::string where = run.directory() + "/recording.yaml: key 'scene'";
-    RequireInput(!run.header().scene.empty(), where,
-                 "the run names no scene; give its true map with --truth or use --no-truth");
-    const std::optional<std::string> scene = RunScenePath(run);
-    RequireInput(scene.has_value(), where,
-                 "scene file '" + run.header().scene + "' not found (as given, beside the run, " +
-                     "or in " + DataDir() + "); give the true map with --truth or use --no-truth");
+    const std::optional<std::string> scene =
+        RequireRunScene(run, "give its true map with --truth or use --no-truth");
     mapping::RunTruth truth;
     // A floor plan's `level` is the floor number (scenes/README.md); other scenes are floor 0.
     const ConfigNode root = ConfigNode::LoadFile(*scene);
