@@ -116,11 +116,13 @@ TEST(ObservedRegion, LidarSeesThroughGlassRadarDoesNot) {
   const RosMap room = PartitionedRoom();
   const cv::Mat glass = PartitionGlass(room);
   const ObservedRegion lidar = ComputeObservedRegion(room, glass, kRoute, AllRound(true));
-  // Through the pane: the faces of both halves, but the pane itself is no surface to see.
+  // Through the pane, but the pane itself is no surface to see.
   EXPECT_EQ(SeenIn(lidar, cv::Rect(10, 1, 1, 10)), 0);
   EXPECT_EQ(SeenIn(lidar, cv::Rect(20, 1, 1, 10)), 10);
-  EXPECT_EQ(lidar.seen_surface, 56);
-  EXPECT_EQ(lidar.all_surface, 56);
+  // Both halves' 28 faces each, and the two cells of the outer wall at the pane's ends (rows 0
+  // and 11 of column 10), seen along the pane.
+  EXPECT_EQ(lidar.seen_surface, 58);
+  EXPECT_EQ(lidar.all_surface, 58);
   const ObservedRegion radar = ComputeObservedRegion(room, glass, kRoute, AllRound(false));
   EXPECT_EQ(SeenIn(radar, cv::Rect(10, 1, 1, 10)), 10);
   EXPECT_EQ(SeenIn(radar, cv::Rect(11, 0, 10, 12)), 0);
