@@ -23,7 +23,8 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(embree 3 REQUIRED)
 find_package(TBB REQUIRED)
 # imgcodecs: only the tests link it, as an independent reader of the PNGs we write with libpng.
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+# ml: the surface classifier's baselines (models/semantic).
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs ml)
 find_package(PNG REQUIRED)
 find_package(assimp REQUIRED)
 find_package(yaml-cpp REQUIRED)
@@ -33,6 +34,12 @@ find_package(spdlog REQUIRED)
 find_package(Threads REQUIRED)
 find_package(Torch REQUIRED)
 find_package(octomap REQUIRED)
+# Real recordings: ROS 1 bags (Debian's rosbag_storage), MCAP chunks (zstd, lz4), ROS 2 .db3.
+find_package(Ros1Bag REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
+pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
+find_package(SQLite3 REQUIRED)
 
 add_subdirectory(sim)
 add_subdirectory(mapping)

@@ -61,7 +61,8 @@ cv::Mat Pad(const cv::Mat& states, const Padding& p) {
 Json MetricsJson(const MapMetrics& m) {
   return {{"iou_occupied", m.iou_occupied}, {"iou_free", m.iou_free},
           {"miou", m.miou},                 {"l1", m.l1},
-          {"chamfer_m", m.chamfer_m},       {"mod_hausdorff_m", m.mod_hausdorff_m},
+          {"l1_dm", m.l1_dm},               {"chamfer_m", m.chamfer_m},
+          {"mod_hausdorff_m", m.mod_hausdorff_m},
           {"cells_compared", m.cells_compared}};
 }
 

@@ -8,6 +8,7 @@
 //                               frames written), pose counts
 //   <dir>/poses_truth.txt       "time x y z qx qy qz qw" per line (TUM trajectory format)
 //   <dir>/poses_odom.txt        same, the drifting odometry estimate
+//   <dir>/imu.txt               optional: "time wx wy wz ax ay az" per line (body frame)
 //   <dir>/radar/index.txt       "time records" per line, line i describes radar/<i>.bin
 //   <dir>/radar/000000.bin      float32 little-endian records, fields in header order
 //                               (KITTI velodyne style: no header, record count = size / 4 / fields)
@@ -34,10 +35,15 @@ struct RadarPoint {
   float velocity = 0;         // radial velocity, m/s, positive moving away from the sensor
   float snr_db = 0;           // detection signal-to-noise ratio, dB
   // Sim-only labels.
-  bool is_ghost = false;  // true when no surface exists at the point (multipath ghost)
+  bool is_ghost = false;  // multipath ghost: most of its cell's power came over paths of two or
+                          // more bounces (the primary label, from the paths)
   int bounces = 1;        // surface interactions on the path (1 = direct echo)
   uint32_t element = 0;   // element index of the last surface touched (< 2^24, see below)
   SemanticClass semantic_class = SemanticClass::kOther;  // class of the last surface touched
+  // Geometric ghost label (a map's view, as papers on real data use it): the line of sight
+  // crosses an opaque vertical surface first, or no vertical surface lies within the ghost
+  // distance (sim/radar/geometric_ghost_label.h).
+  bool is_geometric_ghost = false;
 
   bool operator==(const RadarPoint& o) const;
   std::string ToString() const;
@@ -85,6 +91,14 @@ struct PoseStamped {
   std::string ToString() const;
 };
 
+// One inertial measurement in the body frame (REP-103 axes), as real rigs record it.
+struct ImuSample {
+  double t = 0;                   // s
+  double wx = 0, wy = 0, wz = 0;  // angular velocity, rad/s (wz: yaw rate, + counter-clockwise)
+  double ax = 0, ay = 0, az = 0;  // linear acceleration, m/s^2 (gravity included, as IMUs report)
+  bool operator==(const ImuSample& o) const;
+};
+
 // One float32 field of a stream's records.
 struct FieldSpec {
   std::string name;              // e.g. "x"
@@ -97,7 +111,7 @@ struct FieldSpec {
 
 // The record layouts this project writes.
 const std::vector<FieldSpec>& RadarFields();    // x y z velocity snr_db is_ghost bounces element
-                                                // class (class = SemanticClass value)
+                                                // class ghost_geometric (class = SemanticClass)
 const std::vector<FieldSpec>& LidarFields();    // x y z intensity ring (ring -1 = unknown)
 const std::vector<FieldSpec>& ProfileFields();  // value (unit from StreamInfo::unit)
 
@@ -121,10 +135,11 @@ struct RecordingHeader {
   double smoke_extinction_per_m = 0;  // optical extinction alpha of smoke, 1/m (0 = clear)
   std::string smoke;                  // free description of the smoke field, e.g. "uniform"
   std::string mode;                   // trajectory mode: "robot", "handheld", "survey", ...
-  std::string source;                 // "millimap simulate", "kitti import", "csv import"
+  std::string source;  // "millimap simulate", "kitti import", "ros1 bag import FILE", ...
   StreamInfo radar, lidar, profiles;
   size_t poses_truth = 0;  // lines in poses_truth.txt
   size_t poses_odom = 0;   // lines in poses_odom.txt
+  size_t imu = 0;          // lines in imu.txt (0: no IMU, no file)
   bool complete = false;   // false while writing or after an interrupted run
 
   std::string ToString() const;
@@ -134,6 +149,7 @@ struct RecordingHeader {
 constexpr const char* kRecordingHeaderFile = "recording.yaml";
 constexpr const char* kPosesTruthFile = "poses_truth.txt";
 constexpr const char* kPosesOdomFile = "poses_odom.txt";
+constexpr const char* kImuFile = "imu.txt";
 constexpr const char* kRadarDir = "radar";
 constexpr const char* kLidarDir = "lidar";
 constexpr const char* kProfilesDir = "profiles";

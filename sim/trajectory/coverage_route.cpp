@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 #include <stdexcept>
 
 #include "sim/core/error.h"
@@ -22,12 +24,22 @@ bool CoverageOptions::IsValid(std::string* error) const {
   return true;
 }
 
-int ChooseStartCell(const GridPlanner& planner, const std::optional<Pose2D>& start) {
+int ChooseStartCell(const GridPlanner& planner, const std::optional<Pose2D>& start,
+                    const std::optional<Eigen::Vector2d>& start_near) {
   const std::string clearance = FormatNumber(planner.options().clearance_m);
   if (start) {
     const int cell = planner.CellOf({start->x, start->y});
     RequireInput(planner.Traversable(cell), "start " + start->ToString(),
                  "is not in free space with " + clearance + " m clearance");
+    return cell;
+  }
+  if (start_near) {
+    const int cell = planner.NearestTraversable(*start_near, kStartSnapM);
+    RequireInput(cell >= 0,
+                 "start near (" + FormatNumber(start_near->x()) + ", " +
+                     FormatNumber(start_near->y()) + ")",
+                 "no free space within " + FormatNumber(kStartSnapM) + " m keeps " + clearance +
+                     " m clearance");
     return cell;
   }
   // The largest connected free region; in it, the cell with the most clearance.
@@ -63,6 +75,13 @@ std::vector<Eigen::Vector2d> PlanLeg(const GridPlanner& planner, int from, int t
 
 namespace {
 
+// `value` with `digits` decimals, for messages.
+std::string Rounded(double value, int digits) {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(digits) << value;
+  return s.str();
+}
+
 // Marks the candidates within `radius` of p with a line of sight as covered.
 size_t MarkCovered(const ClearanceMap& map, const Eigen::Vector2d& p,
                    const std::vector<Eigen::Vector2d>& candidates, double radius,
@@ -85,7 +104,7 @@ CoverageRoute PlanCoverageRoute(const RosMap& map, const CoverageOptions& option
   if (!options.IsValid(&error)) ThrowInputError("CoverageOptions", error);
   const ClearanceMap clearance(map);
   const GridPlanner planner(clearance, options.planner);
-  const int start_cell = ChooseStartCell(planner, options.start);
+  const int start_cell = ChooseStartCell(planner, options.start, options.start_near);
 
   CoverageRoute route;
   route.start = options.start.value_or(Pose2D{});
@@ -140,6 +159,17 @@ CoverageRoute PlanCoverageRoute(const RosMap& map, const CoverageOptions& option
     current = cells.back();
   }
   route.covered = static_cast<size_t>(std::count(covered.begin(), covered.end(), 1));
+  route.reachable_area_m2 =
+      static_cast<double>(reachable.size()) * planner.cell_size() * planner.cell_size();
+  if (route.goals.empty()) {
+    // Every candidate is seen from the start: there is nowhere to drive to.
+    ThrowInputError("map", "the robot cannot move: the free region it fits in around (" +
+                               Rounded(route.start.x, 2) + ", " + Rounded(route.start.y, 2) +
+                               ") m is " + Rounded(route.reachable_area_m2, 1) +
+                               " m^2 (clearance " +
+                               FormatNumber(options.planner.clearance_m) +
+                               " m), all of it seen from the start; a route needs room to drive");
+  }
   route.polyline = polyline;
   route.drive = BuildDrivePath(clearance, polyline, route.start.yaw, options.planner.clearance_m,
                                options.smoothing);

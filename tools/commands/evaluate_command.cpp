@@ -122,6 +122,7 @@ void PrintTable(const mapping::MapEvaluation& e, const std::string& map_source) 
   std::printf("%-32s %10.4f\n", "IoU free (region)", e.region.iou_free);
   std::printf("%-32s %10.4f\n", "mIoU (region)", e.region.miou);
   std::printf("%-32s %10.4f\n", "L1 (0 free, 1 occ, 0.5 unk)", e.region.l1);
+  std::printf("%-32s %10.4f dm\n", "L1 distance (milliMap)", e.region.l1_dm);
   std::printf("%-32s %10.4f m\n", "Chamfer distance", e.surfaces.chamfer_m);
   std::printf("%-32s %10.4f m\n", "modified Hausdorff", e.surfaces.mod_hausdorff_m);
   std::printf("%-32s %10.4f\n", "IoU occupied (whole truth)", e.whole.iou_occupied);

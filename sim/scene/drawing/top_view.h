@@ -4,12 +4,10 @@
 
 #include <opencv2/core.hpp>
 
+#include "sim/core/class_colour.h"
 #include "sim/scene/truth/ground_truth.h"
 
 namespace millimap {
-
-// BGR colour of a class in top views.
-cv::Vec3b ClassColour(SemanticClass c);
 
 // The picture (CV_8UC3): one pixel per cell, scaled up by `pixels_per_cell` (>= 1), with the
 // legend drawn along the top. Row 0 is the top (largest y), as in the ROS map.
