@@ -31,5 +31,9 @@ void AddRadarStatsCommand(CLI::App& app, CommandContext& context);
 void AddRadarCompareCommand(CLI::App& app, CommandContext& context);
 // import bag|mcap|db3|ti-uart: built into millimap-import (tools/import_commands), not here.
 void AddImportCommands(CLI::App& app, CommandContext& context);
+void AddLocalizeCommand(CLI::App& app, CommandContext& context);
+void AddStressCommand(CLI::App& app, CommandContext& context);
+void AddSuiteExportCommand(CLI::App& app, CommandContext& context);
+void AddSuiteScoreCommand(CLI::App& app, CommandContext& context);
 
 }  // namespace millimap::tools
