@@ -3,7 +3,7 @@
 # generate an office building, simulate a robot run through its ground floor in smoke
 # (visibility 5 m), map the radar and the lidar, and evaluate both maps against the floor-plan
 # truth; then survey the floor's surfaces and draw the shipped surface classifier's classes on
-# the radar map (the semantic map). Outputs (maps as ROS YAML + PNG, the Recordings, the truth
+# the radar map (the semantic map; configs/trajectory/survey_sample.yaml). Outputs (maps as ROS YAML + PNG, the Recordings, the truth
 # raster) land in out/demo/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -28,8 +28,9 @@ echo "== radar map against the floor plan (smoke does not reach the radar)"
 $mm evaluate --map "$out/radar_map.yaml" --truth "$out/truth.yaml"
 echo "== lidar map against the floor plan (visibility 5 m)"
 $mm evaluate --map "$out/lidar_map.yaml" --truth "$out/truth.yaml"
-echo "== surfaces classified by the shipped CNN on a 30 s survey of the same floor"
-$mm simulate --mode survey --scene "$floor" --duration 30 --seed 7 --out "$out/survey"
+echo "== surfaces classified by the shipped CNN on a survey of the same floor (2 stops a class)"
+$mm simulate --trajectory configs/trajectory/survey_sample.yaml --scene "$floor" --seed 7 \
+  --out "$out/survey"
 $mm classify eval --runs "$out/survey"
 $mm classify map --run "$out/survey" --map "$out/radar_map.yaml" --out "$out/semantic_map.png"
 echo "Maps: $out/radar_map.png $out/lidar_map.png;" \
