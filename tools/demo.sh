@@ -2,9 +2,9 @@
 # Installs the dependencies, builds millimap, and runs the main job on the bundled defaults:
 # generate an office building, simulate a robot run through its ground floor in smoke
 # (visibility 5 m), map the radar and the lidar, and evaluate both maps against the floor-plan
-# truth; then survey the floor's surfaces and draw the shipped surface classifier's classes on
-# the radar map (the semantic map; configs/trajectory/survey_sample.yaml). Outputs (maps as ROS YAML + PNG, the Recordings, the truth
-# raster) land in out/demo/.
+# truth; then survey two surfaces of each class (configs/trajectory/survey_sample.yaml) and draw
+# the shipped surface classifier's classes on the radar map (the semantic map). Outputs (maps as
+# ROS YAML + PNG, the Recordings, the truth raster) land in out/demo/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 

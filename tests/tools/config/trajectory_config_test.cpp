@@ -34,6 +34,20 @@ TEST(TrajectoryConfigTest, BundledDefaultMatchesTheStructs) {
   EXPECT_EQ(c.survey_targets.max_per_class, d.survey_targets.max_per_class);
 }
 
+// The main job's survey (tools/demo.sh): the bundled defaults but for two stops a class.
+TEST(TrajectoryConfigTest, SurveySampleIsTheDefaultSurveyCappedAtTwoStopsAClass) {
+  const std::string dir = std::string(MILLIMAP_SOURCE_DIR) + "/configs/trajectory/";
+  const TrajectoryConfig sample = LoadTrajectoryConfig(dir + "survey_sample.yaml");
+  const TrajectoryConfig bundled = LoadTrajectoryConfig(dir + "default.yaml");
+  EXPECT_EQ(sample.mode, "survey");
+  EXPECT_EQ(sample.survey_targets.max_per_class, 2);
+  EXPECT_EQ(sample.survey_targets.classes, bundled.survey_targets.classes);
+  EXPECT_EQ(sample.survey.dwell_s, bundled.survey.dwell_s);
+  EXPECT_EQ(sample.survey.standoff_m, bundled.survey.standoff_m);
+  EXPECT_EQ(sample.survey_profile_rate_hz, bundled.survey_profile_rate_hz);
+  EXPECT_EQ(sample.robot.planner.clearance_m, bundled.robot.planner.clearance_m);
+}
+
 TEST(TrajectoryConfigTest, SurveyTargetsParseAndBadClassesNameTheKey) {
   const std::string path = millimap::testing::TestFolder() + "/survey.yaml";
   WriteFileAtomic(path, "survey:\n  profile_rate_hz: 5\n  targets:\n    classes: [door, glass]\n"
