@@ -118,14 +118,8 @@ TEST(ClassifyCli, ShippedCnnClassifiesTheSurfacesOfAnUnseenOfficeFloor) {
   const std::string dir = testing::TestFolder();
   ASSERT_EQ(RunMillimap("-q scene generate --style office --floors 1 --seed 77 --out " + dir +
                         "/b").exit_code, 0);
-  std::ifstream in(std::string(MILLIMAP_SOURCE_DIR) + "/configs/trajectory/default.yaml");
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string config = text.str();
-  const std::string all_stops = "max_per_class: 0";
-  ASSERT_NE(config.find(all_stops), std::string::npos);
-  config.replace(config.find(all_stops), all_stops.size(), "max_per_class: 5");
-  std::ofstream(dir + "/five_per_class.yaml") << config;
+  // Keys not given keep the bundled defaults (configs/trajectory/survey_sample.yaml does the same).
+  std::ofstream(dir + "/five_per_class.yaml") << "survey:\n  targets:\n    max_per_class: 5\n";
   auto r = RunMillimap("-q simulate --mode survey --seed 5 --trajectory " + dir +
                        "/five_per_class.yaml --scene " + dir + "/b/floor_0.yaml --out " + dir +
                        "/survey");

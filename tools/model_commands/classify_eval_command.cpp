@@ -27,7 +27,8 @@ void AddClassifyEvalCommand(CLI::App& app, CommandContext& context) {
     bool json = false;
   };
   auto flags = std::make_shared<Flags>();
-  cmd->add_option("--model", flags->model, "Model folder (classify train; default: the shipped CNN)");
+  cmd->add_option("--model", flags->model,
+                  "Model folder (classify train; default: the shipped CNN)");
   cmd->add_option("--runs", flags->runs, "Survey Recordings")->required();
   cmd->add_option("--soi-width", flags->soi_width,
                   "SOI width, bins; must be the model's (default: the model's)")

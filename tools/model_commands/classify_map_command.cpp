@@ -32,7 +32,8 @@ void AddClassifyMapCommand(CLI::App& app, CommandContext& context) {
     int scale = 4;
   };
   auto flags = std::make_shared<Flags>();
-  cmd->add_option("--model", flags->model, "Model folder (classify train; default: the shipped CNN)");
+  cmd->add_option("--model", flags->model,
+                  "Model folder (classify train; default: the shipped CNN)");
   cmd->add_option("--run", flags->run, "Survey Recording")->required();
   cmd->add_option("--map", flags->map, "ROS map YAML to draw on")->required();
   cmd->add_option("--out", flags->out, "Picture to write (PNG); the CSV goes beside it")

@@ -9,6 +9,8 @@ namespace millimap::tools {
 
 std::string DefaultModelDir() { return config::DataDir() + "/models/pretrained/reconstruction"; }
 
-std::string DefaultSurfaceModelDir() { return config::DataDir() + "/models/pretrained/surface_cnn"; }
+std::string DefaultSurfaceModelDir() {
+  return config::DataDir() + "/models/pretrained/surface_cnn";
+}
 
 }  // namespace millimap::tools
