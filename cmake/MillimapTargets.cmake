@@ -6,9 +6,12 @@ function(millimap_configure_target target)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
   if(MILLIMAP_SANITIZE)
-    # Every report is fatal (-fno-sanitize-recover=all), so a run is clean or fails.
+    # Every report is fatal (-fno-sanitize-recover=all), so a run is clean or fails. -O1 -g1
+    # (line tables, all a report's stack needs) override the build type's -O2 -g: the
+    # AddressSanitizer documentation suggests -O1, and it compiles this tree in about 60 % of
+    # the time (simulate_command.cpp: 27 s against 43 s).
     target_compile_options(${target} PRIVATE -fsanitize=address,undefined
-      -fno-sanitize-recover=all -fno-omit-frame-pointer)
+      -fno-sanitize-recover=all -fno-omit-frame-pointer -O1 -g1)
     target_link_options(${target} PRIVATE -fsanitize=address,undefined)
   endif()
 endfunction()
