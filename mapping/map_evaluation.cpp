@@ -147,6 +147,7 @@ Json EvaluationJson(const MapEvaluation& e) {
           {"iou_free", e.region.iou_free},
           {"miou", e.region.miou},
           {"l1", e.region.l1},
+          {"l1_dm", e.region.l1_dm},
           {"chamfer_m", e.surfaces.chamfer_m},
           {"mod_hausdorff_m", e.surfaces.mod_hausdorff_m},
           {"map_occupied_cells", e.surfaces.map_occupied},

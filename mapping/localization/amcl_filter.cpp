@@ -90,6 +90,7 @@ void AmclFilter::Initialize(const Pose2& mean, const Eigen::Vector3d& sigma) {
 
 bool AmclFilter::Update(const Pose2& odometry, const RangeScan& scan) {
   RequireInput(!particles_.empty(), "amcl", "Update before Initialize");
+  latest_odometry_ = odometry;
   if (has_odometry_) {
     const bool moved = std::abs(odometry.x - last_odometry_.x) > options_.update_min_d ||
                        std::abs(odometry.y - last_odometry_.y) > options_.update_min_d ||
@@ -167,6 +168,18 @@ void AmclFilter::Resample() {
   const double w = 1.0 / static_cast<double>(drawn.size());
   for (Particle& p : drawn) p.weight = w;
   particles_ = std::move(drawn);
+}
+
+Pose2 AmclFilter::Estimate() const {
+  if (!has_odometry_) return estimate_;
+  // The odometry's motion since the last update, in the body frame of that update.
+  const double dx = latest_odometry_.x - last_odometry_.x;
+  const double dy = latest_odometry_.y - last_odometry_.y;
+  const double c0 = std::cos(last_odometry_.yaw), s0 = std::sin(last_odometry_.yaw);
+  const double forward = c0 * dx + s0 * dy, left = -s0 * dx + c0 * dy;
+  const double c = std::cos(estimate_.yaw), s = std::sin(estimate_.yaw);
+  return {estimate_.x + c * forward - s * left, estimate_.y + s * forward + c * left,
+          AngleDiff(estimate_.yaw + AngleDiff(latest_odometry_.yaw, last_odometry_.yaw), 0.0)};
 }
 
 void AmclFilter::UpdateEstimate() {

@@ -65,7 +65,10 @@ class AmclFilter {
   // One scan with the odometry's body pose at its time. Returns true when the filter updated.
   bool Update(const Pose2& odometry, const RangeScan& scan);
 
-  Pose2 Estimate() const { return estimate_; }  // body pose, world frame
+  // The body pose in the world frame at the latest odometry given to Update: the last filter
+  // update's estimate carried on by the odometry since (what amcl's map-to-odom transform gives
+  // between updates).
+  Pose2 Estimate() const;
   size_t particle_count() const { return particles_.size(); }
   int updates() const { return updates_; }
   const std::vector<Particle>& particles() const { return particles_; }
@@ -80,7 +83,8 @@ class AmclFilter {
   AmclOptions options_;
   Random rng_;
   std::vector<Particle> particles_;
-  Pose2 last_odometry_;
+  Pose2 last_odometry_;    // at the last filter update
+  Pose2 latest_odometry_;  // at the latest Update call
   bool has_odometry_ = false;
   int updates_ = 0;
   double w_slow_ = 0, w_fast_ = 0;

@@ -79,8 +79,10 @@ TEST(EvaluateRunCli, GatesAndResamplingAreReported) {
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("resampled onto the truth's 0.1 m grid"), std::string::npos)
       << r.output;
+  // The lidar map is within 0.1 m of every surface it saw, but its 3 cm range noise puts some
+  // of its cells one cell off: at a tolerance below the cell size, the gate fails.
   r = RunMillimap("-q evaluate --run " + run + " --map " + dir + "/fine.yaml --json "
-                  "--min-fscore 0.999");
+                  "--tau 0.05 --min-fscore 0.999");
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_TRUE(LastJsonObject(r.output).value("resampled", false)) << r.output;
   EXPECT_NE(r.output.find("--min-fscore"), std::string::npos) << r.output;
@@ -96,9 +98,10 @@ TEST(EvaluateRunCli, RunWithoutTheSensorOrThePosesIsBadInput) {
   EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
   // The same run with its true poses taken away, as an import without ground truth has it.
   std::string header = ReadFile(run + "/recording.yaml");
-  const size_t at = header.find("poses_truth:");
+  const std::string count = "count: ";
+  const size_t at = header.find(count, header.find("truth: {file: poses_truth.txt"));
   ASSERT_NE(at, std::string::npos) << header;
-  header.replace(at, header.find('\n', at) - at, "poses_truth: 0");
+  header.replace(at, header.find(',', at) - at, count + "0");
   std::ofstream(run + "/recording.yaml") << header;
   std::ofstream(run + "/poses_truth.txt", std::ios::trunc).close();
   r = RunMillimap("evaluate --run " + run + " --sensor radar");

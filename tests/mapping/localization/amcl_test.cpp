@@ -110,10 +110,18 @@ TEST(LikelihoodField, DistancesAndScanWeights) {
   const Pose2 truth{4.0, 3.0, 0.2};
   const RangeScan scan = PerfectScan(map, truth, 60, 8.0);
   const double right = field.ScanWeight(scan, truth);
-  const double wrong = field.ScanWeight(scan, {4.4, 3.0, 0.2});
   // 30 beams (60 strided by 2), each pz ~ z_hit + z_rand / range_max at the true pose.
   EXPECT_NEAR(right, 1 + 30 * std::pow(0.95 + 0.05 / 8.0, 3), 1.5);
-  EXPECT_GT(right, 2 * wrong);
+  // The weight peaks at the truth: every pose 0.2 m or 0.1 rad off or more weighs less.
+  for (const double dx : {-0.4, -0.2, 0.0, 0.2, 0.4}) {
+    for (const double dy : {-0.4, -0.2, 0.0, 0.2, 0.4}) {
+      for (const double dyaw : {-0.1, 0.0, 0.1}) {
+        if (dx == 0 && dy == 0 && dyaw == 0) continue;
+        EXPECT_LT(field.ScanWeight(scan, {truth.x + dx, truth.y + dy, truth.yaw + dyaw}), right)
+            << dx << ", " << dy << ", " << dyaw;
+      }
+    }
+  }
 }
 
 TEST(RadarScan, NearestPointPerBeamOverTheFieldOfView) {
