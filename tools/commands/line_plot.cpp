@@ -41,7 +41,7 @@ void Range(const LinePlot& plot, bool x_axis, double* lo, double* hi) {
 
 cv::Mat DrawLinePlot(const LinePlot& plot, int width, int height) {
   cv::Mat image(height, width, CV_8UC3, cv::Scalar(255, 255, 255));
-  const int left = 70, right = 20, top = 40, bottom = 60;
+  const int left = 70, right = 20, top = 56, bottom = 60;
   const cv::Rect area(left, top, width - left - right, height - top - bottom);
   double x_lo, x_hi, y_lo, y_hi;
   Range(plot, true, &x_lo, &x_hi);
@@ -72,10 +72,10 @@ cv::Mat DrawLinePlot(const LinePlot& plot, int width, int height) {
     cv::putText(image, TickText(v), cv::Point(8, p.y + 5), kFont, 0.45, black, 1, cv::LINE_AA);
   }
   cv::rectangle(image, area, black, 1);
-  cv::putText(image, plot.title, cv::Point(left, 25), kFont, 0.6, black, 1, cv::LINE_AA);
+  cv::putText(image, plot.title, cv::Point(left, 22), kFont, 0.6, black, 1, cv::LINE_AA);
   cv::putText(image, plot.x_label, cv::Point(area.x + area.width / 2 - 60, height - 15), kFont,
               0.5, black, 1, cv::LINE_AA);
-  cv::putText(image, plot.y_label, cv::Point(8, top - 8), kFont, 0.45, black, 1, cv::LINE_AA);
+  cv::putText(image, plot.y_label, cv::Point(8, top - 12), kFont, 0.45, black, 1, cv::LINE_AA);
   // Series, clipped to the plot area, and the legend.
   cv::Mat canvas = image(area);
   for (size_t k = 0; k < plot.series.size(); ++k) {
