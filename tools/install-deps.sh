@@ -25,6 +25,7 @@ packages=(
   python3-rosbag python3-genpy      # the tests' independent writer of ROS 1 bag fixtures
   python3-sensor-msgs python3-nav-msgs python3-tf2-msgs python3-geometry-msgs python3-std-msgs
   slurm-wlm munge                   # the one-node Slurm cluster of tools/slurm-local.sh (test)
+  chromium                          # headless, the report's browser test (tests/e2e)
 )
 
 SUDO=""

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
     AddStressCommand(app, context);
     AddSuiteExportCommand(app, context);
     AddSuiteScoreCommand(app, context);
+    AddReportCommand(app, context);
     AddSceneGenerateCommand(app, context);
     AddSceneImportCommand(app, context);
     AddSceneRasterCommand(app, context);

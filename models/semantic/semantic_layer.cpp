@@ -5,10 +5,12 @@
 #include <map>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
+#include <vector>
 
 #include "mapping/recording_mapper.h"
 #include "sim/core/class_colour.h"
 #include "sim/core/number_text.h"
+#include "sim/scene/drawing/legend_strip.h"
 
 namespace millimap::models {
 namespace {
@@ -86,22 +88,15 @@ cv::Mat DrawSemanticLayer(const RosMap& map, const std::vector<SemanticSurface>&
     cv::circle(body, centre, radius, Colour(s.label), cv::FILLED, cv::LINE_AA);
     cv::circle(body, centre, radius, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
   }
-  // Legend strip along the top: the four classes and "unknown".
-  const int strip = 28;
+  // The four classes and "unknown", then the scale bar.
+  std::vector<LegendEntry> legend;
   const int entries = static_cast<int>(KnownSurfaceClasses().size()) + 1;
-  cv::Mat out(body.rows + strip, std::max(body.cols, entries * 80 + 12), CV_8UC3,
-              cv::Scalar(255, 255, 255));
-  body.copyTo(out(cv::Rect(0, strip, body.cols, body.rows)));
   for (int e = 0; e < entries; ++e) {
-    const int label = e < entries - 1 ? e : kUnknownLabel;
-    const int x = 6 + 80 * e;
-    cv::circle(out, {x + 7, 14}, 7, Colour(label), cv::FILLED, cv::LINE_AA);
     SemanticSurface named;
-    named.label = label;
-    cv::putText(out, named.ClassName(), {x + 18, 19}, cv::FONT_HERSHEY_SIMPLEX, 0.45,
-                cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+    named.label = e < entries - 1 ? e : kUnknownLabel;
+    legend.push_back({Colour(named.label), named.ClassName(), true});
   }
-  return out;
+  return WithLegendStrip(body, legend, map.resolution / scale);
 }
 
 std::string SemanticSurfacesCsv(const std::vector<SemanticSurface>& surfaces) {

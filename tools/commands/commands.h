@@ -35,5 +35,6 @@ void AddLocalizeCommand(CLI::App& app, CommandContext& context);
 void AddStressCommand(CLI::App& app, CommandContext& context);
 void AddSuiteExportCommand(CLI::App& app, CommandContext& context);
 void AddSuiteScoreCommand(CLI::App& app, CommandContext& context);
+void AddReportCommand(CLI::App& app, CommandContext& context);
 
 }  // namespace millimap::tools

@@ -9,12 +9,8 @@
 // Chamfer against visibility), the runs and maps under DIR/v_<visibility>/. Exit 1 when a gate
 // fails for the gated maps at any visibility, 2 on bad input (e.g. a negative visibility).
 
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <chrono>
 #include <cstdio>
-#include <filesystem>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -34,8 +30,8 @@
 #include "tools/commands/commands.h"
 #include "tools/commands/evaluation_gates.h"
 #include "tools/commands/line_plot.h"
-#include "tools/commands/model_forwarding.h"
 #include "tools/commands/provenance.h"
+#include "tools/commands/reconstruct_child.h"
 #include "tools/commands/scenario_runs.h"
 #include "tools/commands/scene_inputs.h"
 
@@ -55,35 +51,10 @@ struct StressRow {
   mapping::MapEvaluation evaluation;
 };
 
-// The radar map the stress test scores: the raw grid, or with a model the map that
-// `millimap reconstruct --run RUN --model MODEL --out OUT` (tools/model_commands, the
-// reconstruction issue) writes, run as a child process of millimap-models.
+// The radar map the stress test scores: the raw grid, or with a model the reconstruction.
 RosMap RadarMapToScore(const std::string& model, const std::string& run_dir, const RosMap& raw,
                        const std::string& out_yaml) {
-  if (model.empty()) return raw;
-  bool available = false;
-  for (const ModelCommand& c : ModelCommands()) available |= c.path == std::vector<std::string>{"reconstruct"};
-  if (!available) {
-    throw InputError("--model: this build has no `millimap reconstruct` command to run it with");
-  }
-  const std::string program =
-      (std::filesystem::read_symlink("/proc/self/exe").parent_path() / "millimap-models").string();
-  const pid_t child = fork();
-  if (child == 0) {
-    execl(program.c_str(), program.c_str(), "-q", "reconstruct", "--run", run_dir.c_str(),
-          "--model", model.c_str(), "--out", out_yaml.c_str(), static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  int status = 0;
-  if (child < 0 || waitpid(child, &status, 0) != child || !WIFEXITED(status)) {
-    throw std::runtime_error("stress: could not run " + program + " reconstruct");
-  }
-  if (WEXITSTATUS(status) == 2) throw InputError("--model " + model + ": reconstruct rejected it");
-  if (WEXITSTATUS(status) != 0) {
-    throw std::runtime_error("stress: " + program + " reconstruct exited " +
-                             std::to_string(WEXITSTATUS(status)));
-  }
-  return LoadRosMap(out_yaml);
+  return model.empty() ? raw : ReconstructInChild(model, run_dir, out_yaml);
 }
 
 std::string StressCsv(const std::vector<StressRow>& rows) {
