@@ -1,4 +1,4 @@
-# A short survey for the main job (tools/demo.sh): two stops of each surface class (a seeded
+# A short survey for the main job (tools/main-job.sh): two stops of each surface class (a seeded
 # subset), 30 profiles a stop. Keys not given here keep the loader's built-in defaults, which
 # are configs/trajectory/default.yaml's values (tools/config/trajectory_config.cpp).
 mode: survey

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "sim/core/image_io.h"
+#include "sim/recording/record_codec.h"
 #include "tests/e2e/cli_runner.h"
 #include "tests/support/test_folder.h"
 
@@ -82,6 +83,28 @@ TEST(ReportCli, EveryFigureLoadsInAHeadlessBrowser) {
   const cv::Mat picture = ReadImage(shot);
   EXPECT_EQ(picture.cols, 1400);
   EXPECT_EQ(picture.rows, 2400);
+}
+
+// The README's main job (tools/main-job.sh, which tools/demo.sh runs after installing and
+// building) end to end at its reduced size.
+TEST(MainJob, QuickRunEndsWithAReportOfEveryStep) {
+  const std::string dir = TestFolder();
+  const std::string bin = fs::path(MILLIMAP_BINARY).parent_path().string();
+  const testing::CliResult r = RunShell("MILLIMAP_BIN=" + bin + " " + MILLIMAP_SOURCE_DIR +
+                                        "/tools/main-job.sh " + dir + "/demo --quick");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("Open " + dir + "/demo/report/index.html"), std::string::npos)
+      << r.output;
+  const std::string html = ReadWholeFile(dir + "/demo/report/index.html");
+  // Truth, lidar and radar panels, the semantic map, the localisation CDFs, the stress curves.
+  size_t images = 0;
+  for (size_t at = html.find("<img "); at != std::string::npos; at = html.find("<img ", at + 1)) {
+    ++images;
+  }
+  EXPECT_EQ(images, 6u) << html;
+  for (const char* section : {"Semantic map", "Localisation on", "Smoke stress test"}) {
+    EXPECT_NE(html.find(section), std::string::npos) << section;
+  }
 }
 
 TEST(ReportCli, NothingToReportOrAMissingInputIsOneLineExitTwo) {

@@ -16,6 +16,7 @@
 
 #include <cctype>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <sstream>
@@ -50,7 +51,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr int kPanelWidth = 560;  // px: four panels fit a wide screen, two a laptop's
+constexpr int kPanelWidth = 720;  // px: a panel at most; two side by side fit a laptop's screen
 
 struct ReportFlags {
   std::string out, title = "millimap report", poses = "truth", model;
@@ -70,7 +71,17 @@ Json ReadJsonFile(const std::string& path) {
   return json;
 }
 
-// The rows of a CSV file that the commands write (no quoted cells).
+// A CSV cell for people: a number with more than 3 decimals rounded to 3, any other text as is.
+std::string CellText(const std::string& cell) {
+  char* end = nullptr;
+  const double v = std::strtod(cell.c_str(), &end);
+  const size_t dot = cell.find('.');
+  const bool long_number = !cell.empty() && end == cell.c_str() + cell.size() &&
+                           dot != std::string::npos && cell.size() - dot - 1 > 3;
+  return long_number ? Fixed(v) : cell;
+}
+
+// The rows of a CSV file that the commands write (no quoted cells), numbers as CellText.
 std::vector<std::vector<std::string>> ReadCsvCells(const std::string& path) {
   std::vector<std::vector<std::string>> rows;
   std::istringstream lines(ReadWholeFile(path));
@@ -78,7 +89,7 @@ std::vector<std::vector<std::string>> ReadCsvCells(const std::string& path) {
     if (line.empty()) continue;
     std::vector<std::string> cells;
     std::istringstream cell_stream(line);
-    for (std::string cell; std::getline(cell_stream, cell, ',');) cells.push_back(cell);
+    for (std::string cell; std::getline(cell_stream, cell, ',');) cells.push_back(CellText(cell));
     rows.push_back(cells);
   }
   RequireInput(rows.size() >= 2, path, "expected a header line and at least one row");
@@ -92,7 +103,7 @@ std::string ProvenanceText(const Json& provenance) {
   for (const Json& s : provenance.value("seeds", Json::array())) {
     seeds += (seeds.empty() ? "" : ", ") + s.dump();
   }
-  return "seeds " + (seeds.empty() ? std::string("none") : seeds) + "; millimap " +
+  return (seeds.empty() ? std::string() : "seeds " + seeds + "; ") + "millimap " +
          provenance.value("millimap_version", "?") + " (git " +
          provenance.value("git_hash", "?") + "), settings " +
          provenance.value("config_hash", "?");
@@ -205,7 +216,7 @@ void ReportWriter::SimulatedRun(const std::string& run_dir) {
                     "models/reconstruction/README.md says why).");
   }
   page_.Table(kScoreHeader, scores,
-              "Scores of run " + name + " against its floor-plan truth; coverage is the share "
+              "Scores of run " + run_dir + " against its floor-plan truth; coverage is the share "
               "of the truth's surfaces the sensor could have seen.");
 }
 
