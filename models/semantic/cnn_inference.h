@@ -4,7 +4,8 @@
 // framework's per-operator dispatch (which costs tens of microseconds on a 6-bin input, where
 // the arithmetic is about 40,000 multiply-adds). Layers as in libtorch: Conv1d with zero
 // padding (kernel - 1) / 2, bias, ELU (alpha 1); the dense layer on the channel-major flattened
-// activations; softmax. Tests check it against libtorch's forward.
+// activations; softmax. Each convolution is one Eigen matrix product over the input's shifted
+// copies (im2col), and ELU is vectorised. Tests check it against libtorch's forward.
 
 #include <vector>
 
