@@ -4,7 +4,7 @@
 
 #include <algorithm>
 
-#include "sim/scene/drawing/legend_strip.h"
+#include "sim/core/legend_strip.h"
 
 namespace millimap::mapping {
 

@@ -1,7 +1,7 @@
 #pragma once
 // The picture of an occupancy map for people (the report's panels): the map's grey levels as
 // map_saver writes them (black occupied, white free, grey unknown), scaled up with square
-// pixels, under a legend strip with a scale bar (sim/scene/drawing/legend_strip.h).
+// pixels, under a legend strip with a scale bar (sim/core/legend_strip.h).
 
 #include <opencv2/core.hpp>
 

@@ -9,8 +9,8 @@
 
 #include "mapping/recording_mapper.h"
 #include "sim/core/class_colour.h"
+#include "sim/core/legend_strip.h"
 #include "sim/core/number_text.h"
-#include "sim/scene/drawing/legend_strip.h"
 
 namespace millimap::models {
 namespace {

@@ -47,7 +47,7 @@ void PlaceSurfaces(const std::vector<PoseStamped>& poses, const Eigen::Isometry3
 
 // The map's picture (BGR, one pixel per cell times `scale`) with every placed surface as a
 // disc in its class's colour (sim/core/class_colour.h; unknown magenta), a legend and a scale
-// bar (sim/scene/drawing/legend_strip.h).
+// bar (sim/core/legend_strip.h).
 cv::Mat DrawSemanticLayer(const RosMap& map, const std::vector<SemanticSurface>& surfaces,
                           int scale = 4);
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/scene/drawing/legend_strip.h"
+#include "sim/core/legend_strip.h"
 
 namespace millimap {
 

@@ -1,4 +1,4 @@
-#include "sim/scene/drawing/legend_strip.h"
+#include "sim/core/legend_strip.h"
 
 #include <opencv2/imgproc.hpp>
 
