@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <regex>
 #include <string>
 #include <vector>
 
@@ -30,6 +29,14 @@ const std::string kCorridor = std::string(MILLIMAP_SOURCE_DIR) + "/scenes/corrid
 testing::CliResult Chromium(const std::string& what, const std::string& page) {
   return RunShell("(chromium --headless --no-sandbox --disable-gpu " + what + " file://" +
                   fs::absolute(page).string() + " 2>/dev/null)");
+}
+
+// The value of `name="..."` in an HTML tag's text, "" when absent.
+std::string Attribute(const std::string& tag, const std::string& name) {
+  const size_t at = tag.find(" " + name + "=\"");
+  if (at == std::string::npos) return "";
+  const size_t begin = at + name.size() + 3;
+  return tag.substr(begin, tag.find('"', begin) - begin);
 }
 
 TEST(ReportCli, EveryFigureLoadsInAHeadlessBrowser) {
@@ -63,13 +70,13 @@ TEST(ReportCli, EveryFigureLoadsInAHeadlessBrowser) {
   EXPECT_NE(dom.output.find("<h1>Corridor &lt;1&gt; &amp; 2</h1>"), std::string::npos)
       << "the title is escaped";
   // Each <img>: its file beside the page, and loaded by the browser (the page's script marks it).
-  const std::regex img("<img src=\"([^\"]+)\"[^>]*data-loaded=\"(yes|no)\"");
   std::vector<std::string> files;
-  for (auto it = std::sregex_iterator(dom.output.begin(), dom.output.end(), img);
-       it != std::sregex_iterator(); ++it) {
-    const std::string file = (*it)[1];
+  for (size_t at = dom.output.find("<img "); at != std::string::npos;
+       at = dom.output.find("<img ", at + 1)) {
+    const std::string tag = dom.output.substr(at, dom.output.find('>', at) - at);
+    const std::string file = Attribute(tag, "src");
     files.push_back(file);
-    EXPECT_EQ((*it)[2], "yes") << file << " did not load";
+    EXPECT_EQ(Attribute(tag, "data-loaded"), "yes") << file << " did not load";
     EXPECT_TRUE(fs::is_regular_file(dir + "/report/" + file)) << file;
   }
   // Run: truth, lidar, radar; stress curves; localisation CDFs; the other run's radar map and
