@@ -278,7 +278,10 @@ void ReportWriter::Stress(const std::string& dir) {
                   "F-score, IoU and Chamfer against visibility (" + dir + "/stress.png); " +
                       ProvenanceText(json.value("provenance", Json()))}});
   page_.Table(cells.front(), {cells.begin() + 1, cells.end()},
-              dir + "/stress.csv; the radar map is " + json.value("radar_map", "raw") + ".");
+              dir + "/stress.csv; the radar rows score " +
+                  (json.value("radar_map", "radar") == "radar" ? std::string("the raw radar grid")
+                                                               : "the reconstruction") +
+                  ".");
 }
 
 void ReportWriter::Localize(const std::string& dir) {
