@@ -16,6 +16,10 @@ foreach(f ${test_files})
 endforeach()
 list(REMOVE_DUPLICATES test_dirs)
 
+# `unit_tests` builds every test executable but the e2e one, and nothing else (the e2e tests
+# also need the programs): what `ctest -L unit` runs, e.g. under the sanitizers.
+add_custom_target(unit_tests)
+
 foreach(dir ${test_dirs})
   file(RELATIVE_PATH rel ${CMAKE_CURRENT_SOURCE_DIR} ${dir})
   string(REPLACE "/" "_" name "test_${rel}")
@@ -42,6 +46,7 @@ foreach(dir ${test_dirs})
     set(label e2e)
   else()
     set(label unit)
+    add_dependencies(unit_tests ${name})
   endif()
   millimap_configure_target(${name})
   gtest_discover_tests(${name} TEST_FILTER "-*Slow*" PROPERTIES LABELS ${label}
