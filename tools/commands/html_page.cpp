@@ -38,7 +38,6 @@ void HtmlPage::Figures(const std::vector<HtmlFigure>& row) {
   for (const HtmlFigure& f : row) {
     body_ += "<figure><img src=\"" + EscapeHtml(f.file) + "\" alt=\"" + EscapeHtml(f.caption) +
              "\"><figcaption>" + EscapeHtml(f.caption) + "</figcaption></figure>\n";
-    figure_files_.push_back(f.file);
   }
   body_ += "</div>\n";
 }

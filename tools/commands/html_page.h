@@ -30,12 +30,10 @@ class HtmlPage {
              const std::vector<std::vector<std::string>>& rows, const std::string& caption);
 
   std::string Html() const;
-  const std::vector<std::string>& figure_files() const { return figure_files_; }
 
  private:
   std::string title_;
   std::string body_;
-  std::vector<std::string> figure_files_;
 };
 
 }  // namespace millimap::tools

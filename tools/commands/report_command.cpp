@@ -16,9 +16,9 @@
 
 #include <cctype>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -73,25 +73,22 @@ Json ReadJsonFile(const std::string& path) {
 
 // A CSV cell for people: a number with more than 3 decimals rounded to 3, any other text as is.
 std::string CellText(const std::string& cell) {
-  char* end = nullptr;
-  const double v = std::strtod(cell.c_str(), &end);
+  const std::optional<double> v = ParseNumber(cell);
   const size_t dot = cell.find('.');
-  const bool long_number = !cell.empty() && end == cell.c_str() + cell.size() &&
-                           dot != std::string::npos && cell.size() - dot - 1 > 3;
-  return long_number ? Fixed(v) : cell;
+  const bool long_number = v && dot != std::string::npos && cell.size() - dot - 1 > 3;
+  return long_number ? Fixed(*v) : cell;
 }
 
 // The rows of a CSV file that the commands write (no quoted cells), numbers as CellText.
 std::vector<std::vector<std::string>> ReadCsvCells(const std::string& path) {
   std::vector<std::vector<std::string>> rows;
-  std::istringstream lines(ReadWholeFile(path));
-  for (std::string line; std::getline(lines, line);) {
-    if (line.empty()) continue;
+  ForEachLine(ReadWholeFile(path), [&rows](std::string_view line, int) {
+    if (line.empty()) return;
     std::vector<std::string> cells;
-    std::istringstream cell_stream(line);
+    std::istringstream cell_stream{std::string(line)};
     for (std::string cell; std::getline(cell_stream, cell, ',');) cells.push_back(CellText(cell));
     rows.push_back(cells);
-  }
+  });
   RequireInput(rows.size() >= 2, path, "expected a header line and at least one row");
   return rows;
 }

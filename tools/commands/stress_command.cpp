@@ -51,12 +51,6 @@ struct StressRow {
   mapping::MapEvaluation evaluation;
 };
 
-// The radar map the stress test scores: the raw grid, or with a model the reconstruction.
-RosMap RadarMapToScore(const std::string& model, const std::string& run_dir, const RosMap& raw,
-                       const std::string& out_yaml) {
-  return model.empty() ? raw : ReconstructInChild(model, run_dir, out_yaml);
-}
-
 std::string StressCsv(const std::vector<StressRow>& rows) {
   std::ostringstream csv;
   csv << "visibility_m,sensor,coverage,precision_0.1,recall_0.1,fscore_0.1,fscore_0.2,"
@@ -157,8 +151,9 @@ int RunStress(const StressFlags& f) {
     SaveRosMap(dir + "/lidar.yaml", lidar.map, "png");
     SaveRosMap(dir + "/radar.yaml", radar.map, "png");
     if (!f.model.empty()) {
+      // With a model the radar rows score `millimap reconstruct`'s map instead of the raw grid.
       const RosMap reconstructed =
-          RadarMapToScore(f.model, dir + "/run", radar.map, dir + "/reconstruction.yaml");
+          ReconstructInChild(f.model, dir + "/run", dir + "/reconstruction.yaml");
       radar.evaluation = mapping::EvaluateMap(reconstructed, truth.occupancy, radar.region);
     }
     rows.push_back({v, "lidar", lidar.evaluation});
