@@ -176,10 +176,9 @@ Pose2 AmclFilter::Estimate() const {
   const double dx = latest_odometry_.x - last_odometry_.x;
   const double dy = latest_odometry_.y - last_odometry_.y;
   const double c0 = std::cos(last_odometry_.yaw), s0 = std::sin(last_odometry_.yaw);
-  const double forward = c0 * dx + s0 * dy, left = -s0 * dx + c0 * dy;
-  const double c = std::cos(estimate_.yaw), s = std::sin(estimate_.yaw);
-  return {estimate_.x + c * forward - s * left, estimate_.y + s * forward + c * left,
-          AngleDiff(estimate_.yaw + AngleDiff(latest_odometry_.yaw, last_odometry_.yaw), 0.0)};
+  const Pose2 motion{c0 * dx + s0 * dy, -s0 * dx + c0 * dy,
+                     AngleDiff(latest_odometry_.yaw, last_odometry_.yaw)};
+  return Compose(estimate_, motion);
 }
 
 void AmclFilter::UpdateEstimate() {
