@@ -34,8 +34,9 @@ foreach(dir ${test_dirs})
   target_link_libraries(${name} PRIVATE millimap_config millimap_fixtures millimap_features
     millimap_mapping millimap_sim GTest::gtest GTest::gmock GTest::gtest_main opencv_imgcodecs)
   if(rel MATCHES "^models" AND NOT rel MATCHES "^models/features")
+    # The library's torch header, compiled once: each copy is 0.6 to 0.7 GB on disk.
     target_link_libraries(${name} PRIVATE millimap_models torch)
-    target_precompile_headers(${name} PRIVATE ${PROJECT_SOURCE_DIR}/models/internal/torch_pch.h)
+    target_precompile_headers(${name} REUSE_FROM millimap_models)
   endif()
   if(rel MATCHES "^sim/recording/import")
     target_link_libraries(${name} PRIVATE millimap_ros1_import PkgConfig::ZSTD PkgConfig::LZ4

@@ -1,3 +1,4 @@
 #pragma once
-// Precompiled header of millimap_models: the torch API is large and slow to parse.
+// Precompiled header of millimap_models, which the models tests reuse: the torch API is large
+// and slow to parse.
 #include <torch/torch.h>

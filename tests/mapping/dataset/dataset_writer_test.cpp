@@ -15,8 +15,6 @@
 #include <sstream>
 #include <string>
 
-#include <unistd.h>
-
 #include "mapping/dataset/dataset_writer.h"
 #include "mapping/dataset/manifest.h"
 #include "mapping/dataset/shard_spec.h"
@@ -24,17 +22,17 @@
 #include "sim/core/error.h"
 #include "synthetic_run.h"
 #include "tools/fixtures/box_room.h"
+#include "tests/support/test_folder.h"
 
 namespace millimap::mapping {
 namespace {
 namespace fs = std::filesystem;
 
-// Under a folder of this process: ctest runs each test as its own process, two at a time, and
-// every process writes the shared runs. The base name stays, since pair names derive from it.
+// Under the folder of this process (removed when its tests pass): ctest runs each test as its
+// own process, two at a time, and every process writes the shared runs. The base name stays,
+// since pair names derive from it.
 std::string TempDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() /
-                       ("millimap_dataset_test." + std::to_string(::getpid())) /
-                       ("millimap_dataset_test_" + name);
+  const fs::path dir = millimap::testing::ProcessTestRoot() / ("millimap_dataset_test_" + name);
   fs::remove_all(dir);
   fs::create_directories(dir.parent_path());
   return dir.string();
