@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 
 namespace millimap {
 
@@ -9,6 +10,12 @@ std::string FormatNumber(double value) {
   char buffer[64];
   const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
   return std::string(buffer, result.ptr);
+}
+
+std::string FormatFixed(double value, int decimals) {
+  char buffer[400];  // %f of the largest double has 309 digits before the point
+  std::snprintf(buffer, sizeof(buffer), "%.*f", decimals, value);
+  return buffer;
 }
 
 std::optional<double> ParseNumber(std::string_view token, bool allow_non_finite) {

@@ -1,6 +1,6 @@
 #pragma once
-// Numbers as text that read back bit-exactly: the shortest decimal that round-trips
-// (std::to_chars), and a strict parser that accepts a whole token or nothing.
+// Numbers as text: the shortest decimal that reads back bit-exactly (std::to_chars), a fixed
+// number of decimals for tables, and a strict parser that accepts a whole token or nothing.
 
 #include <optional>
 #include <string>
@@ -11,6 +11,10 @@ namespace millimap {
 
 // Shortest round-trip decimal of `value`, e.g. 0.1 -> "0.1", 1e-30 -> "1e-30".
 std::string FormatNumber(double value);
+
+// `value` rounded to `decimals` digits after the point (printf's %.*f), e.g. 0.31234, 3 ->
+// "0.312".
+std::string FormatFixed(double value, int decimals);
 
 // The number in `token` (the whole token), or nothing. Accepts nan/inf spellings only when
 // `allow_non_finite`.

@@ -24,6 +24,13 @@ TEST(NumberText, ForEachLineNumbersFromOneAndKeepsEmptyLines) {
   EXPECT_EQ(Lines("\nx"), (L{{"", 1}, {"x", 2}}));
 }
 
+TEST(NumberText, FormatFixedRoundsToTheDecimalsAsked) {
+  EXPECT_EQ(FormatFixed(0.31234, 3), "0.312");
+  EXPECT_EQ(FormatFixed(0.9996, 3), "1.000");
+  EXPECT_EQ(FormatFixed(-2.5, 0), "-2");  // round half to even, as printf
+  EXPECT_EQ(FormatFixed(1e300, 1).size(), 303u);  // 301 digits, the point and one decimal
+}
+
 TEST(NumberText, SplitWhitespaceDropsEmptyTokens) {
   const auto tokens = SplitWhitespace(" 1\t 2  x ");
   ASSERT_EQ(tokens.size(), 3u);

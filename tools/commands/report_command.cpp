@@ -59,12 +59,6 @@ struct ReportFlags {
   int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 };
 
-std::string Fixed(double v, int digits = 3) {
-  char text[64];
-  std::snprintf(text, sizeof(text), "%.*f", digits, v);
-  return text;
-}
-
 Json ReadJsonFile(const std::string& path) {
   const Json json = Json::parse(ReadWholeFile(path), nullptr, /*allow_exceptions=*/false);
   RequireInput(json.is_object(), path, "expected a JSON object");
@@ -76,7 +70,7 @@ std::string CellText(const std::string& cell) {
   const std::optional<double> v = ParseNumber(cell);
   const size_t dot = cell.find('.');
   const bool long_number = v && dot != std::string::npos && cell.size() - dot - 1 > 3;
-  return long_number ? Fixed(*v) : cell;
+  return long_number ? FormatFixed(*v, 3) : cell;
 }
 
 // The rows of a CSV file that the commands write (no quoted cells), numbers as CellText.
@@ -108,11 +102,11 @@ std::string ProvenanceText(const Json& provenance) {
 
 std::vector<std::string> ScoreRow(const std::string& name, const mapping::MapEvaluation& e) {
   return {name,
-          Fixed(e.coverage),
-          Fixed(e.FScoreAt(0.1)),
-          Fixed(e.FScoreAt(0.2)),
-          Fixed(e.region.iou_occupied),
-          Fixed(e.surfaces.chamfer_m)};
+          FormatFixed(e.coverage, 3),
+          FormatFixed(e.FScoreAt(0.1), 3),
+          FormatFixed(e.FScoreAt(0.2), 3),
+          FormatFixed(e.region.iou_occupied, 3),
+          FormatFixed(e.surfaces.chamfer_m, 3)};
 }
 
 const std::vector<std::string> kScoreHeader{"map",      "coverage",         "F-score 0.1 m",
@@ -254,8 +248,9 @@ void ReportWriter::RealRun(const std::string& run_dir) {
   std::vector<std::vector<std::string>> rows;
   for (const RadarQuantityComparison& q : c.quantities) {
     rows.push_back({q.name + (q.unit.empty() ? "" : " (" + q.unit + ")"),
-                    q.compared ? Fixed(q.sim_median) : "-", q.compared ? Fixed(q.real_median) : "-",
-                    q.compared ? Fixed(q.ks_distance) : q.missing});
+                    q.compared ? FormatFixed(q.sim_median, 3) : "-",
+                    q.compared ? FormatFixed(q.real_median, 3) : "-",
+                    q.compared ? FormatFixed(q.ks_distance, 3) : q.missing});
   }
   page_.Table({"quantity", "simulated median", "real median", "KS distance"}, rows,
               "Kolmogorov-Smirnov distance between the simulated and the real distributions "
@@ -295,10 +290,10 @@ void ReportWriter::Localize(const std::string& dir) {
                       ProvenanceText(json.value("provenance", Json()))}});
   page_.Table({"trials", "translation mean m", "median m", "orientation mean rad", "median rad"},
               {{std::to_string(json.value("trials", 0)),
-                Fixed(json.value("translation_mean_m", 0.0)),
-                Fixed(json.value("translation_median_m", 0.0)),
-                Fixed(json.value("orientation_mean_rad", 0.0)),
-                Fixed(json.value("orientation_median_rad", 0.0))}},
+                FormatFixed(json.value("translation_mean_m", 0.0), 3),
+                FormatFixed(json.value("translation_median_m", 0.0), 3),
+                FormatFixed(json.value("orientation_mean_rad", 0.0), 3),
+                FormatFixed(json.value("orientation_median_rad", 0.0), 3)}},
               dir + "/localization.json");
 }
 

@@ -19,6 +19,7 @@
 #include "sim/core/atomic_file.h"
 #include "sim/core/image_io.h"
 #include "sim/core/log.h"
+#include "sim/core/number_text.h"
 #include "tools/config/train_config.h"
 
 namespace millimap::tools {
@@ -75,9 +76,7 @@ std::vector<mapping::PatchWindow> VisitedWindows(const mapping::DatasetRun& run)
 
 std::string Number(double value, int decimals) {
   if (!std::isfinite(value)) return "inf";
-  char text[32];
-  std::snprintf(text, sizeof text, "%.*f", decimals, value);
-  return text;
+  return FormatFixed(value, decimals);
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include "sim/core/atomic_file.h"
 #include "sim/core/error.h"
 #include "sim/core/log.h"
+#include "sim/core/number_text.h"
 #include "sim/recording/recording_reader.h"
 #include "sim/scene/embree/embree_scene.h"
 #include "sim/scene/generator/building_generator.h"
@@ -116,12 +117,6 @@ struct Row {
 std::string Percent(double v) {
   char s[32];
   std::snprintf(s, sizeof s, "%.1f %%", 100 * v);
-  return s;
-}
-
-std::string Fixed(double v) {
-  char s[32];
-  std::snprintf(s, sizeof s, "%.3f", v);
   return s;
 }
 
@@ -274,12 +269,13 @@ Json RunSemanticExperiment(const SemanticExperimentOptions& options) {
         models::TrainFixedSurfaceModel(tr, ClassifierKind::kCnn, cnn_hyper, options.seed, 0.92);
     const auto a = models::EvaluateSurfaceModel(model, LoadSoiDataset(cross_floor.runs, o));
     const auto b = models::EvaluateSurfaceModel(model, LoadSoiDataset(cross_building.runs, o));
-    sweep += std::to_string(w) + "," + Fixed(a.closed_set.accuracy) + "," +
-             Fixed(a.closed_set.macro_f1) + "," + Fixed(b.closed_set.accuracy) + "," +
-             Fixed(b.closed_set.macro_f1) + "\n";
-    sweep_md += "| " + std::to_string(w) + " | " + Fixed(a.closed_set.accuracy) + " | " +
-                Fixed(a.closed_set.macro_f1) + " | " + Fixed(b.closed_set.accuracy) + " | " +
-                Fixed(b.closed_set.macro_f1) + " |\n";
+    sweep += std::to_string(w) + "," + FormatFixed(a.closed_set.accuracy, 3) + "," +
+             FormatFixed(a.closed_set.macro_f1, 3) + "," + FormatFixed(b.closed_set.accuracy, 3) +
+             "," + FormatFixed(b.closed_set.macro_f1, 3) + "\n";
+    sweep_md += "| " + std::to_string(w) + " | " + FormatFixed(a.closed_set.accuracy, 3) + " | " +
+                FormatFixed(a.closed_set.macro_f1, 3) + " | " +
+                FormatFixed(b.closed_set.accuracy, 3) + " | " +
+                FormatFixed(b.closed_set.macro_f1, 3) + " |\n";
     sweep_json.push_back({{"width", w},
                           {"cross_floor", a.closed_set.ToJson()},
                           {"cross_building", b.closed_set.ToJson()}});
@@ -306,17 +302,18 @@ Json RunSemanticExperiment(const SemanticExperimentOptions& options) {
     const char* name = models::ToString(a.kind);
     for (const Row* r : {&a, &b}) {
       const auto& e = r->evaluation;
-      csv += std::string(name) + "," + r->split + "," + Fixed(e.closed_set.accuracy) + "," +
-             Fixed(e.closed_set.macro_f1) + "," + Fixed(e.open_set.accuracy) + "," +
-             Fixed(e.known_rejected_rate) + "," + std::to_string(e.out_of_set) + "," +
-             Fixed(e.detection_rate) + "," + Fixed(r == &a ? paper.floor : paper.building) + "\n";
+      csv += std::string(name) + "," + r->split + "," + FormatFixed(e.closed_set.accuracy, 3) +
+             "," + FormatFixed(e.closed_set.macro_f1, 3) + "," +
+             FormatFixed(e.open_set.accuracy, 3) + "," + FormatFixed(e.known_rejected_rate, 3) +
+             "," + std::to_string(e.out_of_set) + "," + FormatFixed(e.detection_rate, 3) + "," +
+             FormatFixed(r == &a ? paper.floor : paper.building, 3) + "\n";
       results.push_back({{"classifier", name}, {"split", r->split}, {"evaluation", e.ToJson()}});
     }
-    table += std::string("| ") + name + " | " + Fixed(a.evaluation.closed_set.accuracy) + " | " +
-             Fixed(a.evaluation.closed_set.macro_f1) + " | " +
-             Fixed(b.evaluation.closed_set.accuracy) + " | " +
-             Fixed(b.evaluation.closed_set.macro_f1) + " | " + Fixed(paper.floor) + " / " +
-             Fixed(paper.building) + " |\n";
+    table += std::string("| ") + name + " | " + FormatFixed(a.evaluation.closed_set.accuracy, 3) +
+             " | " + FormatFixed(a.evaluation.closed_set.macro_f1, 3) + " | " +
+             FormatFixed(b.evaluation.closed_set.accuracy, 3) + " | " +
+             FormatFixed(b.evaluation.closed_set.macro_f1, 3) + " | " +
+             FormatFixed(paper.floor, 3) + " / " + FormatFixed(paper.building, 3) + " |\n";
     unknown += std::string("| ") + name + " | " + Percent(a.evaluation.known_rejected_rate) +
                " | " + Percent(a.evaluation.detection_rate) + " | " +
                Percent(b.evaluation.known_rejected_rate) + " | " +
