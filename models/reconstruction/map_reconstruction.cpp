@@ -1,5 +1,6 @@
 #include "models/reconstruction/map_reconstruction.h"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -11,19 +12,23 @@
 namespace millimap::models {
 namespace {
 
-// Every lattice tile (anchored where the trajectory's patches are) that holds a known cell.
+// Every tile of the lattice of step `step` (anchored where the trajectory's patches are) that
+// holds a known cell.
 std::vector<mapping::PatchWindow> ObservedWindows(const RosMap& radar,
-                                                  const mapping::PatchWindow& anchor) {
+                                                  const mapping::PatchWindow& anchor, int step) {
   const int size = anchor.size;
-  const auto floor_div = [size](int v) {
-    return static_cast<int>(std::floor(static_cast<double>(v) / size));
+  const auto floor_div = [step](int v) {
+    return static_cast<int>(std::floor(static_cast<double>(v) / step));
   };
-  const int first_col = floor_div(-anchor.col), last_col = floor_div(radar.width() - 1 - anchor.col);
-  const int first_row = floor_div(-anchor.row), last_row = floor_div(radar.height() - 1 - anchor.row);
+  // The first tile reaching onto the map starts up to size - 1 px before it.
+  const int first_col = floor_div(-anchor.col - size + step);
+  const int last_col = floor_div(radar.width() - 1 - anchor.col);
+  const int first_row = floor_div(-anchor.row - size + step);
+  const int last_row = floor_div(radar.height() - 1 - anchor.row);
   std::vector<mapping::PatchWindow> windows;
   for (int tr = first_row; tr <= last_row; ++tr) {
     for (int tc = first_col; tc <= last_col; ++tc) {
-      const mapping::PatchWindow w{anchor.col + tc * size, anchor.row + tr * size, size, 0.0};
+      const mapping::PatchWindow w{anchor.col + tc * step, anchor.row + tr * step, size, 0.0};
       const cv::Rect tile = cv::Rect(w.col, w.row, size, size) & cv::Rect(0, 0, radar.width(),
                                                                            radar.height());
       if (tile.empty()) continue;
@@ -47,6 +52,10 @@ PatchCover ParsePatchCover(const std::string& text, const std::string& where) {
 }
 
 bool MapReconstructionOptions::IsValid(std::string* error) const {
+  if (!(overlap >= 0 && overlap < 1)) {
+    if (error != nullptr) *error = "key 'overlap': expected a fraction in [0, 1)";
+    return false;
+  }
   if (batch < 1) {
     if (error != nullptr) *error = "key 'batch': expected at least 1";
     return false;
@@ -71,7 +80,8 @@ MapReconstruction ReconstructMap(const RosMap& radar, const std::vector<Eigen::V
   const int size = model.patch_size();
   result.visits = mapping::TrajectoryPatches(radar, positions, size);
   if (options.cover == PatchCover::kObserved) {
-    result.windows = ObservedWindows(radar, result.visits.front().window);
+    const int step = std::max(1, static_cast<int>(std::lround(size * (1.0 - options.overlap))));
+    result.windows = ObservedWindows(radar, result.visits.front().window, step);
   } else {
     std::set<std::pair<int, int>> seen;
     for (const mapping::TrajectoryPatch& visit : result.visits) {

@@ -1,8 +1,7 @@
 #pragma once
 // A whole map reconstructed from a radar map and the sensor's path (milliMap, Lu et al.
-// MobiSys 2020, section 4): patches are cut along the trajectory (mapping/trajectory_patches.h:
-// a new non-overlapping patch whenever the sensor leaves the current one), each inferred from
-// the radar patch and the trajectory channel, and the predictions stitched back
+// MobiSys 2020, section 4): patches are cut over the map (PatchCover), each inferred from the
+// radar patch and the trajectory channel, and the predictions stitched back by a vote per cell
 // (mapping/patch_stitching.h). Cells no patch covers stay unknown. Torch-free.
 
 #include <Eigen/Core>
@@ -23,14 +22,24 @@ class Progress;
 
 namespace millimap::models {
 
-// Which patches are inferred: those the trajectory visits (the paper), or every patch of the
-// same lattice that holds an observed radar cell (also the ground the radar saw from afar).
+// Which patches are inferred: those the trajectory visits (the paper; mapping/
+// trajectory_patches.h: a new non-overlapping patch whenever the sensor leaves the current
+// one), or every patch of a lattice anchored on them that holds an observed radar cell (also
+// the ground the radar saw from afar), neighbours overlapping by MapReconstructionOptions::
+// overlap.
 enum class PatchCover { kTrajectory, kObserved };
 const char* ToString(PatchCover cover);  // "trajectory", "observed"
 PatchCover ParsePatchCover(const std::string& text, const std::string& where);
 
 struct MapReconstructionOptions {
-  PatchCover cover = PatchCover::kTrajectory;
+  // Observed by default: the trajectory's tiles alone leave unknown the cells the radar saw
+  // beyond them (a 40 s office run: occupied IoU 0.12 along the path, 0.21 observed, at no
+  // overlap, against the radar grid's 0.31).
+  PatchCover cover = PatchCover::kObserved;
+  // Observed cover: the fraction of a side that neighbouring patches share; every cell is then
+  // voted on by the patches covering it (mapping/patch_stitching.h). 0.5 is the overlap of
+  // the training tiles (mapping/patches.h; milliMap: 50 %).
+  double overlap = mapping::PatchOptions{}.overlap;
   int batch = 16;  // patches per forward pass
   bool IsValid(std::string* error) const;
 };

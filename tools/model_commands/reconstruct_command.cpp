@@ -1,9 +1,11 @@
 // `millimap reconstruct`: a run's dense map from its radar (models/reconstruction/
-// map_reconstruction.h): the radar grid, patches along the trajectory, the network, stitching.
+// map_reconstruction.h): the radar grid, overlapping patches over what it saw (or along the
+// trajectory), the network, the patches' vote.
 // Works on any Recording, simulated or imported. Writes a ROS map (map.yaml + map.png).
 //
 //   millimap reconstruct --run RUN [--model MODEL_DIR] --out map.yaml [--poses odom|truth]
-//                        [--cover trajectory|observed] [--radar-out radar.yaml] [--threads N]
+//                        [--cover trajectory|observed] [--overlap F] [--radar-out radar.yaml]
+//                        [--threads N]
 
 #include <memory>
 #include <string>
@@ -23,9 +25,8 @@ namespace millimap::tools {
 
 void AddReconstructCommand(CLI::App& app, CommandContext& /*context*/) {
   struct Flags {
-    std::string run, model = DefaultModelDir(), out, radar_out, poses = "odom",
-                     cover = "trajectory";
-    double resolution = 0.1, radius = 6.0;
+    std::string run, model = DefaultModelDir(), out, radar_out, poses = "odom", cover = "observed";
+    double resolution = 0.1, radius = 6.0, overlap = models::MapReconstructionOptions{}.overlap;
     int threads = 2;
   };
   auto flags = std::make_shared<Flags>();
@@ -33,14 +34,19 @@ void AddReconstructCommand(CLI::App& app, CommandContext& /*context*/) {
       "reconstruct", "Reconstruct a run's dense map from its radar with a trained model");
   cmd->add_option("--run", flags->run, "Recording directory")->required();
   cmd->add_option("--model", flags->model,
-                  "Model directory (default: models/pretrained/reconstruction, where a model "
-                  "would ship; none does yet)");
+                  "Model directory (default: the shipped one, models/pretrained/reconstruction)");
   cmd->add_option("--out", flags->out, "Output map YAML; the PNG image is written beside it")
       ->required();
   cmd->add_option("--radar-out", flags->radar_out, "Also write the padded radar grid here");
   cmd->add_option("--poses", flags->poses, "Poses: odom (odometry, default) or truth");
-  cmd->add_option("--cover", flags->cover,
-                  "Patches: trajectory (along the path, default) or observed (every radar tile)");
+  cmd->add_option(
+      "--cover", flags->cover,
+      "Patches: observed (every tile the radar saw, default) or trajectory (along the path, "
+      "the paper's, no overlap)");
+  cmd->add_option("--overlap", flags->overlap,
+                  "Observed cover: fraction of a side neighbouring patches share, each cell "
+                  "voted on by every patch over it (default 0.5, the training tiles')")
+      ->check(Between(0, 0.95));
   cmd->add_option("--resolution", flags->resolution, "Cell size, m (default 0.1)")
       ->check(Above(0));
   cmd->add_option("--radius", flags->radius, "Radar sensing radius, m (default 6)")
@@ -57,6 +63,7 @@ void AddReconstructCommand(CLI::App& app, CommandContext& /*context*/) {
     map_options.radar_sensing_radius = flags->radius;
     models::MapReconstructionOptions options;
     options.cover = models::ParsePatchCover(flags->cover, "--cover");
+    options.overlap = flags->overlap;
     const RecordingReader reader = RecordingReader::Open(flags->run);
     Progress progress("reconstruct " + flags->run + ": radar frames", reader.num_radar_frames());
     const models::RunReconstruction result =

@@ -1,6 +1,6 @@
 // ReconstructMap: the patches along the trajectory, inferred and stitched back, give exactly
-// the model's patches where they lie and unknown elsewhere; --cover observed adds the tiles
-// the radar saw from afar.
+// the model's patches where they lie and unknown elsewhere; the observed cover adds the tiles
+// the radar saw from afar, overlapping so that each cell is voted on by several patches.
 
 #include "models/reconstruction/map_reconstruction.h"
 
@@ -8,7 +8,9 @@
 
 #include <set>
 #include <utility>
+#include <vector>
 
+#include "mapping/patch_stitching.h"
 #include "mapping/patches.h"
 #include "models/reconstruction/checkpoint.h"
 #include "models/reconstruction/generator.h"
@@ -31,7 +33,9 @@ ReconstructionModel UntrainedModel(const std::string& dir) {
 TEST(ReconstructMap, StitchesTheModelsPatchesAlongTheTrajectory) {
   const ReconstructionModel model = UntrainedModel(::millimap::testing::TestFolder());
   const mapping::DatasetRun run = tiny::TinyRun("room", 3);
-  const MapReconstruction result = ReconstructMap(run.radar, run.positions, model, {});
+  MapReconstructionOptions options;
+  options.cover = PatchCover::kTrajectory;
+  const MapReconstruction result = ReconstructMap(run.radar, run.positions, model, options);
   ASSERT_EQ(result.map.image.size(), run.radar.image.size());
   EXPECT_EQ(result.map.resolution, run.radar.resolution);
   ASSERT_FALSE(result.windows.empty());
@@ -70,12 +74,47 @@ TEST(ReconstructMap, ObservedCoverAddsTheTilesTheRadarSaw) {
   const mapping::DatasetRun run = tiny::TinyRun("room", 3);
   MapReconstructionOptions options;
   options.cover = PatchCover::kObserved;
+  options.overlap = 0;
   const MapReconstruction observed = ReconstructMap(run.radar, run.positions, model, options);
-  const MapReconstruction along = ReconstructMap(run.radar, run.positions, model, {});
+  options.cover = PatchCover::kTrajectory;
+  const MapReconstruction along = ReconstructMap(run.radar, run.positions, model, options);
   std::set<std::pair<int, int>> tiles;
   for (const auto& w : observed.windows) tiles.insert({w.col, w.row});
   for (const auto& w : along.windows) EXPECT_EQ(tiles.count({w.col, w.row}), 1u);
   EXPECT_GT(observed.windows.size(), along.windows.size());
+}
+
+// At the default overlap of one half, the windows step half a patch, so every observed radar
+// cell lies under four of them, and each map cell is their vote (mapping/patch_stitching.h).
+TEST(ReconstructMap, HalfOverlapPutsEveryObservedCellUnderFourPatches) {
+  const ReconstructionModel model = UntrainedModel(::millimap::testing::TestFolder());
+  const mapping::DatasetRun run = tiny::TinyRun("room", 3);
+  const MapReconstructionOptions options;
+  ASSERT_EQ(options.cover, PatchCover::kObserved);
+  ASSERT_EQ(options.overlap, 0.5);
+  const MapReconstruction result = ReconstructMap(run.radar, run.positions, model, options);
+  cv::Mat count(run.radar.image.size(), CV_32SC1, cv::Scalar(0));
+  std::vector<cv::Mat> radar_patches, path_patches;
+  const cv::Mat trajectory = mapping::TrajectoryRaster(run.radar, run.positions);
+  for (const mapping::PatchWindow& w : result.windows) {
+    EXPECT_EQ((w.col - result.windows.front().col) % (w.size / 2), 0);
+    EXPECT_EQ((w.row - result.windows.front().row) % (w.size / 2), 0);
+    count(cv::Rect(w.col, w.row, w.size, w.size) & cv::Rect(0, 0, count.cols, count.rows)) += 1;
+    radar_patches.push_back(mapping::CutPatch(run.radar.image, w, kUnknownPixel));
+    path_patches.push_back(mapping::CutPatch(trajectory, w, 0));
+  }
+  int observed = 0;
+  for (int y = 0; y < count.rows; ++y) {
+    for (int x = 0; x < count.cols; ++x) {
+      if (run.radar.image.at<uint8_t>(y, x) == kUnknownPixel) continue;
+      ++observed;
+      ASSERT_EQ(count.at<int32_t>(y, x), 4) << "cell " << x << ", " << y;
+    }
+  }
+  EXPECT_GT(observed, 0);
+  const cv::Mat voted = mapping::StitchPatches(run.radar.image.size(), result.windows,
+                                               model.Reconstruct(radar_patches, path_patches));
+  EXPECT_EQ(cv::countNonZero(voted != result.map.image), 0);
 }
 
 }  // namespace
