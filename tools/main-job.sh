@@ -3,7 +3,7 @@
 # office building; simulate a robot run through its ground floor in smoke (visibility 5 m) and a
 # clear-air survey of two surfaces of each class (configs/trajectory/survey_sample.yaml); map the
 # radar and the lidar and score both over the region each could see; reconstruct with the
-# shipped model when one ships; classify the surveyed surfaces with the shipped CNN onto the
+# shipped model; classify the surveyed surfaces with the shipped CNN onto the
 # radar map; localise (amcl) on the radar map; run a smoke stress test; and write one HTML report.
 # Usage: tools/main-job.sh [OUT_DIR] [--quick]   (default out/demo; --quick: shorter runs, for
 # the e2e test). MILLIMAP_BIN names the folder of millimap (default build/tools).
@@ -52,7 +52,7 @@ if [ -f "$model/model.yaml" ]; then
   $mm evaluate --run "$out/run" --sensor radar --map "$out/reconstruction.yaml"
   model_flag=(--model "$model")
 else
-  echo "== no reconstruction model ships (models/reconstruction/README.md says why): raw radar only"
+  echo "== no reconstruction model in $model: raw radar only"
 fi
 
 echo "== surfaces classified by the shipped CNN on a survey of the same floor"

@@ -203,8 +203,8 @@ void ReportWriter::SimulatedRun(const std::string& run_dir) {
   }
   page_.Figures(panels);
   if (f_.model.empty()) {
-    page_.Paragraph("No reconstruction: no --model was given (no reconstruction model ships; "
-                    "models/reconstruction/README.md says why).");
+    page_.Paragraph("No reconstruction: no --model was given (the shipped one is "
+                    "models/pretrained/reconstruction).");
   }
   page_.Table(kScoreHeader, scores,
               "Scores of run " + run_dir + " against its floor-plan truth; coverage is the share "

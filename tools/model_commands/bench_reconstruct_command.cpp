@@ -64,8 +64,7 @@ void AddBenchReconstructCommand(CLI::App& app, CommandContext& /*context*/) {
       app, "bench", "Benchmarks: the speed of the simulators, the mapping and the dataset");
   CLI::App* cmd = bench->add_subcommand("reconstruct", "Inference ms per patch (1 and 2 cores)");
   cmd->add_option("--model", flags->model,
-                  "Model directory (default: models/pretrained/reconstruction, where a model "
-                  "would ship; none does yet)");
+                  "Model directory (default: the shipped one, models/pretrained/reconstruction)");
   cmd->add_option("--patches", flags->patches, "Patches timed (default 64)")->check(AtLeast(1));
   cmd->add_option("--batch", flags->batch, "Patches per forward pass when batched (default 16)")
       ->check(AtLeast(1));

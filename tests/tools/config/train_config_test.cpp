@@ -22,6 +22,24 @@ std::string ErrorOf(const std::string& yaml) {
   return "";
 }
 
+// configs/train/shipped.yaml is what the shipped model's sidecar says it was trained with, but
+// for the feature network's path (the sidecar records the one training read).
+TEST(TrainConfig, ShippedConfigIsTheShippedModelsTraining) {
+  const std::string source = MILLIMAP_SOURCE_DIR;
+  models::TrainOptions config = LoadTrainConfig(source + "/configs/train/shipped.yaml");
+  models::TrainOptions trained =
+      LoadModelSidecar(source + "/models/pretrained/reconstruction",
+                       models::ModelKind::kReconstruction)
+          .options;
+  EXPECT_DOUBLE_EQ(config.loss.l1, 100);
+  config.loss.feature_network = trained.loss.feature_network = "";
+  EXPECT_EQ(models::TrainConfigYaml(config, 0), models::TrainConfigYaml(trained, 0));
+  EXPECT_EQ(config.generator.ngf, trained.generator.ngf);
+  EXPECT_EQ(config.generator.blocks, trained.generator.blocks);
+  EXPECT_EQ(config.generator.downsamplings, trained.generator.downsamplings);
+  EXPECT_EQ(config.discriminator.ndf, trained.discriminator.ndf);
+}
+
 TEST(TrainConfig, BundledDefaultIsMilliMapsLossesOnASmallNetwork) {
   const models::TrainOptions o =
       LoadTrainConfig(std::string(MILLIMAP_SOURCE_DIR) + "/configs/train/default.yaml");
