@@ -47,8 +47,8 @@ $mm evaluate --run "$out/run" --sensor lidar --map "$out/lidar_map.yaml"
 model="$root/models/pretrained/reconstruction"
 model_flag=()
 if [ -f "$model/model.yaml" ]; then
-  echo "== the shipped reconstruction model on the radar"
-  $mm reconstruct --run "$out/run" --model "$model" --out "$out/reconstruction.yaml"
+  echo "== the shipped reconstruction model on the radar map (true poses, as the maps above)"
+  $mm reconstruct --run "$out/run" --model "$model" --poses truth --out "$out/reconstruction.yaml"
   $mm evaluate --run "$out/run" --sensor radar --map "$out/reconstruction.yaml"
   model_flag=(--model "$model")
 else

@@ -193,11 +193,12 @@ void ReportWriter::SimulatedRun(const std::string& run_dir) {
     scores.push_back(ScoreRow((s == "radar" ? "raw radar" : s), score.evaluation));
   }
   if (!f_.model.empty() && h.radar.present) {
-    const RosMap rec = ReconstructInChild(f_.model, run_dir,
+    const RosMap rec = ReconstructInChild(f_.model, run_dir, f_.poses,
                                           f_.out + "/work/" + name + "_reconstruction.yaml");
     panels.push_back({SavePanel(rec, truth.occupancy, name + "_reconstruction"),
                       "reconstruction (`millimap reconstruct --run " + run_dir + " --model " +
-                          f_.model + "`), seed " + std::to_string(h.seed)});
+                          f_.model + " --poses " + f_.poses + "`), seed " +
+                          std::to_string(h.seed)});
     scores.push_back(ScoreRow("reconstruction",
                               mapping::EvaluateMap(rec, truth.occupancy, radar_region)));
   }
@@ -227,11 +228,11 @@ void ReportWriter::RealRun(const std::string& run_dir) {
   std::vector<HtmlFigure> panels{
       {SavePanel(raw, raw, name + "_radar"), "raw radar map of " + run_dir + " (odometry)"}};
   if (!f_.model.empty()) {
-    const RosMap rec = ReconstructInChild(f_.model, run_dir,
+    const RosMap rec = ReconstructInChild(f_.model, run_dir, "odom",
                                           f_.out + "/work/" + name + "_reconstruction.yaml");
     panels.push_back({SavePanel(rec, raw, name + "_reconstruction"),
-                      "reconstruction by " + f_.model + " (`millimap reconstruct --run " +
-                          run_dir + "`)"});
+                      "reconstruction by " + f_.model + " (`millimap reconstruct --run " + run_dir +
+                          " --poses odom`)"});
   }
   page_.Figures(panels);
   if (f_.runs.empty()) {
