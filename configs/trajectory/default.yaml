@@ -55,7 +55,8 @@ handheld:              # a person walking with the rig at chest height
   heading_noise_rad: 0.02                  # PDR heading noise per step, rad
   heading_random_walk_rad_per_sqrt_s: 0.005  # gyro bias random walk, rad/sqrt(s)
   route:                                   # walking route (same keys as robot:)
-    clearance_m: 0.3
+    clearance_m: 0.25      # as the robot's: passes 0.76 m doors on the 0.1 m planning grid
+                           # (0.3 m kept the walker in its first room on the rooms style)
     max_speed_mps: 1.26
     max_accel_mps2: 1.0
     max_turn_rate_rps: 1.5

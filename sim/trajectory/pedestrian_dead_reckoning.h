@@ -33,8 +33,9 @@ struct HandheldOptions {
   double heading_noise_rad = 0.02;         // heading noise per step, rad (std)
   double heading_random_walk_rad_per_sqrt_s = 0.005;  // gyro bias random walk, rad/sqrt(s)
 
-  // Pedestrian defaults for `route`: 1.26 m/s (1.8 steps/s of 0.7 m), brisk turns, 0.3 m
-  // clearance (a shoulder's half-width).
+  // Pedestrian defaults for `route`: 1.26 m/s (1.8 steps/s of 0.7 m), brisk turns, 0.25 m
+  // clearance: a person walks through every door of a building, and on the 0.1 m planning grid
+  // 0.3 m (a shoulder's half-width) kept the walker out of the rooms style's 0.76-0.86 m doors.
   static CoverageOptions WalkingRoute();
   bool IsValid(std::string* error) const;
 };

@@ -24,7 +24,7 @@ TEST(TrajectoryConfigTest, BundledDefaultMatchesTheStructs) {
   EXPECT_EQ(c.odometry.wheels.wheelbase_ratio, d.odometry.wheels.wheelbase_ratio);
   EXPECT_EQ(c.odometry.wheels.wheel_noise_m_per_sqrt_m, d.odometry.wheels.wheel_noise_m_per_sqrt_m);
   EXPECT_EQ(c.handheld.route.motion.max_speed_mps, d.handheld.route.motion.max_speed_mps);
-  EXPECT_EQ(c.handheld.route.planner.clearance_m, 0.3);
+  EXPECT_EQ(c.handheld.route.planner.clearance_m, 0.25);
   EXPECT_NEAR(c.survey.sweep_half_angle_rad, d.survey.sweep_half_angle_rad, 1e-4);
   EXPECT_FALSE(c.robot.start.has_value());
   EXPECT_EQ(c.survey_profile_rate_hz, d.survey_profile_rate_hz);
