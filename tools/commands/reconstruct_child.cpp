@@ -14,7 +14,7 @@
 namespace millimap::tools {
 
 RosMap ReconstructInChild(const std::string& model, const std::string& run_dir,
-                          const std::string& poses, const std::string& out_yaml) {
+                          mapping::PoseSource poses, const std::string& out_yaml) {
   bool available = false;
   for (const ModelCommand& c : ModelCommands()) {
     available |= c.path == std::vector<std::string>{"reconstruct"};
@@ -27,7 +27,7 @@ RosMap ReconstructInChild(const std::string& model, const std::string& run_dir,
   const pid_t child = fork();
   if (child == 0) {
     execl(program.c_str(), program.c_str(), "-q", "reconstruct", "--run", run_dir.c_str(),
-          "--model", model.c_str(), "--poses", poses.c_str(), "--out", out_yaml.c_str(),
+          "--model", model.c_str(), "--poses", mapping::ToString(poses), "--out", out_yaml.c_str(),
           static_cast<char*>(nullptr));
     _exit(127);
   }

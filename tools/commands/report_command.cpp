@@ -193,7 +193,7 @@ void ReportWriter::SimulatedRun(const std::string& run_dir) {
     scores.push_back(ScoreRow((s == "radar" ? "raw radar" : s), score.evaluation));
   }
   if (!f_.model.empty() && h.radar.present) {
-    const RosMap rec = ReconstructInChild(f_.model, run_dir, f_.poses,
+    const RosMap rec = ReconstructInChild(f_.model, run_dir, poses,
                                           f_.out + "/work/" + name + "_reconstruction.yaml");
     panels.push_back({SavePanel(rec, truth.occupancy, name + "_reconstruction"),
                       "reconstruction (`millimap reconstruct --run " + run_dir + " --model " +
@@ -228,7 +228,7 @@ void ReportWriter::RealRun(const std::string& run_dir) {
   std::vector<HtmlFigure> panels{
       {SavePanel(raw, raw, name + "_radar"), "raw radar map of " + run_dir + " (odometry)"}};
   if (!f_.model.empty()) {
-    const RosMap rec = ReconstructInChild(f_.model, run_dir, "odom",
+    const RosMap rec = ReconstructInChild(f_.model, run_dir, options.poses,
                                           f_.out + "/work/" + name + "_reconstruction.yaml");
     panels.push_back({SavePanel(rec, raw, name + "_reconstruction"),
                       "reconstruction by " + f_.model + " (`millimap reconstruct --run " + run_dir +

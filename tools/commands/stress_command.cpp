@@ -153,7 +153,7 @@ int RunStress(const StressFlags& f) {
     if (!f.model.empty()) {
       // With a model the radar rows score `millimap reconstruct`'s map instead of the raw grid.
       const RosMap reconstructed =
-          ReconstructInChild(f.model, dir + "/run", f.poses, dir + "/reconstruction.yaml");
+          ReconstructInChild(f.model, dir + "/run", poses, dir + "/reconstruction.yaml");
       radar.evaluation = mapping::EvaluateMap(reconstructed, truth.occupancy, radar.region);
     }
     rows.push_back({v, "lidar", lidar.evaluation});

@@ -25,7 +25,8 @@ namespace millimap::tools {
 
 void AddReconstructCommand(CLI::App& app, CommandContext& /*context*/) {
   struct Flags {
-    std::string run, model = DefaultModelDir(), out, radar_out, poses = "odom", cover = "observed";
+    std::string run, model = DefaultModelDir(), out, radar_out, poses = "odom",
+                     cover = models::ToString(models::MapReconstructionOptions{}.cover);
     double resolution = 0.1, radius = 6.0, overlap = models::MapReconstructionOptions{}.overlap;
     int threads = 2;
   };
