@@ -5,6 +5,7 @@
 
 #include "sim/core/error.h"
 #include "sim/core/physical_constants.h"
+#include "sim/core/polynomial_acos.h"
 #include "sim/materials/construction_response.h"
 #include "sim/radar/tracer/directive_scattering.h"
 
@@ -42,16 +43,29 @@ struct Branch {
   int32_t shadow_of = -1;
 };
 
-uint64_t MixSurface(uint64_t seed, uint32_t element, const Eigen::Vector3d& normal,
-                    const Eigen::Vector3d& point, bool transmitted) {
-  // One surface = element + plane (normal to 0.01, offset to 1 cm); FNV-style combination.
-  const int64_t parts[6] = {static_cast<int64_t>(element),        std::lround(normal.x() * 100),
-                            std::lround(normal.y() * 100),        std::lround(normal.z() * 100),
-                            std::lround(normal.dot(point) * 100), transmitted ? 1 : 0};
-  uint64_t h = seed ^ 0xcbf29ce484222325ULL;
-  for (int64_t p : parts) h = (h ^ static_cast<uint64_t>(p)) * 0x100000001b3ULL;
-  return h;
+// a b, as std::complex's product gives it for finite values, without its NaN test (C99 Annex G
+// recovery of infinities, which no coefficient here needs).
+std::complex<double> Times(std::complex<double> a, std::complex<double> b) {
+  return {a.real() * b.real() - a.imag() * b.imag(), a.real() * b.imag() + a.imag() * b.real()};
 }
+
+// Nearest integer, halves away from zero, as std::lround, without the libm call.
+int64_t RoundToInt(double x) { return static_cast<int64_t>(x + (x >= 0 ? 0.5 : -0.5)); }
+
+// The surface a hit lies on: element + plane (normal to 0.01, offset to 1 cm), FNV-combined into
+// the hash of the surfaces met before; Mix() then adds whether the ray was transmitted there.
+struct SurfaceHash {
+  uint64_t h;
+  SurfaceHash(uint64_t seed, uint32_t element, const Eigen::Vector3d& normal,
+              const Eigen::Vector3d& point) {
+    const int64_t parts[5] = {static_cast<int64_t>(element), RoundToInt(normal.x() * 100),
+                              RoundToInt(normal.y() * 100), RoundToInt(normal.z() * 100),
+                              RoundToInt(normal.dot(point) * 100)};
+    h = seed ^ 0xcbf29ce484222325ULL;
+    for (int64_t p : parts) h = (h ^ static_cast<uint64_t>(p)) * 0x100000001b3ULL;
+  }
+  uint64_t Mix(bool transmitted) const { return (h ^ (transmitted ? 1 : 0)) * 0x100000001b3ULL; }
+};
 
 struct Capture {
   RadarPath path;
@@ -65,6 +79,7 @@ struct TraceScratch {
   std::vector<Ray> rays;
   std::vector<RayHit> hits;
   std::vector<RadarPath> pending;  // diffuse returns whose shadow rays are in flight
+  std::vector<int32_t> received;   // of those, the ones that reached the receiver, in order
 };
 
 // Transmission of the field through the construction hit: TE and TM mixed by the field's share
@@ -143,8 +158,10 @@ std::vector<RadarPath> RadarPathTracer::Trace(const Eigen::Isometry3d& sensor_to
   std::vector<Ray>& rays = scratch.rays;
   std::vector<RayHit>& hits = scratch.hits;
   std::vector<RadarPath>& pending = scratch.pending;
+  std::vector<int32_t>& received = scratch.received;
   wave.clear();
   pending.clear();
+  received.clear();
   for (size_t i = 0; i < beam_.size(); ++i) {
     Branch b;
     b.origin = rx;
@@ -157,7 +174,7 @@ std::vector<RadarPath> RadarPathTracer::Trace(const Eigen::Isometry3d& sensor_to
     HitResponse h;
     const Eigen::Vector3d n = hit.normal.cast<double>();
     h.cos_i = std::min(1.0, std::abs(n.dot(b.direction)));
-    h.incidence = std::acos(h.cos_i);
+    h.incidence = PolynomialAcos(h.cos_i);
     h.k = surfaces_.At(hit.construction, h.incidence);
     const Eigen::Vector3d s = b.direction.cross(n);
     const double s_norm2 = s.squaredNorm();
@@ -212,8 +229,8 @@ std::vector<RadarPath> RadarPathTracer::Trace(const Eigen::Isometry3d& sensor_to
         // transmission already), anything else, or too weak a remainder, stops it.
         RadarPath& path = pending[b.shadow_of];
         if (!hit.hit) {
-          path.gain *= b.factor;
-          paths.push_back(path);
+          path.gain = Times(path.gain, b.factor);
+          received.push_back(b.shadow_of);
           continue;
         }
         const Eigen::Vector3d x = b.origin + hit.distance * b.direction;
@@ -231,8 +248,9 @@ std::vector<RadarPath> RadarPathTracer::Trace(const Eigen::Isometry3d& sensor_to
         const HitResponse h = respond(b, hit);
         const std::complex<double> tr = h.te * h.k.t_te + (1 - h.te) * h.k.t_tm;
         Branch on = through(b, hit, x, n, h.cos_i);
-        on.factor = b.factor * tr;
-        if (std::norm(path.gain * on.factor) < floor_at(path.length_m) || on.t_far <= on.t_near) {
+        on.factor = Times(b.factor, tr);
+        if (std::norm(Times(path.gain, on.factor)) < floor_at(path.length_m) ||
+            on.t_far <= on.t_near) {
           continue;
         }
         next.push_back(on);
@@ -248,9 +266,10 @@ std::vector<RadarPath> RadarPathTracer::Trace(const Eigen::Isometry3d& sensor_to
           const double miss = (v - t * b.direction).norm();
           // Image method: unfolded, the transmitter's image lies on the ray's line, b.length + t
           // behind its closest approach to the receiver, and the receiver `miss` off that line.
-          const double length = std::hypot(b.length + t, miss);
+          const double unfolded = b.length + t;
+          const double length = std::sqrt(unfolded * unfolded + miss * miss);
           const double spread = wavelength_ / (4 * M_PI * length);
-          if (miss < (b.length + t) * capture_angle &&
+          if (miss < unfolded * capture_angle &&
               std::norm(b.factor) * spread * spread >= floor_at(length)) {
             Capture c;
             c.miss = miss;
@@ -292,6 +311,7 @@ std::vector<RadarPath> RadarPathTracer::Trace(const Eigen::Isometry3d& sensor_to
       const double length = b.length + hit.distance;
       const Eigen::Vector3d reflected = b.direction - 2 * b.direction.dot(n) * n;
       const PathReflection reflection{static_cast<int32_t>(hit.construction), h.incidence, h.te, r};
+      const SurfaceHash surface(b.surfaces, hit.element, n, x);
 
       if (b.reflections < options_.max_bounces) {
         // Diffuse return toward the receiver, if it lies in front of the surface.
@@ -302,7 +322,7 @@ std::vector<RadarPath> RadarPathTracer::Trace(const Eigen::Isometry3d& sensor_to
           const double density =
               DirectiveLobeDensity(reflected.dot(u_hat), options_.diffuse_lobe_alpha);
           const double power = (1 - rho * rho) * density * beam_[b.launch].solid_angle_sr;
-          const std::complex<double> coefficient = b.factor * r;
+          const std::complex<double> coefficient = Times(b.factor, r);
           const double spread = wavelength_ / (4 * M_PI * d);
           const double relative = std::norm(coefficient) * power;
           if (relative > options_.min_relative_power * 1e-3 &&
@@ -328,7 +348,7 @@ std::vector<RadarPath> RadarPathTracer::Trace(const Eigen::Isometry3d& sensor_to
         }
         // Coherent specular continuation.
         Branch child = b;
-        child.factor = b.factor * r * rho;
+        child.factor = Times(b.factor, r) * rho;
         if (std::norm(child.factor) > options_.min_relative_power && length < max_length) {
           child.origin = x + kSurfaceOffset * n;
           child.direction = reflected;
@@ -342,23 +362,25 @@ std::vector<RadarPath> RadarPathTracer::Trace(const Eigen::Isometry3d& sensor_to
           child.reflection = reflection;
           child.inside_element = -1;
           child.t_near = 0;
-          child.surfaces = MixSurface(b.surfaces, hit.element, n, x, false);
+          child.surfaces = surface.Mix(false);
           next.push_back(child);
         }
       }
       // Transmission through the thin construction, straight on.
       if (options_.transmission) {
         Branch child = through(b, hit, x, n, h.cos_i);
-        child.factor = b.factor * tr;
+        child.factor = Times(b.factor, tr);
         child.t_far = options_.max_range_m;
         if (std::norm(child.factor) > options_.min_relative_power && length < max_length) {
-          child.surfaces = MixSurface(b.surfaces, hit.element, n, x, true);
+          child.surfaces = surface.Mix(true);
           next.push_back(child);
         }
       }
     }
     wave.swap(next);
   }
+  paths.reserve(received.size() + captures.size());
+  for (int32_t i : received) paths.push_back(pending[i]);
   for (auto& [key, capture] : captures) paths.push_back(capture.path);
   if (stats != nullptr) stats->paths += paths.size();
   return paths;
