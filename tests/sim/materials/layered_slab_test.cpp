@@ -160,6 +160,28 @@ TEST(LayeredSlabTest, ZeroThicknessAndAirLayersAreTransparent) {
   EXPECT_EQ(empty.transmission, Complex(1, 0));
 }
 
+// Known answer at grazing incidence: the front face reflects totally (r_TE = -1, r_TM = +1,
+// T = 0), an air gap behind it included (a stud wall), and the coefficients tend to that limit;
+// a stack of air alone stays transparent.
+TEST(LayeredSlabTest, GrazingIncidenceReflectsTotallyAirGapsIncluded) {
+  const std::vector<Layer> stud = {Slab("plasterboard", 0.0125), Slab("air", 0.075),
+                                   Slab("plasterboard", 0.0125)};
+  for (Polarization p : kBoth) {
+    const Complex limit = p == Polarization::kTE ? -1.0 : 1.0;
+    for (double theta : {kPi / 2, kPi / 2 - 1e-9}) {
+      const SlabCoefficients c = LayeredSlabCoefficients(stud, 79e9, theta, p);
+      ExpectNear(c.reflection, limit, 1e-12, "stud wall R at grazing");
+      ExpectNear(c.transmission, 0.0, 1e-12, "stud wall T at grazing");
+    }
+    const SlabCoefficients near = LayeredSlabCoefficients(stud, 79e9, 89.99 * kDeg, p);
+    EXPECT_TRUE(std::isfinite(std::abs(near.reflection)));
+    ExpectNear(near.reflection, limit, 0.01, "stud wall R at 89.99 deg");
+    const SlabCoefficients air = LayeredSlabCoefficients({Slab("air", 0.05)}, 79e9, kPi / 2, p);
+    ExpectNear(air.reflection, 0.0, 1e-15, "air R at grazing");
+    ExpectNear(air.transmission, 1.0, 1e-15, "air T at grazing");
+  }
+}
+
 TEST(LayeredSlabTest, EnergyIsConserved) {
   // Lossless layers (real eta): |R|^2 + |T|^2 = 1, both ends are air.
   const std::vector<Layer> lossless = {{4.0, 0.0031}, {1.0, 0.01}, {2.25, 0.0057}, {9.0, 0.002}};
