@@ -52,14 +52,15 @@ bool RadarSimulatorOptions::IsValid(std::string* error) const {
 }
 
 RadarSimulator::RadarSimulator(const EmbreeScene& scene, const ConstructionLibrary& library,
-                               const RadarConfig& config, const RadarSimulatorOptions& options)
+                               const RadarConfig& config, const RadarSimulatorOptions& options,
+                               int threads)
     : options_(Validated(options)),
       chain_(config),
       tracer_(scene, library, config.CenterFrequencyHz(), TracerOptions(options_, chain_)),
       geometric_(scene.mesh(), library, config.CenterFrequencyHz(), GhostOptions(options_)) {
   if (options_.layered_spectra) {
     layered_ = std::make_unique<LayeredRangeSpectra>(scene.mesh().construction_names, library,
-                                                     chain_.config());
+                                                     chain_.config(), threads);
   }
 }
 

@@ -62,8 +62,9 @@ struct RadarTiming {
 class RadarSimulator {
  public:
   // Everything passed in must outlive the simulator. Throws InputError on invalid options.
+  // `threads`: how many compute its construction tables (the same tables for any count).
   RadarSimulator(const EmbreeScene& scene, const ConstructionLibrary& library,
-                 const RadarConfig& config, const RadarSimulatorOptions& options);
+                 const RadarConfig& config, const RadarSimulatorOptions& options, int threads = 1);
 
   // The detections of one frame of a radar at `world_T_sensor` moving at `velocity_world`;
   // thermal noise from `seed`. Thread-safe; `timing` (may be null) is not shared across threads.

@@ -185,8 +185,8 @@ SimulationSummary RunSimulation(const TriangleMesh& mesh, const EmbreeScene& sce
   const std::unique_ptr<SmokeField> smoke = CreateSmokeField(options.smoke);
   std::unique_ptr<RadarSimulator> radar;
   if (options.with_radar) {
-    radar =
-        std::make_unique<RadarSimulator>(scene, library, options.radar, options.radar_simulator);
+    radar = std::make_unique<RadarSimulator>(scene, library, options.radar, options.radar_simulator,
+                                             options.threads);
     radar->SetSmoke(smoke.get());
   }
   std::unique_ptr<LidarSimulator> lidar;

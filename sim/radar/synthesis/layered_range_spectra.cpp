@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/core/parallel_for.h"
 #include "sim/materials/construction_response.h"
 #include "sim/radar/detection/fft.h"
 #include "sim/radar/detection/range_doppler.h"
@@ -17,7 +18,7 @@ constexpr double kFlatTolerance = 1e-3;  // max |R(f_n) / r(f_c) - 1| of a const
 
 LayeredRangeSpectra::LayeredRangeSpectra(const std::vector<std::string>& construction_names,
                                          const ConstructionLibrary& library,
-                                         const RadarConfig& config)
+                                         const RadarConfig& config, int threads)
     : bins_(config.RangeFftSize()),
       samples_(config.profile.adc_samples),
       angle_step_(kAngleStepDeg * M_PI / 180),
@@ -32,7 +33,6 @@ LayeredRangeSpectra::LayeredRangeSpectra(const std::vector<std::string>& constru
   const double f_c = config.CenterFrequencyHz();
   const std::vector<float> window = WindowSamples(kRangeWindow, samples);
   const Fft fft(bins_ * kStepsPerBin);
-  std::vector<std::complex<float>> line(fft.size());
   std::vector<std::complex<double>> reflection;
   for (const std::string& name : construction_names) {
     const Construction& construction = library.Require(name, "range spectra");
@@ -56,18 +56,21 @@ LayeredRangeSpectra::LayeredRangeSpectra(const std::vector<std::string>& constru
     if (flat) continue;
     std::vector<std::complex<float>>& table = tables_.back();
     table.resize(size_t(angles_) * 2 * kSamplesPerAngle);
-    for (int i = 0; i < angles_; ++i) {
+    // Angles are independent: each writes its own rows.
+    ParallelFor(0, size_t(angles_), threads, [&](size_t i) {
+      std::vector<std::complex<float>> line(fft.size());
+      std::vector<std::complex<double>> angle_reflection;
       for (int pol = 0; pol < 2; ++pol) {
         response.Reflection(i * angle_step_, pol == 0 ? Polarization::kTE : Polarization::kTM,
-                            &reflection);
-        std::fill(line.begin(), line.end(), std::complex<float>(0, 0));
+                            &angle_reflection);
         for (int n = 0; n < samples; ++n) {
-          line[n] = std::complex<float>(double(window[n]) * std::conj(reflection[n]));
+          line[n] = std::complex<float>(double(window[n]) * std::conj(angle_reflection[n]));
         }
+        std::fill(line.begin() + samples, line.end(), std::complex<float>(0, 0));
         fft.Forward(line.data());  // U at nu = m / kStepsPerBin bins, periodic in K
         // Stored without the window's linear phase e^{-j pi (N - 1) nu / K} (its centre), which
         // turns by 0.37 rad per 1/8 bin: what is left varies slowly enough to interpolate.
-        std::complex<float>* out = &table[(size_t(i) * 2 + pol) * kSamplesPerAngle];
+        std::complex<float>* out = &table[(i * 2 + pol) * kSamplesPerAngle];
         for (int s = 0; s < kSamplesPerAngle; ++s) {
           const int m = s - kBinsBelow * kStepsPerBin;
           const double nu = double(m) / kStepsPerBin;
@@ -75,7 +78,7 @@ LayeredRangeSpectra::LayeredRangeSpectra(const std::vector<std::string>& constru
                                        std::polar(1.0, M_PI * (samples - 1) * nu / bins_));
         }
       }
-    }
+    });
   }
 }
 

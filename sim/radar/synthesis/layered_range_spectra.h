@@ -37,10 +37,12 @@ class LayeredRangeSpectra {
   static constexpr int kBinsBelow = 12;
   static constexpr int kBinsAbove = 20;
 
-  // One set of tables per layered construction of `construction_names` (a TriangleMesh's).
+  // One set of tables per layered construction of `construction_names` (a TriangleMesh's),
+  // computed `threads` angles at a time (the tables are the same for any count).
   // InputError when a construction is unknown or invalid over the chirp's frequencies.
   LayeredRangeSpectra(const std::vector<std::string>& construction_names,
-                      const ConstructionLibrary& library, const RadarConfig& config);
+                      const ConstructionLibrary& library, const RadarConfig& config,
+                      int threads = 1);
 
   // Whether `reflection` (a path's last) has a spectrum to apply.
   bool Applies(const PathReflection& reflection) const;

@@ -89,6 +89,26 @@ TEST(LayeredRangeSpectra, OnlyLayeredConstructionsGetTables) {
   EXPECT_FALSE(spectra.Applies({-1, 0.1, 1, {0.2, 0.1}}));
 }
 
+// The tables are built angle by angle on several threads: the same values as on one.
+TEST(LayeredRangeSpectra, TablesBuiltOnThreeThreadsEqualThoseBuiltOnOne) {
+  const RadarConfig config;
+  const ConstructionLibrary library = Library();
+  const LayeredRangeSpectra one({"stud_wall", "wide_stud_wall"}, library, config, 1);
+  const LayeredRangeSpectra three({"stud_wall", "wide_stud_wall"}, library, config, 3);
+  std::vector<std::complex<double>> a(33), b(33);
+  for (int32_t construction : {0, 1}) {
+    for (double incidence_deg : {0.0, 17.3, 44.95, 71.2, 89.9}) {
+      const PathReflection reflection{construction, incidence_deg * M_PI / 180, 0.4, {0.3, -0.2}};
+      one.Evaluate(reflection, 0.1237, 20, 33, a.data());
+      three.Evaluate(reflection, 0.1237, 20, 33, b.data());
+      for (size_t j = 0; j < a.size(); ++j) {
+        EXPECT_EQ(a[j], b[j]) << construction << " " << incidence_deg << " bin " << j;
+      }
+      EXPECT_GT(std::abs(a[12]), 0);  // bins around the peak (bin 31.7) are tabulated
+    }
+  }
+}
+
 // The tabulated spectrum, interpolated in angle and frequency, against the time-domain product of
 // every sample with H_n, through both FFTs, for stud-wall echoes at a few incidences.
 TEST(LayeredRangeSpectra, FastSynthesisEqualsTheSampleBySampleSpectrum) {
