@@ -72,16 +72,6 @@ struct Capture {
   double miss = 0;
 };
 
-// Buffers of one Trace call, kept per thread so their capacity is reused frame after frame
-// (allocating them anew cost more than the tracer's arithmetic).
-struct TraceScratch {
-  std::vector<Branch> wave, next;
-  std::vector<Ray> rays;
-  std::vector<RayHit> hits;
-  std::vector<RadarPath> pending;  // diffuse returns whose shadow rays are in flight
-  std::vector<int32_t> received;   // of those, the ones that reached the receiver, in order
-};
-
 // Transmission of the field through the construction hit: TE and TM mixed by the field's share
 // perpendicular to the plane of incidence (kept along the path: no depolarisation).
 struct HitResponse {
@@ -89,6 +79,17 @@ struct HitResponse {
   double incidence = 0;
   double te = 1;
   SurfaceCoefficients k;
+};
+
+// Buffers of one Trace call, kept per thread so their capacity is reused frame after frame
+// (allocating them anew cost more than the tracer's arithmetic).
+struct TraceScratch {
+  std::vector<Branch> wave, next;
+  std::vector<Ray> rays;
+  std::vector<RayHit> hits;
+  std::vector<HitResponse> responses;  // per hit that interacts, of the batch
+  std::vector<RadarPath> pending;      // diffuse returns whose shadow rays are in flight
+  std::vector<int32_t> received;       // of those, the ones that reached the receiver, in order
 };
 
 }  // namespace
@@ -158,6 +159,7 @@ std::vector<RadarPath> RadarPathTracer::Trace(const Eigen::Isometry3d& sensor_to
   std::vector<Ray>& rays = scratch.rays;
   std::vector<RayHit>& hits = scratch.hits;
   std::vector<RadarPath>& pending = scratch.pending;
+  std::vector<HitResponse>& responses = scratch.responses;
   std::vector<int32_t>& received = scratch.received;
   wave.clear();
   pending.clear();
@@ -219,6 +221,14 @@ std::vector<RadarPath> RadarPathTracer::Trace(const Eigen::Isometry3d& sensor_to
       if (stats->ray_log != nullptr) stats->ray_log->intersect_batches.push_back(rays);
     }
 
+    // The surface responses first, in a loop of their own: their table reads miss the cache,
+    // and here the misses of many hits overlap instead of stalling the branching below.
+    responses.resize(wave.size());
+    for (size_t i = 0; i < wave.size(); ++i) {
+      if (hits[i].hit && static_cast<int64_t>(hits[i].element) != wave[i].inside_element) {
+        responses[i] = respond(wave[i], hits[i]);
+      }
+    }
     next.clear();
     for (size_t i = 0; i < wave.size(); ++i) {
       const Branch& b = wave[i];
@@ -245,7 +255,7 @@ std::vector<RadarPath> RadarPathTracer::Trace(const Eigen::Isometry3d& sensor_to
           continue;
         }
         if (!options_.transmission || b.interactions >= options_.max_interactions) continue;
-        const HitResponse h = respond(b, hit);
+        const HitResponse& h = responses[i];
         const std::complex<double> tr = h.te * h.k.t_te + (1 - h.te) * h.k.t_tm;
         Branch on = through(b, hit, x, n, h.cos_i);
         on.factor = Times(b.factor, tr);
@@ -300,7 +310,7 @@ std::vector<RadarPath> RadarPathTracer::Trace(const Eigen::Isometry3d& sensor_to
 
       const Eigen::Vector3d x = b.origin + hit.distance * b.direction;
       const Eigen::Vector3d n = hit.normal.cast<double>();
-      const HitResponse h = respond(b, hit);
+      const HitResponse& h = responses[i];
       const std::complex<double> r = h.te * h.k.r_te + (1 - h.te) * h.k.r_tm;
       const std::complex<double> tr = h.te * h.k.t_te + (1 - h.te) * h.k.t_tm;
       const Construction& construction = surfaces_.construction(hit.construction);
