@@ -103,16 +103,18 @@ SlabCoefficients LayeredSlabCoefficients(const Layer* layers, size_t count, doub
                                          double incidence_rad, Polarization polarization) {
   const double sin2 = CheckedSinSquared(incidence_rad);
   // At grazing incidence (sin^2 theta rounds to 1) the incident air's normal wavenumber is 0 and
-  // the first face that is not air reflects totally, whatever lies behind it: the Fresnel
-  // limits r_TE = -1, r_TM = +1 in this convention (Born & Wolf, Principles of Optics, section
-  // 1.5.2), which the walk below gives for a single slab. Behind an air gap the walk would reach
-  // 0 / 0 there: the gap's normal wavenumber is 0 too, and both its faces reflect totally.
+  // the first layer that is not air, nor of zero thickness (which is transparent, see below),
+  // reflects totally, whatever lies behind it: the Fresnel limits r_TE = -1, r_TM = +1 in this
+  // convention (Born & Wolf, Principles of Optics, section 1.5.2). Without such a layer the
+  // stack is transparent, with no phase (kz d = 0 in air). The walk below would reach 0 / 0
+  // there: behind an air gap or at a zero-thickness layer both faces reflect totally.
   if (sin2 >= 1) {
     for (size_t i = 0; i < count; ++i) {
-      if (layers[i].permittivity != Complex(1.0)) {
+      if (layers[i].thickness_m > 0 && layers[i].permittivity != Complex(1.0)) {
         return {polarization == Polarization::kTE ? -1.0 : 1.0, 0.0};
       }
     }
+    return {0.0, 1.0};
   }
   const double k0 = 2 * kPi * frequency_hz / kSpeedOfLight;
   // Air in front and behind computed exactly as an air layer would be, so that air-to-air

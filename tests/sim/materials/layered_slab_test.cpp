@@ -162,7 +162,7 @@ TEST(LayeredSlabTest, ZeroThicknessAndAirLayersAreTransparent) {
 
 // Known answer at grazing incidence: the front face reflects totally (r_TE = -1, r_TM = +1,
 // T = 0), an air gap behind it included (a stud wall), and the coefficients tend to that limit;
-// a stack of air alone stays transparent.
+// a stack of air alone, or of a zero-thickness layer, stays transparent.
 TEST(LayeredSlabTest, GrazingIncidenceReflectsTotallyAirGapsIncluded) {
   const std::vector<Layer> stud = {Slab("plasterboard", 0.0125), Slab("air", 0.075),
                                    Slab("plasterboard", 0.0125)};
@@ -179,6 +179,9 @@ TEST(LayeredSlabTest, GrazingIncidenceReflectsTotallyAirGapsIncluded) {
     const SlabCoefficients air = LayeredSlabCoefficients({Slab("air", 0.05)}, 79e9, kPi / 2, p);
     ExpectNear(air.reflection, 0.0, 1e-15, "air R at grazing");
     ExpectNear(air.transmission, 1.0, 1e-15, "air T at grazing");
+    const SlabCoefficients zero = LayeredSlabCoefficients({Slab("glass", 0.0)}, 79e9, kPi / 2, p);
+    ExpectNear(zero.reflection, 0.0, 1e-15, "zero-thickness R at grazing");
+    ExpectNear(zero.transmission, 1.0, 1e-15, "zero-thickness T at grazing");
   }
 }
 
