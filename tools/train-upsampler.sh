@@ -5,8 +5,8 @@
 # Writes OUT/scenes, OUT/runs/<name>, OUT/dataset (train: the training floors; test: held-out
 # floors of buildings never trained on), OUT/model, OUT/stats.md (the simulated statistics
 # against RadarHD's real ones), and the model's scores on the held-out floors beside the raw
-# radar images' (OUT/scores_model.json, OUT/scores_radar.json, OUT/cdf.png) and its speed
-# (OUT/bench.json). --quick: two short runs and a minute of training.
+# radar images' (OUT/scores_model.json, OUT/scores_radar.json; OUT/scores for `report
+# --upsampling`) and its speed (OUT/bench.json). --quick: two short runs and a minute of training.
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
 out=${1:?usage: tools/train-upsampler.sh OUT [--quick] [--minutes M]}
@@ -83,7 +83,7 @@ cat "$out/stats.md"
 "$mm" train --data "$out/dataset" --out "$out/model" --max-minutes "$minutes"
 rm -rf "$out/pred"
 "$mm" -q upsample --model "$out/model" --radar "$out/dataset/test/radar" --out "$out/pred"
-"$mm" evaluate --polar "$out/pred" --truth "$out/dataset/test/lidar" --plot "$out/cdf.png" \
+"$mm" evaluate --polar "$out/pred" --truth "$out/dataset/test/lidar" --out "$out/scores" \
   --json > "$out/scores_model.json"
 "$mm" evaluate --polar "$out/dataset/test/radar" --truth "$out/dataset/test/lidar" --json \
   > "$out/scores_radar.json"

@@ -89,13 +89,22 @@ TEST(RadarhdCli, FromASimulatedRunToScoredUpsampledImages) {
   EXPECT_EQ(predicted.rows, 256);
   EXPECT_EQ(predicted.cols, 512);
   r = testing::RunMillimap("evaluate --polar " + root + "/pred --truth " + root +
-                           "/ds/test/lidar --plot " + root + "/cdf.png --json");
+                           "/ds/test/lidar --plot " + root + "/cdf.png --out " + root +
+                           "/scores --json");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const Json scores = testing::LastJsonObject(r.output);
   EXPECT_EQ(scores["frames_scored"].get<int>(), 36);
   EXPECT_EQ(scores["labels_without_prediction"].get<int>(), 4);
   EXPECT_GT(scores["chamfer_median_m"].get<double>(), 0.0);
   EXPECT_TRUE(fs::exists(root + "/cdf.png"));
+  EXPECT_TRUE(fs::exists(root + "/scores/polar_cdf.png"));
+  // The report shows them.
+  r = testing::RunMillimap("-q report --upsampling " + root + "/scores --out " + root +
+                           "/report");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string page = ReadText(root + "/report/index.html");
+  EXPECT_NE(page.find("Upsampled radar against the lidar"), std::string::npos);
+  EXPECT_NE(page.find("_polar.png"), std::string::npos);
   // The raw radar images scored the same way.
   r = testing::RunMillimap("evaluate --polar " + root + "/ds/test/radar --truth " + root +
                            "/ds/test/lidar --json");

@@ -5,12 +5,14 @@
 //            [--truth T.yaml] [--truth-resolution 0.1]
 //   evaluate --map M.yaml --truth T.yaml [--visible-truth]
 //   both:    [--tau 0.1,0.2] [--json] [--min-iou V] [--min-fscore V] [--max-chamfer M]
-//   evaluate --polar PRED_DIR --truth LIDAR_DIR [--json] [--plot cdf.png] [--min-pixel 1]
+//   evaluate --polar PRED_DIR --truth LIDAR_DIR [--json] [--plot cdf.png] [--out DIR]
+//            [--min-pixel 1]
 //
 // With --polar, RadarHD-layout polar images (an upsampler's L_<traj>_<i>.png, or raw radar
 // images R_<traj>_<i>.png) are scored against the lidar labels of the same names with RadarHD's
 // metric (mapping/radarhd/polar_evaluation.h): per frame Chamfer and modified Hausdorff, their
-// median and mean, and with --plot the CDF of both.
+// median and mean, and with --plot the CDF of both. --out DIR writes both, as
+// DIR/polar_scores.json and DIR/polar_cdf.png (what `report --upsampling DIR` shows).
 //
 // With --run, the observed region is ray-cast from the run's true sensor poses on the truth
 // (mapping/visible_truth.h): the true surfaces the sensor could have seen. The truth is the
@@ -33,6 +35,7 @@
 #include "mapping/recording_mapper.h"
 #include "mapping/sensor_track.h"
 #include "mapping/visible_truth.h"
+#include "sim/core/atomic_file.h"
 #include "sim/core/error.h"
 #include "sim/core/image_io.h"
 #include "sim/core/json.h"
@@ -59,6 +62,7 @@ struct EvaluateOptions {
   std::string truth_path;
   std::string polar;       // RadarHD-layout predictions, scored against --truth's labels
   std::string plot;        // with --polar: the CDF plot's PNG
+  std::string out;         // with --polar: a folder for the scores and the plot
   int min_pixel = 1;       // with --polar: pixels at or above this are points
   double truth_resolution = 0.1;  // m, milliMap's grid (Lu et al. 2020)
   bool json = false;
@@ -147,7 +151,11 @@ int RunPolarEvaluate(const EvaluateOptions& o) {
   RequireInput(!o.truth_path.empty(), "--truth", "with --polar: the folder of lidar labels");
   const mapping::PolarEvaluation e =
       mapping::EvaluatePolarImages(o.polar, o.truth_path, o.min_pixel, o.threads);
-  if (!o.plot.empty()) {
+  if (!o.out.empty()) CreateDirectories(o.out);
+  std::vector<std::string> plots;
+  if (!o.plot.empty()) plots.push_back(o.plot);
+  if (!o.out.empty()) plots.push_back(o.out + "/polar_cdf.png");
+  if (!plots.empty()) {
     LinePlot plot;
     plot.title = "RadarHD's metric, per frame (" + std::to_string(e.frames.size()) + " frames)";
     plot.x_label = "distance to the lidar, m";
@@ -161,11 +169,13 @@ int RunPolarEvaluate(const EvaluateOptions& o) {
     for (PlotSeries& series : plot.series) series.markers = false;
     plot.y_lo = 0;
     plot.y_hi = 1;
-    WriteImage(o.plot, DrawLinePlot(plot));
+    const cv::Mat image = DrawLinePlot(plot);
+    for (const std::string& path : plots) WriteImage(path, image);
   }
+  Json json = {{"predictions", o.polar}, {"labels", o.truth_path}, {"min_pixel", o.min_pixel}};
+  json.update(e.ToJson());
+  if (!o.out.empty()) WriteFileAtomic(o.out + "/polar_scores.json", JsonLine(json) + "\n");
   if (o.json) {
-    Json json = {{"predictions", o.polar}, {"labels", o.truth_path}, {"min_pixel", o.min_pixel}};
-    json.update(e.ToJson());
     std::printf("%s\n", JsonLine(json).c_str());
   } else {
     std::printf("%s vs %s: %s\n", o.polar.c_str(), o.truth_path.c_str(), e.ToString().c_str());
@@ -238,6 +248,8 @@ void AddEvaluateCommand(CLI::App& app, CommandContext& context) {
                   "Score RadarHD-layout polar images (L_/R_<traj>_<i>.png) against --truth's "
                   "labels with RadarHD's metric");
   cmd->add_option("--plot", o->plot, "With --polar: write the per-frame CDF plot (PNG)");
+  cmd->add_option("--out", o->out,
+                  "With --polar: write DIR/polar_scores.json and DIR/polar_cdf.png (for report)");
   cmd->add_option("--min-pixel", o->min_pixel,
                   "With --polar: pixels at or above this are points (1; RadarHD's script: 2)")
       ->check(CLI::Range(1, 255));

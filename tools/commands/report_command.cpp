@@ -1,5 +1,6 @@
 // `millimap report --out DIR [--run RUN ...] [--real RUN ...] [--stress DIR ...]
-//   [--localize DIR ...] [--semantic PNG ...] [--experiment DIR ...] [--model MODEL_DIR]
+//   [--localize DIR ...] [--semantic PNG ...] [--experiment DIR ...] [--upsampling DIR ...]
+//   [--model MODEL_DIR]
 //   [--poses truth|odom] [--title TEXT]`: one HTML page a person can read (DIR/index.html, its
 // figures in DIR/figures/), gathered from runs and from what the other commands wrote:
 //   - each simulated --run: its truth, lidar map, raw radar map and (with --model) the
@@ -8,7 +9,8 @@
 //   - each real --run (--real): its raw radar map (odometry poses) and reconstruction, and its
 //     radar's statistics beside the first simulated run's (mapping/radar_compare.h);
 //   - the output folders of `stress` (the curves and their table), `localize` (the CDFs and the
-//     errors) and `experiment` (its table.csv), and `classify map` pictures;
+//     errors), `experiment` (its table.csv) and `evaluate --polar --out` (the upsampler's
+//     scores with RadarHD's metric and their CDF), and `classify map` pictures;
 // each figure's caption names the command and the seeds that made it. index.html is written
 // last, in one step: a failed report leaves the previous page whole.
 
@@ -55,7 +57,7 @@ constexpr int kPanelWidth = 720;  // px: a panel at most; two side by side fit a
 
 struct ReportFlags {
   std::string out, title = "millimap report", poses = "truth", model;
-  std::vector<std::string> runs, real, stress, localize, semantic, experiments;
+  std::vector<std::string> runs, real, stress, localize, semantic, experiments, upsampling;
   int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 };
 
@@ -125,6 +127,7 @@ class ReportWriter {
   void Localize(const std::string& dir);
   void Semantic(const std::string& png);
   void Experiment(const std::string& dir);
+  void Upsampling(const std::string& dir);
   void Write();
 
  private:
@@ -313,6 +316,25 @@ void ReportWriter::Experiment(const std::string& dir) {
                   "/table.md gives the paper's figures beside ours)");
 }
 
+void ReportWriter::Upsampling(const std::string& dir) {
+  const Json json = ReadJsonFile(dir + "/polar_scores.json");
+  const std::string predictions = json.value("predictions", std::string("?"));
+  const std::string labels = json.value("labels", std::string("?"));
+  page_.Heading("Upsampled radar against the lidar: " + predictions);
+  page_.Command("millimap evaluate --polar " + predictions + " --truth " + labels + " --out " +
+                dir);
+  page_.Figures({{Copy(dir + "/polar_cdf.png", Name(dir) + "_polar"),
+                  "CDFs over the frames of RadarHD's Chamfer and modified Hausdorff distances "
+                  "(eval/pc_distance.m, bin size 0) of " + predictions + " against " + labels}});
+  page_.Table({"frames", "Chamfer median m", "mean m", "modified Hausdorff median m", "mean m"},
+              {{std::to_string(json.value("frames_scored", 0)),
+                FormatFixed(json.value("chamfer_median_m", 0.0), 3),
+                FormatFixed(json.value("chamfer_mean_m", 0.0), 3),
+                FormatFixed(json.value("modified_hausdorff_median_m", 0.0), 3),
+                FormatFixed(json.value("modified_hausdorff_mean_m", 0.0), 3)}},
+              dir + "/polar_scores.json");
+}
+
 void ReportWriter::Write() {
   Provenance provenance;
   provenance.settings = "report poses=" + f_.poses + " model=" + f_.model;
@@ -322,15 +344,16 @@ void ReportWriter::Write() {
 
 void RunReport(const ReportFlags& f) {
   if (f.runs.empty() && f.real.empty() && f.stress.empty() && f.localize.empty() &&
-      f.semantic.empty() && f.experiments.empty()) {
+      f.semantic.empty() && f.experiments.empty() && f.upsampling.empty()) {
     throw InputError(
-        "report: nothing to report: give --run, --real, --stress, --localize, --semantic or "
-        "--experiment");
+        "report: nothing to report: give --run, --real, --stress, --localize, --semantic, "
+        "--experiment or --upsampling");
   }
   ReportWriter report(f);
   for (const std::string& r : f.runs) report.SimulatedRun(r);
   for (const std::string& p : f.semantic) report.Semantic(p);
   for (const std::string& d : f.localize) report.Localize(d);
+  for (const std::string& d : f.upsampling) report.Upsampling(d);
   for (const std::string& d : f.stress) report.Stress(d);
   for (const std::string& d : f.experiments) report.Experiment(d);
   for (const std::string& r : f.real) report.RealRun(r);
@@ -357,6 +380,8 @@ void AddReportCommand(CLI::App& app, CommandContext& /*context*/) {
   cmd->add_option("--localize", f->localize, "Output folder of `millimap localize` (repeatable)");
   cmd->add_option("--semantic", f->semantic,
                   "Picture written by `millimap classify map` (repeatable)");
+  cmd->add_option("--upsampling", f->upsampling,
+                  "Folder of `millimap evaluate --polar ... --out DIR` (repeatable)");
   cmd->add_option("--experiment", f->experiments,
                   "Output folder of `millimap experiment ...` with its table.csv (repeatable)");
   cmd->add_option("--model", f->model,
