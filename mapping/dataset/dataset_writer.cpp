@@ -1,9 +1,6 @@
 #include "mapping/dataset/dataset_writer.h"
 
-#include <signal.h>
-
 #include <atomic>
-#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
@@ -129,20 +126,6 @@ void CheckRun(const DatasetRun& run, std::set<std::string>* names) {
   if (!run.truth.empty()) check(run.truth, "truth");
 }
 
-// Removes hidden temporaries ".NAME.tmp<pid>.ext" (sim/core/atomic_file.cpp) whose process is
-// gone: what a killed job leaves behind. Those of live processes (other shards) stay.
-void RemoveStaleTemporaries(const fs::path& dir) {
-  if (!fs::is_directory(dir)) return;
-  for (const auto& entry : fs::directory_iterator(dir)) {
-    const std::string name = entry.path().filename().string();
-    const size_t tmp = name.rfind(".tmp");
-    if (name.empty() || name[0] != '.' || tmp == std::string::npos) continue;
-    const long pid = std::strtol(name.c_str() + tmp + 4, nullptr, 10);
-    if (pid <= 0) continue;
-    if (kill(static_cast<pid_t>(pid), 0) == -1 && errno == ESRCH) fs::remove(entry.path());
-  }
-}
-
 bool FileExists(const fs::path& path) {
   std::error_code ec;
   return fs::is_regular_file(path, ec);
@@ -259,10 +242,10 @@ DatasetResult WriteDataset(const std::vector<DatasetRun>& runs, const std::strin
     for (const char* kind : {"_A", "_B", "_truth"}) {
       if (std::string(kind) == "_truth" && !any_truth) continue;
       CreateDirectories((dir / (std::string(split) + kind)).string());
-      RemoveStaleTemporaries(dir / (std::string(split) + kind));
+      RemoveStaleTemporaries((dir / (std::string(split) + kind)).string());
     }
   }
-  RemoveStaleTemporaries(dir);
+  RemoveStaleTemporaries(dir.string());
 
   std::vector<size_t> mine;
   for (size_t g = 0; g < plan.size(); ++g) {

@@ -1,9 +1,11 @@
 #include "sim/core/atomic_file.h"
 
+#include <signal.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -22,6 +24,25 @@ std::string TemporaryPathFor(const fs::path& target) {
   return (target.parent_path() / name).string();
 }
 }  // namespace
+
+size_t RemoveStaleTemporaries(const std::string& dir) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return 0;
+  size_t removed = 0;
+  for (const fs::directory_entry& entry : fs::directory_iterator(dir, ec)) {
+    // ".<stem>.tmp<pid><ext>", as TemporaryPathFor names them; those of live processes (other
+    // shards of a job) stay.
+    const std::string name = entry.path().filename().string();
+    const size_t tmp = name.rfind(".tmp");
+    if (name.empty() || name[0] != '.' || tmp == std::string::npos) continue;
+    const long pid = std::strtol(name.c_str() + tmp + 4, nullptr, 10);
+    if (pid <= 0) continue;
+    if (kill(static_cast<pid_t>(pid), 0) == -1 && errno == ESRCH) {
+      removed += fs::remove(entry.path(), ec) ? 1 : 0;
+    }
+  }
+  return removed;
+}
 
 void CreateDirectories(const std::string& dir) {
   if (dir.empty()) return;

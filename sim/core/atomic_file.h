@@ -15,6 +15,11 @@ void WriteFileAtomic(const std::string& path, const std::string& bytes);
 // the file is then renamed to `path`. Creates missing parent directories.
 void WriteViaTemporary(const std::string& path, const std::function<bool(const std::string&)>& write);
 
+// Removes the temporaries that writers killed mid-file left in `dir` (not its subfolders):
+// hidden files named as WriteViaTemporary names them, of a process no longer alive. Returns
+// how many. For resuming a job.
+size_t RemoveStaleTemporaries(const std::string& dir);
+
 // Creates a directory and its parents; throws IoError naming it on failure.
 void CreateDirectories(const std::string& dir);
 

@@ -1,5 +1,6 @@
 #include "sim/recording/recording_writer.h"
 
+#include <sstream>
 #include <stdexcept>
 
 #include "sim/core/atomic_file.h"
@@ -9,6 +10,7 @@
 #include "sim/recording/pose_file.h"
 #include "sim/recording/record_codec.h"
 #include "sim/recording/recording_header.h"
+#include "sim/recording/recording_reader.h"
 
 namespace millimap {
 namespace {
@@ -40,7 +42,7 @@ bool RecordingWriterOptions::IsValid(std::string* error) const {
 }
 
 RecordingWriter::RecordingWriter(std::string dir, RecordingHeader header,
-                                 RecordingWriterOptions options)
+                                 RecordingWriterOptions options, RecordingStart start)
     : dir_(std::move(dir)), header_(std::move(header)), options_(options) {
   std::string error;
   if (!options_.IsValid(&error)) ThrowInputError("RecordingWriterOptions", error);
@@ -69,7 +71,63 @@ RecordingWriter::RecordingWriter(std::string dir, RecordingHeader header,
     }
     CreateDirectories(Join(dir_, kRadarImagesDir));
   }
-  WriteCheckpoint(false);
+  if (start == RecordingStart::kResume) {
+    ContinueFromDisk();
+  } else {
+    WriteCheckpoint(false);
+  }
+}
+
+void RecordingWriter::ContinueFromDisk() {
+  const std::string header_path = Join(dir_, kRecordingHeaderFile);
+  const RecordingReader existing = RecordingReader::Open(dir_);  // validates the files
+  if (existing.header().complete) ThrowInputError(header_path, "complete: nothing to resume");
+  // The same header but for the counts: the same run, cut short.
+  RecordingHeader was = existing.header();
+  for (StreamInfo* s : {&was.radar, &was.lidar, &was.profiles, &was.radar_images}) s->frames = 0;
+  was.poses_truth = was.poses_odom = was.imu = 0;
+  const std::string ours = HeaderToYaml(header_), theirs = HeaderToYaml(was);
+  if (ours != theirs) {
+    std::istringstream a(ours), b(theirs);
+    std::string line_a, line_b;
+    while (std::getline(a, line_a) && std::getline(b, line_b) && line_a == line_b) {
+    }
+    ThrowInputError(header_path, "made by another run, cannot resume it: it says '" + line_b +
+                                     "' where this run would write '" + line_a + "'");
+  }
+  // The index entries the header counts (an index may list more: checkpoint order).
+  auto load = [&](StreamInfo& stream, size_t frames, const char* subdir, bool with_label,
+                  std::vector<IndexEntry>& index) {
+    if (!stream.present) return;
+    const std::string file = Join(Join(dir_, subdir), kIndexFile);
+    index = ParseIndex(ReadWholeFile(file), file, with_label, frames, false);
+    index.resize(frames);
+    stream.frames = frames;
+    RemoveStaleTemporaries(Join(dir_, subdir));
+  };
+  const RecordingHeader& on_disk = existing.header();
+  load(header_.radar, on_disk.radar.frames, kRadarDir, false, radar_index_);
+  load(header_.lidar, on_disk.lidar.frames, kLidarDir, false, lidar_index_);
+  load(header_.profiles, on_disk.profiles.frames, kProfilesDir, true, profile_index_);
+  load(header_.radar_images, on_disk.radar_images.frames, kRadarImagesDir, false, image_index_);
+  RemoveStaleTemporaries(dir_);
+  last_checkpoint_ = std::chrono::steady_clock::now();
+}
+
+FrameCounts RecordingWriter::frames() const {
+  return {radar_index_.size(), lidar_index_.size(), profile_index_.size(), image_index_.size()};
+}
+
+void RecordingWriter::KeepFrames(const FrameCounts& keep) {
+  auto keep_first = [](StreamInfo& stream, std::vector<IndexEntry>& index, size_t n) {
+    if (n > index.size()) throw std::invalid_argument("RecordingWriter: KeepFrames past the end");
+    index.resize(n);
+    stream.frames = n;
+  };
+  keep_first(header_.radar, radar_index_, keep.radar);
+  keep_first(header_.lidar, lidar_index_, keep.lidar);
+  keep_first(header_.profiles, profile_index_, keep.profiles);
+  keep_first(header_.radar_images, image_index_, keep.radar_images);
 }
 
 void RecordingWriter::WriteFrameFile(StreamInfo& stream, std::vector<IndexEntry>& index,

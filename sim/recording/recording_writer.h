@@ -3,7 +3,8 @@
 // written atomically (WriteFileAtomic): each frame file once, and at every checkpoint the
 // index files, the pose files and last recording.yaml with `complete: false` and the counts
 // written so far. An interrupted run therefore leaves whole frame files and a header that says
-// where it stopped; Finish() writes `complete: true`.
+// where it stopped; Finish() writes `complete: true`. RecordingStart::kResume continues such a
+// Recording where its header stopped.
 
 #include <chrono>
 #include <string>
@@ -22,12 +23,27 @@ struct RecordingWriterOptions {
   bool IsValid(std::string* error) const;
 };
 
+// A new Recording, or the continuation of one an interrupted writer left.
+enum class RecordingStart { kNew, kResume };
+
+// Frames written of each stream.
+struct FrameCounts {
+  size_t radar = 0, lidar = 0, profiles = 0, radar_images = 0;
+};
+
 class RecordingWriter {
  public:
-  // Creates `dir` and writes an empty, incomplete header. The streams recorded are those with
-  // `present` set in `header`; empty field lists get the default layouts (RadarFields(), ...).
-  // Counts and `complete` in `header` are ignored. Throws InputError if `dir` is not writable.
-  RecordingWriter(std::string dir, RecordingHeader header, RecordingWriterOptions options = {});
+  // kNew: creates `dir` and writes an empty, incomplete header. The streams recorded are those
+  // with `present` set in `header`; empty field lists get the default layouts (RadarFields(),
+  // ...). Counts and `complete` in `header` are ignored. Throws InputError if `dir` is not
+  // writable.
+  // kResume: continues the incomplete Recording in `dir` that a writer with this `header`
+  // began: the frames its recording.yaml counts are kept (files past them are rewritten),
+  // poses and IMU samples start empty (the resuming run adds them all again) and the killed
+  // writer's temporaries are removed. InputError naming recording.yaml when the Recording is
+  // complete, or when its header says other than `header` (scene, seed, streams, configs).
+  RecordingWriter(std::string dir, RecordingHeader header, RecordingWriterOptions options = {},
+                  RecordingStart start = RecordingStart::kNew);
   RecordingWriter(const RecordingWriter&) = delete;
   RecordingWriter& operator=(const RecordingWriter&) = delete;
 
@@ -47,6 +63,14 @@ class RecordingWriter {
   // Final checkpoint with `complete: true`. Nothing may be written after it.
   void Finish();
 
+  FrameCounts frames() const;
+  // Forgets the frames past `keep` (each at most frames()); a resuming run that writes frames of
+  // two streams in step (radar frames and their images) starts both at the smaller count.
+  void KeepFrames(const FrameCounts& keep);
+  const std::vector<IndexEntry>& radar_index() const { return radar_index_; }
+  const std::vector<IndexEntry>& lidar_index() const { return lidar_index_; }
+  const std::vector<IndexEntry>& profile_index() const { return profile_index_; }
+
   const RecordingHeader& header() const { return header_; }
   const std::string& directory() const { return dir_; }
 
@@ -54,6 +78,7 @@ class RecordingWriter {
   void WriteFrameFile(StreamInfo& stream, std::vector<IndexEntry>& index, const char* subdir,
                       const IndexEntry& entry, const std::string& bytes,
                       const std::string& file_name);
+  void ContinueFromDisk();
   void MaybeCheckpoint();
   void WriteCheckpoint(bool complete);
 

@@ -180,7 +180,14 @@ SimulationSummary RunSimulation(const TriangleMesh& mesh, const EmbreeScene& sce
     header.lidar.rate_hz = options.lidar.rotation_hz;
     header.lidar.extrinsic = lidar_extrinsic;
   }
-  RecordingWriter writer(out_dir, header);
+  RecordingWriter writer(out_dir, header, {}, options.start);
+  // Radar frames and their images are written in step: a resumed run restarts both at the
+  // frame the two have.
+  FrameCounts done = writer.frames();
+  if (header.radar_images.present) {
+    done.radar = done.radar_images = std::min(done.radar, done.radar_images);
+  }
+  writer.KeepFrames(done);
   AddTrajectoryPoses(truth, route.odom, options.trajectory.pose_rate_hz, &writer);
   writer.Checkpoint();
 
@@ -218,7 +225,13 @@ SimulationSummary RunSimulation(const TriangleMesh& mesh, const EmbreeScene& sce
   std::vector<RadarFrame> radar_out;
   std::vector<RadarImage> image_out;  // with the radar_images stream
   std::vector<LidarScan> lidar_out;
-  size_t next_radar = 0, next_lidar = 0;
+  RequireInput(done.radar <= radar_times.size() && done.lidar <= lidar_times.size(), out_dir,
+               "holds more frames than this run makes: made with other options");
+  size_t next_radar = done.radar, next_lidar = done.lidar;
+  summary.radar_frames = done.radar;
+  summary.lidar_scans = done.lidar;
+  for (const IndexEntry& e : writer.radar_index()) summary.radar_points += e.records;
+  for (const IndexEntry& e : writer.lidar_index()) summary.lidar_points += e.records;
   while (next_radar < radar_times.size() || next_lidar < lidar_times.size()) {
     const double horizon =
         std::min(next_radar < radar_times.size()

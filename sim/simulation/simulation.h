@@ -6,7 +6,8 @@
 // Frames are computed in parallel, `threads` at a time, each from its own seed stream
 // (Random(seed, stream + frame)), and written in order, so the bytes are the same whatever the
 // thread count, and an interrupted run leaves complete frames and a header that says how many
-// (RecordingWriter checkpoints).
+// (RecordingWriter checkpoints). With the same options, RecordingStart::kResume continues such
+// a run from its last whole frame into the bytes an uninterrupted run writes.
 
 #include <Eigen/Geometry>
 
@@ -19,6 +20,7 @@
 #include "sim/radar/radar_simulator.h"
 #include "sim/radar/synthesis/range_profile_simulator.h"
 #include "sim/recording/recording.h"
+#include "sim/recording/recording_writer.h"
 #include "sim/scene/embree/embree_scene.h"
 #include "sim/scene/model/construction.h"
 #include "sim/smoke/smoke_options.h"
@@ -48,6 +50,8 @@ struct SimulationOptions {
   double ground_truth_resolution = 0.05;  // m per cell of the raster the route is planned on
   int threads = 2;                    // frames computed at once, >= 1
   uint64_t seed = 0;
+  // kResume: continue the interrupted run in the output folder, made with these options.
+  RecordingStart start = RecordingStart::kNew;
 
   bool IsValid(std::string* error) const;
 };
@@ -73,8 +77,10 @@ struct SimulationSummary {
 // The header fields every mode shares (scene, seed, smoke, mode, source); no streams.
 RecordingHeader SimulationHeader(const SimulationOptions& options);
 
-// Simulates the run into `out_dir` (a new Recording). InputError on bad options or a scene
-// with no reachable route. Survey mode: see survey_simulation.h.
+// Simulates the run into `out_dir` (a new Recording, or the rest of an interrupted one). The
+// summary counts the whole run, resumed or not. InputError on bad options, a scene with no
+// reachable route, or (kResume) a Recording that another run made. Survey mode: see
+// survey_simulation.h.
 SimulationSummary RunSimulation(const TriangleMesh& mesh, const EmbreeScene& scene,
                                 const ConstructionLibrary& library, const SimulationOptions& options,
                                 const std::string& out_dir, Progress* progress = nullptr);

@@ -84,7 +84,7 @@ SimulationSummary RunSurveySimulation(const EmbreeScene& scene, const Constructi
   header.profiles.extrinsic = options.radar_extrinsic;
   header.profiles.unit = kRangeProfileUnit;
   header.profiles.bin_size_m = simulator.range_bin_m();
-  RecordingWriter writer(out_dir, header);
+  RecordingWriter writer(out_dir, header, {}, options.start);
   AddTrajectoryPoses(run.trajectory, odom, config.pose_rate_hz, &writer);
   writer.Checkpoint();
 
@@ -94,7 +94,13 @@ SimulationSummary RunSurveySimulation(const EmbreeScene& scene, const Constructi
   summary.survey_stops = run.stops.size();
   const size_t batch = kFramesPerBatch * static_cast<size_t>(options.threads);
   std::vector<RangeProfile> out;
-  for (size_t begin = 0; begin < slots.size(); begin += batch) {
+  const size_t done = writer.frames().profiles;  // resumed: the profiles written before
+  RequireInput(done <= slots.size(), out_dir, "holds more range profiles than this survey makes");
+  for (const IndexEntry& e : writer.profile_index()) {
+    ++summary.profiles_per_class[static_cast<size_t>(e.label)];
+  }
+  summary.range_profiles = done;
+  for (size_t begin = done; begin < slots.size(); begin += batch) {
     const size_t end = std::min(slots.size(), begin + batch);
     out.assign(end - begin, {});
     ParallelFor(begin, end, options.threads, [&](size_t i) {

@@ -35,6 +35,14 @@ inline CliResult RunMillimap(const std::string& args) {
   return RunShell(std::string(MILLIMAP_BINARY) + " " + args);
 }
 
+// Runs `millimap <args>` and kills it with SIGKILL after `seconds` (timeout(1)), as a batch
+// system that ends a job does. True when it was killed, false when it ended first.
+inline bool RunMillimapKilledAfter(const std::string& args, double seconds) {
+  const CliResult r = RunShell("timeout -s KILL " + std::to_string(seconds) + " " +
+                               std::string(MILLIMAP_BINARY) + " " + args);
+  return r.exit_code == 128 + 9;  // timeout(1) reports the signal that ended the command
+}
+
 // The last line of `output` that is a JSON object, parsed; a discarded (null) value if none.
 inline Json LastJsonObject(const std::string& output) {
   std::istringstream lines(output);

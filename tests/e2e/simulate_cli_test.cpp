@@ -1,7 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
+#include <random>
 #include <string>
 
 #include "sim/recording/recording_reader.h"
@@ -90,6 +93,88 @@ TEST(SimulateCli, SummarySaysTheLengthDrivenAndWhenTheReachableAreaIsCovered) {
   EXPECT_LE(driven, 0.8 * 5 + 1e-6) << r.output;
   EXPECT_EQ(r.output.find("reachable area"), std::string::npos) << r.output;
   fs::remove_all(out);
+}
+
+bool SameTree(const std::string& a, const std::string& b) {
+  return std::system(("diff -r " + a + " " + b + " > /dev/null").c_str()) == 0;
+}
+
+TEST(SimulateCli, ResumeStartsAfreshAndRefusesAnotherRunOrACompleteOne) {
+  const std::string out = TempDir("resume"), whole = TempDir("resume_whole");
+  auto r = RunMillimap(Simulate(out, "--resume"));  // nothing there: a fresh run
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  ASSERT_EQ(RunMillimap(Simulate(whole, "")).exit_code, 0);
+  EXPECT_TRUE(SameTree(out, whole));
+  r = RunMillimap(Simulate(out, "--resume"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("complete: nothing to resume"), std::string::npos) << r.output;
+  // An interrupted run (its header says so), resumed with other flags or another config.
+  std::ifstream in(out + "/recording.yaml");
+  std::string header((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  header.replace(header.find("complete: true"), 14, "complete: false");
+  std::ofstream(out + "/recording.yaml") << header;
+  for (const std::string& other :
+       {std::string("--no-lidar"),
+        std::string("--radar ") + MILLIMAP_SOURCE_DIR + "/configs/radar/radarhd.yaml"}) {
+    r = RunMillimap(Simulate(out, "--resume " + other));
+    EXPECT_EQ(r.exit_code, 2) << other << ": " << r.output;
+    EXPECT_NE(r.output.find("simulate.json: the run was begun with other flags"),
+              std::string::npos)
+        << r.output;
+  }
+  r = RunMillimap(Simulate(out, "--resume --force"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  fs::remove(out + "/simulate.json");
+  r = RunMillimap(Simulate(out, "--resume"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("not a run simulate began"), std::string::npos) << r.output;
+  fs::remove_all(out);
+  fs::remove_all(whole);
+}
+
+// A batch job's fate: SIGKILL at seeded random points, then resumed (itself killed once more,
+// then resumed again, on another thread count). Until resumed, the readers refuse the run with
+// one line; resumed, it is the uninterrupted run byte for byte.
+TEST(SimulateCli, SlowKilledAtRandomPointsAndResumedIsTheUninterruptedRun) {
+  auto run = [](const std::string& out, const std::string& extra) {
+    return std::string("-q simulate --scene ") + MILLIMAP_SOURCE_DIR +
+           "/scenes/corridor.yaml --seed 8 --duration 3 --smoke visibility=5 --out " + out + " " +
+           extra;
+  };
+  const std::string whole = TempDir("kill_whole");
+  const auto start = std::chrono::steady_clock::now();
+  ASSERT_EQ(RunMillimap(run(whole, "--threads 2")).exit_code, 0);
+  const double wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::mt19937 random(29);
+  std::uniform_real_distribution<double> when(0.1 * wall_s, wall_s);
+  int kills = 0, refused = 0, identical = 0;
+  for (int trial = 0; trial < 3; ++trial) {
+    const std::string out = TempDir("killed_" + std::to_string(trial));
+    for (int kill = 0; kill < 2; ++kill) {
+      const std::string threads = kill == 0 ? "--threads 2 --resume" : "--threads 1 --resume";
+      if (!testing::RunMillimapKilledAfter(run(out, threads), when(random))) break;
+      ++kills;
+      if (!fs::exists(out + "/recording.yaml") || RecordingReader::Open(out).header().complete) {
+        continue;  // killed before its header, or after its last one
+      }
+      const auto r = RunMillimap("map --run " + out + " --sensor radar --out " + out + ".yaml");
+      refused += r.exit_code == 2 &&
+                 r.output.find(out + "/recording.yaml: incomplete (an interrupted run): ") !=
+                     std::string::npos;
+      EXPECT_EQ(r.exit_code, 2) << r.output;
+    }
+    const auto r = RunMillimap(run(out, "--threads 2 --resume"));
+    EXPECT_TRUE(r.exit_code == 0 || r.output.find("nothing to resume") != std::string::npos)
+        << r.output;
+    identical += SameTree(whole, out) ? 1 : 0;
+    fs::remove_all(out);
+  }
+  std::cout << "simulate: " << kills << " kills in 3 runs of " << wall_s << " s, " << refused
+            << " refused by map until resumed, " << identical << " of 3 resumed identically\n";
+  EXPECT_GE(kills, 3);
+  EXPECT_EQ(identical, 3);
+  fs::remove_all(whole);
 }
 
 }  // namespace

@@ -104,6 +104,57 @@ TEST(RecordingTest, ReadersRefuseAnInterruptedRunUnlessAllowed) {
   EXPECT_NO_THROW(RecordingReader::Open(whole, IncompleteRuns::kRefuse));
 }
 
+TEST(RecordingTest, AResumedWriterFinishesTheBytesOfAnUninterruptedOne) {
+  const std::string whole = FreshDir("resume_whole"), cut = FreshDir("resume_cut");
+  const auto w = WriteSmallRecording(whole, 3, 9);
+  {
+    RecordingWriter writer(cut, testing_util::MakeHeader(), RecordingWriterOptions{0});
+    for (size_t i = 0; i < 5; ++i) {
+      writer.WriteRadar(w.radar[i]);
+      writer.WriteLidar(w.lidar[i]);
+      writer.WriteProfile(w.profiles[i]);
+      writer.AddTruthPose(w.truth[i]);
+    }
+    writer.WriteRadar(w.radar[5]);  // its checkpoint comes, the lidar scan does not
+  }  // killed: no Finish
+  // What a writer killed mid-file leaves (of a process id above Linux's pid_max).
+  std::ofstream(cut + "/lidar/.000005.tmp99999999.bin") << "half";
+  RecordingWriter resumed(cut, testing_util::MakeHeader(), RecordingWriterOptions{0},
+                          RecordingStart::kResume);
+  const FrameCounts done = resumed.frames();
+  EXPECT_EQ(done.radar, 6u);
+  EXPECT_EQ(done.lidar, 5u);
+  EXPECT_EQ(done.profiles, 5u);
+  EXPECT_FALSE(fs::exists(cut + "/lidar/.000005.tmp99999999.bin"));
+  resumed.KeepFrames({5, 5, 5, 0});  // as a run that writes its streams in step
+  for (size_t i = 0; i < 9; ++i) {
+    if (i >= 5) {
+      resumed.WriteRadar(w.radar[i]);
+      resumed.WriteLidar(w.lidar[i]);
+      resumed.WriteProfile(w.profiles[i]);
+    }
+    resumed.AddTruthPose(w.truth[i]);  // poses start empty: all of them again
+    resumed.AddOdomPose(w.odom[i]);
+  }
+  resumed.Finish();
+  EXPECT_EQ(TreeBytes(cut), TreeBytes(whole));
+}
+
+TEST(RecordingTest, AWriterResumesOnlyAnInterruptedRecordingOfTheSameHeader) {
+  const std::string cut = FreshDir("resume_other"), whole = FreshDir("resume_done");
+  WriteSmallRecording(cut, 3, 4, /*finish=*/false);
+  RecordingHeader other = testing_util::MakeHeader();
+  other.seed = 5;
+  ExpectInputErrorNaming(
+      [&] { RecordingWriter(cut, other, {}, RecordingStart::kResume); },
+      cut + "/recording.yaml: made by another run, cannot resume it: it says 'seed: "
+            "1234567890123' where this run would write 'seed: 5'");
+  WriteSmallRecording(whole, 3, 4);
+  ExpectInputErrorNaming(
+      [&] { RecordingWriter(whole, testing_util::MakeHeader(), {}, RecordingStart::kResume); },
+      whole + "/recording.yaml: complete: nothing to resume");
+}
+
 TEST(RecordingTest, HeaderNamesEveryField) {
   const std::string dir = FreshDir("header");
   WriteSmallRecording(dir, 1, 1);
