@@ -28,15 +28,12 @@ std::string ShapeText(const std::vector<int64_t>& shape) {
   return s.str() + "]";
 }
 
+// Through memory: an archive saved to a file takes the file's name (a temporary's, with the
+// process id) as its folder inside the zip, so two identical models would differ in bytes.
 void Save(torch::serialize::OutputArchive& archive, const std::string& path) {
-  WriteViaTemporary(path, [&archive](const std::string& temporary) {
-    try {
-      archive.save_to(temporary);
-      return true;
-    } catch (const std::exception&) {
-      return false;
-    }
-  });
+  std::ostringstream bytes;
+  archive.save_to(bytes);
+  WriteFileAtomic(path, bytes.str());
 }
 
 torch::serialize::InputArchive Open(const std::string& path, const std::string& what) {

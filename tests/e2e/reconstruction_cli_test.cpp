@@ -114,7 +114,7 @@ TEST_F(ReconstructionCli, BadModelsAndDatasetsExitTwoWithOneLine) {
   // Resuming a folder that holds no model.
   expect_bad(testing::RunMillimap("-q train --data " + Path("ds") + " --out " + Path("none") +
                                   " --resume"),
-             "model directory");
+             "none: nothing to resume: no model.yaml");
 }
 
 TEST_F(ReconstructionCli, FeatureNetworkTrainsAndFeedsThePerceptualLoss) {

@@ -10,9 +10,11 @@
 // Data-parallel: start the same command once per process; --world-size, --rank and --master
 // default to torchrun's WORLD_SIZE, RANK, MASTER_ADDR and MASTER_PORT. --resume continues
 // MODEL_DIR from its checkpoint with the config in its sidecar (--max-steps and --max-minutes
-// may be given anew).
+// may be given anew). A run killed and resumed ends with the weights of an uninterrupted one,
+// byte for byte, when its schedule is by steps (no --max-minutes: time is no seed).
 
 #include <cstdlib>
+#include <filesystem>
 #include <memory>
 #include <string>
 
@@ -72,6 +74,16 @@ models::DistributedOptions Distributed(const TrainFlags& flags) {
   return d;
 }
 
+// The sidecar of the run --resume continues; a run killed before its first epoch's checkpoint
+// has none, and a clear line says so.
+models::ModelSidecar SidecarToResume(const std::string& out, models::ModelKind kind) {
+  RequireInput(std::filesystem::is_regular_file(models::SidecarPath(out)), out,
+               std::string("nothing to resume: no ") + models::kModelSidecarFile +
+                   ", the run stopped before its first epoch's checkpoint; train it again "
+                   "without --resume");
+  return config::LoadModelSidecar(out, kind);
+}
+
 void RunTrainUpsampler(const TrainFlags& flags, models::TrainRun run) {
   RequireInput(flags.target.empty() && flags.feature_network.empty(), "--target",
                "not for the upsampler (a RadarHD-layout dataset): its target is the lidar label");
@@ -80,7 +92,7 @@ void RunTrainUpsampler(const TrainFlags& flags, models::TrainRun run) {
   if (flags.resume) {
     RequireInput(flags.config.empty(), "--config",
                  "not with --resume: the run goes on with the config of its sidecar");
-    resume = config::LoadModelSidecar(flags.out, models::ModelKind::kUpsampler);
+    resume = SidecarToResume(flags.out, models::ModelKind::kUpsampler);
     run.resume = &resume;
     options = resume.upsampler_options;
   } else {
@@ -123,7 +135,7 @@ void RunTrain(const TrainFlags& flags) {
   if (flags.resume) {
     RequireInput(flags.config.empty(), "--config",
                  "not with --resume: the run goes on with the config of its sidecar");
-    resume = config::LoadModelSidecar(flags.out, models::ModelKind::kReconstruction);
+    resume = SidecarToResume(flags.out, models::ModelKind::kReconstruction);
     run.resume = &resume;
     options = resume.options;
   } else {

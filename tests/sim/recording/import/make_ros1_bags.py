@@ -12,6 +12,8 @@ OUT_DIR/imu_base_link.bag          a TI radar whose clouds leave frame_id unset 
                                     base_link; no odometry, no tf
 OUT_DIR/truncated.bag               sensors_none.bag cut short (its index is lost)
 OUT_DIR/unknown_compression.bag     sensors_bz2.bag with its second chunk marked "xz2"
+OUT_DIR/long_drive.bag              60 s of a TI radar (10 Hz, 64 points) and a lidar (5 Hz, 4,000
+                                    points) with odometry: an import long enough to be killed
 """
 import math
 import struct
@@ -152,12 +154,39 @@ def write_imu_base_link(path):
             bag.write('/imu/data', imu, stamp(t + 0.002))
 
 
+def write_long_drive(path):
+    with rosbag.Bag(path, 'w') as bag:
+        bag.write('/tf_static', TFMessage(transforms=[
+            transform('base_link', 'ti_mmwave_0', (0.2, 0.0, 0.3), 0.0, T0),
+            transform('base_link', 'velodyne', (0.0, 0.0, 0.5), 0.0, T0)]), stamp(T0))
+        radar_rows = [(2.0 + 0.1 * i, 0.05 * i - 1.6, 0.0, 10.0, 0.0) for i in range(64)]
+        lidar_rows = [(5.0 * math.cos(0.00157 * i), 5.0 * math.sin(0.00157 * i), 0.1, 80.0, i % 16)
+                      for i in range(4000)]
+        lidar = cloud(None, 'velodyne', ['x', 'y', 'z', 'intensity', 'ring'], 'ffffH', lidar_rows)
+        for k in range(600):  # 60 s: radar at 10 Hz, lidar at 5 Hz, odometry at 10 Hz
+            t = T0 + 0.1 * k
+            bag.write('/ti_mmwave/radar_scan_pcl',
+                      cloud(t, 'ti_mmwave_0', ['x', 'y', 'z', 'intensity', 'velocity'], 'fffff',
+                            radar_rows), stamp(t + 0.01))
+            if k % 2 == 0:
+                lidar.header.stamp = stamp(t)
+                bag.write('/velodyne_points', lidar, stamp(t + 0.01))
+            odom = Odometry()
+            odom.header.stamp = stamp(t)
+            odom.header.frame_id = 'odom'
+            odom.child_frame_id = 'base_link'
+            odom.pose.pose.position.x = 0.05 * k
+            odom.pose.pose.orientation.w = 1.0
+            bag.write('/odom', odom, stamp(t + 0.001))
+
+
 def main():
     out = sys.argv[1]
     for compression in ('none', 'bz2', 'lz4'):
         write_sensors('%s/sensors_%s.bag' % (out, compression), compression)
     write_zero_stamps(out + '/zero_stamps.bag')
     write_imu_base_link(out + '/imu_base_link.bag')
+    write_long_drive(out + '/long_drive.bag')
     data = open(out + '/sensors_none.bag', 'rb').read()
     open(out + '/truncated.bag', 'wb').write(data[:len(data) * 2 // 3])
     data = open(out + '/sensors_bz2.bag', 'rb').read()
