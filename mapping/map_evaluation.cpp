@@ -39,7 +39,9 @@ Padding PaddingToCover(const RosMap& truth, const RosMap& map) {
   RequireInput(m[0] < t[2] && m[2] > t[0] && m[1] < t[3] && m[3] > t[1], "map",
                "it does not overlap the true map's area (" + truth.ToString() + ")");
   const double r = truth.resolution;
-  const auto cells = [r](double d) { return std::max(0, static_cast<int>(std::ceil(d / r - 1e-9))); };
+  const auto cells = [r](double d) {
+    return std::max(0, static_cast<int>(std::ceil(d / r - 1e-9)));
+  };
   Padding p;
   p.left = cells(t[0] - m[0]);
   p.bottom = cells(t[1] - m[1]);

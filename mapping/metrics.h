@@ -16,8 +16,8 @@
 //   the L1 (city-block) norm: 0.5 mean L1NN(A->B) + 0.5 mean L1NN(B->A), in decimetres (at the
 //   paper's 1 dm cells, in cells). It bounds chamfer_m from above (|d|_1 >= |d|_2).
 // - mod_hausdorff_m: max(median NN(A->B), median NN(B->A)), m (RadarHD).
-// Nearest-neighbour distances come from exact Euclidean and city-block distance transforms. When one of A, B
-// is empty and the other not, both distances are infinite; when both are empty, 0.
+// Nearest-neighbour distances come from exact Euclidean and city-block distance transforms. When
+// one of A, B is empty and the other not, both distances are infinite; when both are empty, 0.
 
 #include <opencv2/core.hpp>
 

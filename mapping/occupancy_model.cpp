@@ -14,10 +14,12 @@ bool OccupancyModel::IsValid(std::string* error) const {
     if (error != nullptr) *error = what;
     return false;
   };
-  if (!(clamp_min > 0 && clamp_min < prob_miss)) return fail("clamp_min: expected 0 < clamp_min < prob_miss");
+  if (!(clamp_min > 0 && clamp_min < prob_miss))
+    return fail("clamp_min: expected 0 < clamp_min < prob_miss");
   if (!(prob_miss < 0.5)) return fail("prob_miss: expected below 0.5");
   if (!(prob_hit > 0.5)) return fail("prob_hit: expected above 0.5");
-  if (!(clamp_max > prob_hit && clamp_max < 1)) return fail("clamp_max: expected prob_hit < clamp_max < 1");
+  if (!(clamp_max > prob_hit && clamp_max < 1))
+    return fail("clamp_max: expected prob_hit < clamp_max < 1");
   if (!(occupied_thresh >= clamp_min && occupied_thresh <= clamp_max)) {
     return fail("occupied_thresh: expected between clamp_min and clamp_max");
   }

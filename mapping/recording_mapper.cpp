@@ -35,10 +35,13 @@ bool RecordingMapOptions::IsValid(std::string* error) const {
   if (!(radar_sensing_radius > 0)) {
     return fail("radar_sensing_radius: expected a positive number of metres");
   }
-  if (!(radar_z_min <= radar_z_max)) return fail("radar_z_min: expected radar_z_min <= radar_z_max");
-  if (!(lidar_z_min <= lidar_z_max)) return fail("lidar_z_min: expected lidar_z_min <= lidar_z_max");
+  if (!(radar_z_min <= radar_z_max))
+    return fail("radar_z_min: expected radar_z_min <= radar_z_max");
+  if (!(lidar_z_min <= lidar_z_max))
+    return fail("lidar_z_min: expected lidar_z_min <= lidar_z_max");
   if (!(lidar_max_range > 0)) return fail("lidar_max_range: expected a positive number of metres");
-  if (!(pose_time_tolerance_s >= 0)) return fail("pose_time_tolerance_s: expected 0 or more seconds");
+  if (!(pose_time_tolerance_s >= 0))
+    return fail("pose_time_tolerance_s: expected 0 or more seconds");
   return true;
 }
 
@@ -92,7 +95,8 @@ bool InterpolatePose(const std::vector<PoseStamped>& poses, double t, double tol
   const Eigen::Quaterniond qa = Eigen::Quaterniond(a.qw, a.qx, a.qy, a.qz).normalized();
   const Eigen::Quaterniond qb = Eigen::Quaterniond(b.qw, b.qx, b.qy, b.qz).normalized();
   *pose = Eigen::Isometry3d::Identity();
-  pose->translation() = (1 - u) * Eigen::Vector3d(a.x, a.y, a.z) + u * Eigen::Vector3d(b.x, b.y, b.z);
+  pose->translation() =
+      (1 - u) * Eigen::Vector3d(a.x, a.y, a.z) + u * Eigen::Vector3d(b.x, b.y, b.z);
   pose->linear() = qa.slerp(u, qb).toRotationMatrix();
   return true;
 }

@@ -76,7 +76,8 @@ bool InterpolatePose(const std::vector<PoseStamped>& poses, double t, double tol
 
 // The stream's extrinsic (x y z qx qy qz qw) as a transform sensor -> body. InputError naming
 // `where` when it does not have 7 finite numbers or a zero quaternion.
-Eigen::Isometry3d ExtrinsicTransform(const std::vector<double>& extrinsic, const std::string& where);
+Eigen::Isometry3d ExtrinsicTransform(const std::vector<double>& extrinsic,
+                                     const std::string& where);
 
 // Maps the chosen stream of `reader`. Throws InputError naming the recording directory when the
 // stream is absent or has no frames, when the chosen poses are missing, or when no frame falls

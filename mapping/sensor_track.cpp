@@ -21,8 +21,8 @@ void RequireSensorAndPoses(const RecordingReader& run, MapSensor sensor, PoseSou
   const bool truth = poses == PoseSource::kTruth;
   const size_t count = truth ? run.truth_poses().size() : run.odom_poses().size();
   RequireInput(count > 0, where,
-               std::string("the run has no ") +
-                   (truth ? "ground-truth poses (poses_truth.txt)" : "odometry poses (poses_odom.txt)"));
+               std::string("the run has no ") + (truth ? "ground-truth poses (poses_truth.txt)"
+                                                       : "odometry poses (poses_odom.txt)"));
 }
 
 std::vector<SensorTrackEntry> SensorTrack(const RecordingReader& run, MapSensor sensor,

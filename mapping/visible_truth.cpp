@@ -50,7 +50,8 @@ void RequireGlassMask(const cv::Mat& glass, const cv::Mat& states) {
 
 // One ray from `start` (cell units, v up) at `angle`, `length` cells long.
 void CastRay(const cv::Mat& states, const cv::Mat& glass, bool through_glass,
-             const Eigen::Vector2d& start, double angle, double length, std::atomic<uint8_t>* marks) {
+             const Eigen::Vector2d& start, double angle, double length,
+             std::atomic<uint8_t>* marks) {
   const int rows = states.rows, cols = states.cols;
   const Eigen::Vector2d end = start + length * Eigen::Vector2d(std::cos(angle), std::sin(angle));
   bool first = true;

@@ -38,7 +38,8 @@ RosMap VisibleSurfaceTruth(const RosMap& truth);
 // How a sensor sees, for the observed region.
 struct SensorView {
   double max_range_m = 30.0;           // m; surfaces farther than this are not seen
-  double half_fov_rad = 3.14159265358979323846;  // azimuth half-angle about the heading; pi: all round
+  double half_fov_rad =
+      3.14159265358979323846;          // azimuth half-angle about the heading; pi: all round
   bool sees_through_glass = false;     // true for the lidar, false for the radar
   // Angle between neighbouring rays, in cells of arc at max_range (0.5: two rays per cell at
   // the farthest range, so no cell within range falls between two rays).

@@ -15,7 +15,8 @@ namespace millimap::models {
 torch::Tensor LineDetectorKernels();
 
 // The ablation's edge detectors as a [3, 1, 3, 3] float tensor: Sobel x
-// [[-1,0,1],[-2,0,2],[-1,0,1]], Sobel y (its transpose) and the Laplacian [[0,1,0],[1,-4,1],[0,1,0]].
+// [[-1,0,1],[-2,0,2],[-1,0,1]], Sobel y (its transpose) and the Laplacian
+// [[0,1,0],[1,-4,1],[0,1,0]].
 torch::Tensor EdgeDetectorKernels();
 
 // Responses of single-channel images [N, 1, H, W] to the four detectors: [N, 4, H, W].

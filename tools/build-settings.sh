@@ -10,6 +10,10 @@ millimap_cmake_args=()
 if command -v ccache >/dev/null 2>&1; then
   export CCACHE_DIR="${CCACHE_DIR:-$HOME/.cache/ccache}"
   export CCACHE_MAXSIZE="${CCACHE_MAXSIZE:-20G}"
+  # The torch units include a precompiled header (models/), which ccache caches only with this
+  # sloppiness (ccache manual, "Precompiled headers"); without it each build compiles them all.
+  sloppiness=pch_defines,time_macros,include_file_mtime,include_file_ctime
+  export CCACHE_SLOPPINESS="${CCACHE_SLOPPINESS:-${sloppiness}}"
   millimap_cmake_args+=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 fi
 

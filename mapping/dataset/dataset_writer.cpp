@@ -111,7 +111,8 @@ void CheckRun(const DatasetRun& run, std::set<std::string>* names) {
   for (const char c : run.name) {
     const bool ok = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') ||
                     c == '_' || c == '.' || c == '-';
-    RequireInput(ok && run.name[0] != '.', where, "expected a name of [A-Za-z0-9_.-], not starting with '.'");
+    RequireInput(ok && run.name[0] != '.', where,
+                 "expected a name of [A-Za-z0-9_.-], not starting with '.'");
   }
   RequireInput(names->insert(run.name).second, where,
                "two runs have this name; file names would collide (rename a run directory)");
@@ -173,7 +174,8 @@ int AugmentationsForPairs(const std::vector<DatasetRun>& runs, const DatasetOpti
   PatchOptions tiles_only = options.patches;
   tiles_only.augmentations = 0;
   size_t tiles = 0;
-  for (const DatasetRun& run : runs) tiles += TrainingWindows(run.lidar.image.size(), tiles_only).size();
+  for (const DatasetRun& run : runs)
+    tiles += TrainingWindows(run.lidar.image.size(), tiles_only).size();
   RequireInput(tiles > 0, "dataset", "the runs give no tiles");
   const size_t copies = (target_pairs + tiles - 1) / tiles;  // windows per tile
   return static_cast<int>(copies > 0 ? copies - 1 : 0);
@@ -258,7 +260,8 @@ DatasetResult WriteDataset(const std::vector<DatasetRun>& runs, const std::strin
       dir / (shard.Whole() ? std::string("journal.txt")
                            : "journal-" + std::to_string(shard.index) + "-of-" +
                                  std::to_string(shard.count) + ".txt");
-  const fs::path manifest = dir / (shard.Whole() ? std::string(kManifestFile) : shard.ManifestName());
+  const fs::path manifest =
+      dir / (shard.Whole() ? std::string(kManifestFile) : shard.ManifestName());
 
   // Pairs go to the threads in order; each pair's files depend on the pair only.
   std::atomic<size_t> written{0}, skipped{0}, reserved{0};

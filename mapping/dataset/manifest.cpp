@@ -115,7 +115,9 @@ std::vector<ManifestRow> ReadManifest(const std::string& path) {
   return rows;
 }
 
-std::string ManifestHeader() { return "scene,floor,pose_x,pose_y,pose_yaw,smoke,seed,split,file\n"; }
+std::string ManifestHeader() {
+  return "scene,floor,pose_x,pose_y,pose_yaw,smoke,seed,split,file\n";
+}
 
 std::string ManifestLine(const ManifestRow& row) {
   char numbers[160];

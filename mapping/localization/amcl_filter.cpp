@@ -92,9 +92,10 @@ bool AmclFilter::Update(const Pose2& odometry, const RangeScan& scan) {
   RequireInput(!particles_.empty(), "amcl", "Update before Initialize");
   latest_odometry_ = odometry;
   if (has_odometry_) {
-    const bool moved = std::abs(odometry.x - last_odometry_.x) > options_.update_min_d ||
-                       std::abs(odometry.y - last_odometry_.y) > options_.update_min_d ||
-                       std::abs(AngleDiff(odometry.yaw, last_odometry_.yaw)) > options_.update_min_a;
+    const bool moved =
+        std::abs(odometry.x - last_odometry_.x) > options_.update_min_d ||
+        std::abs(odometry.y - last_odometry_.y) > options_.update_min_d ||
+        std::abs(AngleDiff(odometry.yaw, last_odometry_.yaw)) > options_.update_min_a;
     if (!moved) return false;
     const OdometryMotion motion = DecomposeOdometry(last_odometry_, odometry);
     for (Particle& p : particles_) {
@@ -131,7 +132,8 @@ void AmclFilter::Weigh(const RangeScan& scan) {
 
 Pose2 AmclFilter::RandomFreePose() {
   const std::vector<Eigen::Vector2d>& free = field_.free_cells();
-  const Eigen::Vector2d& c = free[static_cast<size_t>(rng_.UniformInt(0, static_cast<int>(free.size()) - 1))];
+  const Eigen::Vector2d& c =
+      free[static_cast<size_t>(rng_.UniformInt(0, static_cast<int>(free.size()) - 1))];
   return {c.x(), c.y(), rng_.Uniform(-kPi, kPi)};
 }
 
@@ -160,7 +162,8 @@ void AmclFilter::Resample() {
     p.weight = 1.0;
     drawn.push_back(p);
     bins.insert(BinOf(p.pose, options_).Packed());
-    if (drawn.size() > static_cast<size_t>(KldParticleLimit(static_cast<int>(bins.size()), options_))) {
+    if (drawn.size() >
+        static_cast<size_t>(KldParticleLimit(static_cast<int>(bins.size()), options_))) {
       break;
     }
   }

@@ -48,7 +48,8 @@ LikelihoodField::LikelihoodField(const RosMap& map, const LikelihoodFieldOptions
 
 double LikelihoodField::DistanceAt(double x, double y) const {
   const int col = static_cast<int>(std::floor((x - origin_.x()) / resolution_));
-  const int row = distance_.rows - 1 - static_cast<int>(std::floor((y - origin_.y()) / resolution_));
+  const int row =
+      distance_.rows - 1 - static_cast<int>(std::floor((y - origin_.y()) / resolution_));
   if (col < 0 || row < 0 || col >= distance_.cols || row >= distance_.rows) {
     return options_.max_dist;
   }
@@ -70,7 +71,8 @@ double LikelihoodField::ScanWeight(const RangeScan& scan, const Pose2& sensor) c
     const double bearing = sensor.yaw + scan.BeamAngle(i);
     const double d = DistanceAt(sensor.x + range * std::cos(bearing),
                                 sensor.y + range * std::sin(bearing));
-    const double pz = options_.z_hit * std::exp(-d * d / denominator) + options_.z_rand * z_rand_mult;
+    const double pz =
+        options_.z_hit * std::exp(-d * d / denominator) + options_.z_rand * z_rand_mult;
     p += pz * pz * pz;
   }
   return p;

@@ -12,11 +12,15 @@ bool Fail(std::string* error, const std::string& key, const std::string& what) {
   return false;
 }
 
-bool FiniteAtLeast(double value, double minimum) { return std::isfinite(value) && value >= minimum; }
+bool FiniteAtLeast(double value, double minimum) {
+  return std::isfinite(value) && value >= minimum;
+}
 
 }  // namespace
 
-const char* ToString(GeneratorKind kind) { return kind == GeneratorKind::kUNet ? "unet" : "global"; }
+const char* ToString(GeneratorKind kind) {
+  return kind == GeneratorKind::kUNet ? "unet" : "global";
+}
 
 GeneratorKind ParseGeneratorKind(const std::string& text, const std::string& where) {
   if (text == "global") return GeneratorKind::kGlobal;

@@ -24,10 +24,12 @@ std::vector<nn::Sequential> PatchGan(const DiscriminatorOptions& o, int input_ch
     const int previous = filters;
     filters = std::min(filters * 2, 512);
     const int stride = n < o.layers ? 2 : 1;  // the last of these keeps the size
-    layers.push_back(nn::Sequential(
-        nn::Conv2d(
-            nn::Conv2dOptions(previous, filters, kernel).stride(stride).padding(padding).bias(false)),
-        nn::InstanceNorm2d(nn::InstanceNorm2dOptions(filters)), LeakyRelu()));
+    layers.push_back(nn::Sequential(nn::Conv2d(nn::Conv2dOptions(previous, filters, kernel)
+                                                   .stride(stride)
+                                                   .padding(padding)
+                                                   .bias(false)),
+                                    nn::InstanceNorm2d(nn::InstanceNorm2dOptions(filters)),
+                                    LeakyRelu()));
   }
   layers.push_back(nn::Sequential(
       nn::Conv2d(nn::Conv2dOptions(filters, 1, kernel).stride(1).padding(padding))));

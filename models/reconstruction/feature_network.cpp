@@ -20,7 +20,8 @@ nn::Conv2d Down(int in, int out, bool bias) {
 }
 
 nn::ConvTranspose2d Up(int in, int out, bool bias) {
-  return nn::ConvTranspose2d(nn::ConvTranspose2dOptions(in, out, 4).stride(2).padding(1).bias(bias));
+  return nn::ConvTranspose2d(
+      nn::ConvTranspose2dOptions(in, out, 4).stride(2).padding(1).bias(bias));
 }
 
 nn::InstanceNorm2d Norm(int channels) {

@@ -44,7 +44,8 @@ std::vector<cv::Mat> GenerateMaps(Generator& generator, const torch::Tensor& inp
   return maps;
 }
 
-PatchScores ScorePatches(const std::vector<cv::Mat>& predicted, const std::vector<cv::Mat>& target) {
+PatchScores ScorePatches(const std::vector<cv::Mat>& predicted,
+                         const std::vector<cv::Mat>& target) {
   RequireInput(predicted.size() == target.size(), "ScorePatches", "expected one target per patch");
   PatchScores scores;
   int64_t intersection = 0, union_count = 0;

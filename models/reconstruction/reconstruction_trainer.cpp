@@ -72,8 +72,8 @@ class ReconstructionTrainer {
     steps_per_epoch_ = data_.train.size() / o_.batch;
     order_ = EpochOrder(data_.train.size(), o_.seed);
     RequireInput(steps_per_epoch_ > 0, run.dataset_dir,
-                 "has " + std::to_string(data_.train.size()) + " train pairs, fewer than one batch (" +
-                     std::to_string(o_.batch) + ")");
+                 "has " + std::to_string(data_.train.size()) +
+                     " train pairs, fewer than one batch (" + std::to_string(o_.batch) + ")");
     total_steps_ = steps_per_epoch_ * (o_.epochs + o_.decay_epochs);
     sidecar_ = NewSidecar(run, data_);
     sidecar_.kind = ModelKind::kReconstruction;

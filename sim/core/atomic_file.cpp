@@ -23,6 +23,21 @@ std::string TemporaryPathFor(const fs::path& target) {
                            target.extension().string();
   return (target.parent_path() / name).string();
 }
+// Whether process `pid` is alive: it exists and is no zombie. A killed process stays a zombie
+// until its parent or init reaps it (timeout(1) returns before that), and its temporaries are
+// stale all the same.
+bool ProcessAlive(long pid) {
+  if (kill(static_cast<pid_t>(pid), 0) == -1 && errno == ESRCH) return false;
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string line;
+  if (!std::getline(stat, line)) return !fs::exists("/proc/self/stat");  // gone, or no /proc
+  // "pid (name) S ...": the name may hold spaces and parentheses, the state follows the last ')'.
+  const size_t close = line.rfind(')');
+  if (close == std::string::npos || close + 2 >= line.size()) return true;
+  const char state = line[close + 2];
+  return state != 'Z' && state != 'X';
+}
+
 }  // namespace
 
 size_t RemoveStaleTemporaries(const std::string& dir) {
@@ -37,7 +52,7 @@ size_t RemoveStaleTemporaries(const std::string& dir) {
     if (name.empty() || name[0] != '.' || tmp == std::string::npos) continue;
     const long pid = std::strtol(name.c_str() + tmp + 4, nullptr, 10);
     if (pid <= 0) continue;
-    if (kill(static_cast<pid_t>(pid), 0) == -1 && errno == ESRCH) {
+    if (!ProcessAlive(pid)) {
       removed += fs::remove(entry.path(), ec) ? 1 : 0;
     }
   }

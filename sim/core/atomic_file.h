@@ -13,11 +13,12 @@ void WriteFileAtomic(const std::string& path, const std::string& bytes);
 // For writers that take a path: `write` receives a temporary path with the same extension, in
 // the same directory, and returns false on failure (IoError naming `path`, with errno's reason);
 // the file is then renamed to `path`. Creates missing parent directories.
-void WriteViaTemporary(const std::string& path, const std::function<bool(const std::string&)>& write);
+void WriteViaTemporary(const std::string& path,
+                       const std::function<bool(const std::string&)>& write);
 
 // Removes the temporaries that writers killed mid-file left in `dir` (not its subfolders):
-// hidden files named as WriteViaTemporary names them, of a process no longer alive. Returns
-// how many. For resuming a job.
+// hidden files named as WriteViaTemporary names them, of a process no longer alive (gone, or
+// a zombie not yet reaped). Returns how many. For resuming a job.
 size_t RemoveStaleTemporaries(const std::string& dir);
 
 // Creates a directory and its parents; throws IoError naming it on failure.

@@ -28,7 +28,8 @@ class IoError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Throws InputError("<where>: <what>"), e.g. where = "configs/radar/awr1443.yaml:12: key 'cfar.mode'".
+// Throws InputError("<where>: <what>"), e.g. where = "configs/radar/awr1443.yaml:12: key
+// 'cfar.mode'".
 [[noreturn]] void ThrowInputError(const std::string& where, const std::string& what);
 
 // Throws IoError("<path>: <what>").

@@ -18,7 +18,8 @@ cv::Mat WithLegendStrip(const cv::Mat& body, const std::vector<LegendEntry>& ent
   for (const LegendEntry& e : entries) {
     int baseline = 0;
     widths.push_back(
-        18 + cv::getTextSize(e.name, cv::FONT_HERSHEY_SIMPLEX, kFontScale, 1, &baseline).width + 14);
+        18 + cv::getTextSize(e.name, cv::FONT_HERSHEY_SIMPLEX, kFontScale, 1, &baseline).width +
+        14);
     legend_width += widths.back();
   }
   cv::Mat out(body.rows + kStrip, std::max(body.cols, legend_width), CV_8UC3,

@@ -40,11 +40,13 @@ RosMap LoadRosMap(const std::string& yaml_path) {
   if (!(map.resolution > 0)) root["resolution"].Fail("must be > 0 m per pixel");
   root.RequireKey("origin");
   const std::vector<double> origin = root["origin"].As<std::vector<double>>();
-  if (origin.size() != 3) root["origin"].Fail("expected [x, y, yaw], got " + std::to_string(origin.size()) + " numbers");
+  if (origin.size() != 3)
+    root["origin"].Fail("expected [x, y, yaw], got " + std::to_string(origin.size()) + " numbers");
   map.origin = {origin[0], origin[1], origin[2]};
   map.thresholds.occupied_thresh = root.Require<double>("occupied_thresh");
   map.thresholds.free_thresh = root.Require<double>("free_thresh");
-  if (!(map.thresholds.free_thresh >= 0 && map.thresholds.free_thresh <= map.thresholds.occupied_thresh &&
+  if (!(map.thresholds.free_thresh >= 0 &&
+        map.thresholds.free_thresh <= map.thresholds.occupied_thresh &&
         map.thresholds.occupied_thresh <= 1)) {
     root["free_thresh"].Fail("expected 0 <= free_thresh <= occupied_thresh <= 1");
   }
@@ -57,7 +59,8 @@ RosMap LoadRosMap(const std::string& yaml_path) {
   fs::path image_path(image);
   if (image_path.is_relative()) image_path = fs::path(yaml_path).parent_path() / image_path;
   const std::string where = root["image"].Where();
-  if (!fs::exists(image_path)) ThrowInputError(where, "image '" + image_path.string() + "' does not exist");
+  if (!fs::exists(image_path))
+    ThrowInputError(where, "image '" + image_path.string() + "' does not exist");
   const cv::Mat raw = ReadImage(image_path.string());  // grey, or colour with alpha dropped
   if (raw.channels() == 1) {
     map.image = raw;
@@ -76,7 +79,8 @@ RosMap LoadRosMap(const std::string& yaml_path) {
   return map;
 }
 
-void SaveRosMap(const std::string& yaml_path, const RosMap& map, const std::string& image_extension) {
+void SaveRosMap(const std::string& yaml_path, const RosMap& map,
+                const std::string& image_extension) {
   RequireInput(image_extension == "pgm" || image_extension == "png", yaml_path,
                "image format must be pgm or png, got '" + image_extension + "'");
   RequireInput(!map.image.empty() && map.image.type() == CV_8UC1, yaml_path,

@@ -91,7 +91,8 @@ double RoughnessSpecularFactor(double roughness_rms_m, double frequency_hz, doub
   return RoughnessSpecularFactorFromCos(roughness_rms_m, frequency_hz, std::cos(incidence_rad));
 }
 
-double RoughnessSpecularFactorFromCos(double roughness_rms_m, double frequency_hz, double cos_incidence) {
+double RoughnessSpecularFactorFromCos(double roughness_rms_m, double frequency_hz,
+                                      double cos_incidence) {
   const double k = 2 * kPi * frequency_hz / kSpeedOfLight;
   const double x = k * roughness_rms_m * cos_incidence;
   return std::exp(-2.0 * x * x);

@@ -66,6 +66,7 @@ std::vector<double> LinearFrequencyGrid(double start_hz, double stop_hz, size_t 
 // power taken from the specular direction goes into the diffuse lobe.
 double RoughnessSpecularFactor(double roughness_rms_m, double frequency_hz, double incidence_rad);
 // The same from cos theta (the path tracer has it, and so saves a cosine per hit).
-double RoughnessSpecularFactorFromCos(double roughness_rms_m, double frequency_hz, double cos_incidence);
+double RoughnessSpecularFactorFromCos(double roughness_rms_m, double frequency_hz,
+                                      double cos_incidence);
 
 }  // namespace millimap

@@ -18,8 +18,8 @@
 //     coefficients are equal (same angle on both sides).
 //   - Reference planes: `reflection` relates reflected to incident field at the front surface;
 //     `transmission` relates the field leaving the back surface to the incident field at the
-//     front surface (at the same transverse position), as in P.2040 section 2.2.2.2: it includes the
-//     phase exp(-j q) accumulated inside the layers but no free-space phase.
+//     front surface (at the same transverse position), as in P.2040 section 2.2.2.2: it includes
+//     the phase exp(-j q) accumulated inside the layers but no free-space phase.
 //   - Layers are listed front (the side the wave comes from) to back.
 
 #include <complex>

@@ -82,7 +82,8 @@ RecordingHeader SimulationHeader(const SimulationOptions& options);
 // reachable route, or (kResume) a Recording that another run made. Survey mode: see
 // survey_simulation.h.
 SimulationSummary RunSimulation(const TriangleMesh& mesh, const EmbreeScene& scene,
-                                const ConstructionLibrary& library, const SimulationOptions& options,
-                                const std::string& out_dir, Progress* progress = nullptr);
+                                const ConstructionLibrary& library,
+                                const SimulationOptions& options, const std::string& out_dir,
+                                Progress* progress = nullptr);
 
 }  // namespace millimap

@@ -29,7 +29,8 @@ TEST(Random, NormalHasRequestedMoments) {
   }
   const double mean = sum / n;
   const double var = sum2 / n - mean * mean;
-  // Standard error of the mean: 3 / sqrt(n) = 0.0067; of the variance about 9 * sqrt(2 / n) = 0.028.
+  // Standard error of the mean: 3 / sqrt(n) = 0.0067;
+  // of the variance about 9 * sqrt(2 / n) = 0.028.
   EXPECT_NEAR(mean, 2.0, 0.03);
   EXPECT_NEAR(var, 9.0, 0.15);
 }

@@ -19,7 +19,8 @@ namespace fs = std::filesystem;
 using testing::RunMillimap;
 
 TEST(BenchDatasetCli, SlowTinyBuildingWritesTheAskedPairs) {
-  const fs::path work = fs::temp_directory_path() / ("millimap_bench_ds_" + std::to_string(::getpid()));
+  const fs::path work =
+      fs::temp_directory_path() / ("millimap_bench_ds_" + std::to_string(::getpid()));
   fs::remove_all(work);
   const auto r = RunMillimap("-q bench dataset --json --floors 1 --duration 2 --pairs 40 --work " +
                              work.string());

@@ -24,8 +24,9 @@ class DatasetCli : public ::testing::Test {
   void SetUp() override {
     // One folder per test and process: ctest runs these tests in parallel.
     root_ = fs::temp_directory_path() /
-            ("millimap_e2e_dataset_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
-             "_" + std::to_string(::getpid()));
+            ("millimap_e2e_dataset_" +
+             std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
+             std::to_string(::getpid()));
     fs::remove_all(root_);
     fs::create_directories(root_);
     run_ = (root_ / "run_a").string();

@@ -38,7 +38,8 @@ namespace fs = std::filesystem;
 using testing::RunMillimap;
 
 TEST(LidarTruthCli, SlowLidarMapOfKnownPlanReachesIou09) {
-  const fs::path dir = fs::temp_directory_path() / ("millimap_lidar_truth_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("millimap_lidar_truth_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   const std::string d = dir.string() + "/";
@@ -64,7 +65,8 @@ TEST(LidarTruthCli, SlowLidarMapOfKnownPlanReachesIou09) {
   r = RunMillimap("-q map --sensor lidar --poses truth --run " + d + "run --out " + d + "map.yaml");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   // The raster's default band, 0.2 to 1.8 m, is the lidar map's height slice.
-  r = RunMillimap("-q scene raster --resolution 0.1 --scene " + plan + " --out " + d + "truth.yaml");
+  r = RunMillimap("-q scene raster --resolution 0.1 --scene " + plan + " --out " + d +
+                  "truth.yaml");
   ASSERT_EQ(r.exit_code, 0) << r.output;
 
   const std::string compare = "evaluate --json --map " + d + "map.yaml --truth " + d + "truth.yaml";

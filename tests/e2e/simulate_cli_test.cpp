@@ -9,19 +9,13 @@
 
 #include "sim/recording/recording_reader.h"
 #include "tests/e2e/cli_runner.h"
+#include "tests/support/test_folder.h"
 
 namespace millimap {
 namespace {
 
 namespace fs = std::filesystem;
 using testing::RunMillimap;
-
-std::string TempDir(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("millimap_sim_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  return dir.string();
-}
 
 std::string Simulate(const std::string& out, const std::string& extra) {
   return std::string("-q simulate --scene ") + MILLIMAP_SOURCE_DIR +
@@ -30,7 +24,7 @@ std::string Simulate(const std::string& out, const std::string& extra) {
 }
 
 TEST(SimulateCli, SameBytesWithOneAndTwoThreads) {
-  const std::string a = TempDir("t1"), b = TempDir("t2");
+  const std::string a = testing::TestFolder("t1"), b = testing::TestFolder("t2");
   auto r = RunMillimap(Simulate(a, "--threads 1"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   r = RunMillimap(Simulate(b, "--threads 2"));
@@ -41,12 +35,10 @@ TEST(SimulateCli, SameBytesWithOneAndTwoThreads) {
   EXPECT_TRUE(run.header().complete);
   EXPECT_EQ(run.num_radar_frames(), 30u);  // 1 s at 30 Hz, both ends included: 0 .. 0.967 s
   EXPECT_EQ(run.num_lidar_scans(), 10u);
-  fs::remove_all(a);
-  fs::remove_all(b);
 }
 
 TEST(SimulateCli, RefusesToOverwriteAndRejectsBadInput) {
-  const std::string out = TempDir("bad");
+  const std::string out = testing::TestFolder("bad");
   fs::create_directories(out);
   { std::ofstream(out + "/keep.txt") << "x"; }
   auto r = RunMillimap(Simulate(out, ""));
@@ -56,13 +48,12 @@ TEST(SimulateCli, RefusesToOverwriteAndRejectsBadInput) {
                   "/scenes/corridor.yaml --seed 1 --smoke visibility=0 --out " + out + "2");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("visibility"), std::string::npos) << r.output;
-  fs::remove_all(out);
 }
 
 TEST(SimulateCli, ARobotThatCannotMoveIsAnInputErrorNotAnEmptyRun) {
   // A 1.6 m x 1.6 m closet: the robot fits, but its start sees all of it, so there is nowhere
   // to drive. Exit 2 with one line naming the map, and no Recording.
-  const std::string dir = TempDir("closet");
+  const std::string dir = testing::TestFolder("closet");
   fs::create_directories(dir);
   {
     std::ofstream plan(dir + "/closet.yaml");
@@ -75,13 +66,12 @@ TEST(SimulateCli, ARobotThatCannotMoveIsAnInputErrorNotAnEmptyRun) {
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("cannot move"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(dir + "/run/recording.yaml"));
-  fs::remove_all(dir);
 }
 
 TEST(SimulateCli, SummarySaysTheLengthDrivenAndWhenTheReachableAreaIsCovered) {
   // corridor.yaml's route is longer than 5 s: cut there, the summary gives the length driven
   // in those 5 s (at most 0.8 m/s), not the route's.
-  const std::string out = TempDir("summary");
+  const std::string out = testing::TestFolder("summary");
   auto r = RunMillimap(std::string("simulate --no-radar --scene ") + MILLIMAP_SOURCE_DIR +
                        "/scenes/corridor.yaml --seed 2 --duration 5 --out " + out);
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -92,7 +82,6 @@ TEST(SimulateCli, SummarySaysTheLengthDrivenAndWhenTheReachableAreaIsCovered) {
   EXPECT_GT(driven, 0.5) << r.output;
   EXPECT_LE(driven, 0.8 * 5 + 1e-6) << r.output;
   EXPECT_EQ(r.output.find("reachable area"), std::string::npos) << r.output;
-  fs::remove_all(out);
 }
 
 bool SameTree(const std::string& a, const std::string& b) {
@@ -100,7 +89,8 @@ bool SameTree(const std::string& a, const std::string& b) {
 }
 
 TEST(SimulateCli, ResumeStartsAfreshAndRefusesAnotherRunOrACompleteOne) {
-  const std::string out = TempDir("resume"), whole = TempDir("resume_whole");
+  const std::string out = testing::TestFolder("resume");
+  const std::string whole = testing::TestFolder("resume_whole");
   auto r = RunMillimap(Simulate(out, "--resume"));  // nothing there: a fresh run
   ASSERT_EQ(r.exit_code, 0) << r.output;
   ASSERT_EQ(RunMillimap(Simulate(whole, "")).exit_code, 0);
@@ -128,8 +118,6 @@ TEST(SimulateCli, ResumeStartsAfreshAndRefusesAnotherRunOrACompleteOne) {
   r = RunMillimap(Simulate(out, "--resume"));
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("not a run simulate began"), std::string::npos) << r.output;
-  fs::remove_all(out);
-  fs::remove_all(whole);
 }
 
 // A batch job's fate: SIGKILL at seeded random points, then resumed (itself killed once more,
@@ -141,7 +129,7 @@ TEST(SimulateCli, SlowKilledAtRandomPointsAndResumedIsTheUninterruptedRun) {
            "/scenes/corridor.yaml --seed 8 --duration 3 --smoke visibility=5 --out " + out + " " +
            extra;
   };
-  const std::string whole = TempDir("kill_whole");
+  const std::string whole = testing::TestFolder("kill_whole");
   const auto start = std::chrono::steady_clock::now();
   ASSERT_EQ(RunMillimap(run(whole, "--threads 2")).exit_code, 0);
   const double wall_s =
@@ -150,7 +138,7 @@ TEST(SimulateCli, SlowKilledAtRandomPointsAndResumedIsTheUninterruptedRun) {
   std::uniform_real_distribution<double> when(0.1 * wall_s, wall_s);
   int kills = 0, refused = 0, identical = 0;
   for (int trial = 0; trial < 3; ++trial) {
-    const std::string out = TempDir("killed_" + std::to_string(trial));
+    const std::string out = testing::TestFolder("killed_" + std::to_string(trial));
     for (int kill = 0; kill < 2; ++kill) {
       const std::string threads = kill == 0 ? "--threads 2 --resume" : "--threads 1 --resume";
       if (!testing::RunMillimapKilledAfter(run(out, threads), when(random))) break;
@@ -174,7 +162,6 @@ TEST(SimulateCli, SlowKilledAtRandomPointsAndResumedIsTheUninterruptedRun) {
             << " refused by map until resumed, " << identical << " of 3 resumed identically\n";
   EXPECT_GE(kills, 3);
   EXPECT_EQ(identical, 3);
-  fs::remove_all(whole);
 }
 
 }  // namespace

@@ -6,7 +6,8 @@ namespace millimap::mapping {
 namespace {
 
 TEST(OccupancyModel, OctomapDefaultsInLogOdds) {
-  // ln(0.7/0.3) = 0.8473, ln(0.4/0.6) = -0.4055, ln(0.1192/0.8808) = -2.0001, ln(0.971/0.029) = 3.511.
+  // ln(0.7/0.3) = 0.8473, ln(0.4/0.6) = -0.4055, ln(0.1192/0.8808) = -2.0001, ln(0.971/0.029)
+  // = 3.511.
   const OccupancyModel m;
   EXPECT_NEAR(LogOdds(m.prob_hit), 0.8473, 1e-4);
   EXPECT_NEAR(LogOdds(m.prob_miss), -0.4055, 1e-4);

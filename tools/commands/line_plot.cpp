@@ -47,9 +47,10 @@ cv::Mat DrawLinePlot(const LinePlot& plot, int width, int height) {
   Range(plot, true, &x_lo, &x_hi);
   Range(plot, false, &y_lo, &y_hi);
   const auto to_pixel = [&](double x, double y) {
-    return cv::Point(area.x + static_cast<int>(std::lround((x - x_lo) / (x_hi - x_lo) * area.width)),
-                     area.y + area.height -
-                         static_cast<int>(std::lround((y - y_lo) / (y_hi - y_lo) * area.height)));
+    return cv::Point(
+        area.x + static_cast<int>(std::lround((x - x_lo) / (x_hi - x_lo) * area.width)),
+        area.y + area.height -
+            static_cast<int>(std::lround((y - y_lo) / (y_hi - y_lo) * area.height)));
   };
   const cv::Scalar grey(200, 200, 200), black(0, 0, 0);
   // Ticks and grid lines.

@@ -24,7 +24,8 @@ void AddMapCommand(CLI::App& app, CommandContext& /*context*/) {
     bool allow_incomplete = false;
   };
   auto flags = std::make_shared<Flags>();
-  CLI::App* cmd = app.add_subcommand("map", "Build an occupancy grid (ROS map) from a recorded run");
+  CLI::App* cmd =
+      app.add_subcommand("map", "Build an occupancy grid (ROS map) from a recorded run");
   cmd->add_option("--run", flags->run, "Recording directory")->required();
   cmd->add_option("--sensor", flags->sensor, "Stream to map: radar or lidar")->required();
   cmd->add_option("--poses", flags->poses, "Poses: odom (odometry, default) or truth");

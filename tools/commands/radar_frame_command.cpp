@@ -80,7 +80,8 @@ void AddRadarFrameCommand(CLI::App& app, CommandContext& context) {
     const ConstructionLibrary library = config::LoadBundledConstructionLibrary();
     const TriangleMesh mesh = LoadSceneMesh(flags->scene, library);
     const auto scene = EmbreeScene::Create(mesh);
-    RadarSimulator simulator(*scene, library, radar, config::LoadRadarSimulatorOptions(flags->radar));
+    RadarSimulator simulator(*scene, library, radar,
+                             config::LoadRadarSimulatorOptions(flags->radar));
     const std::unique_ptr<SmokeField> smoke =
         CreateSmokeField(config::LoadSmokeSpecOrConfig(flags->smoke));
     simulator.SetSmoke(smoke.get());

@@ -35,10 +35,11 @@ void AddRadarImportCfgCommand(CLI::App& app, CommandContext& /*context*/) {
     }
     const RadarConfig& c = imported.config;
     const TiVisualizerFigures ti = ComputeTiVisualizerFigures(c);
-    MM_LOG_INFO("range resolution {:.4f} m (TI visualizer {:.3f} m), bin {:.4f} m, max range {:.2f} m "
-                "(TI visualizer {:.2f} m), max velocity {:.2f} m/s, velocity resolution {:.2f} m/s",
-                c.RangeResolution(), ti.range_resolution_m, c.RangeBinSize(), c.MaxRange(),
-                ti.max_range_m, c.MaxVelocity(), ti.velocity_resolution_mps);
+    MM_LOG_INFO(
+        "range resolution {:.4f} m (TI visualizer {:.3f} m), bin {:.4f} m, max range {:.2f} m "
+        "(TI visualizer {:.2f} m), max velocity {:.2f} m/s, velocity resolution {:.2f} m/s",
+        c.RangeResolution(), ti.range_resolution_m, c.RangeBinSize(), c.MaxRange(), ti.max_range_m,
+        c.MaxVelocity(), ti.velocity_resolution_mps);
   });
 }
 

@@ -22,9 +22,9 @@ namespace millimap::tools {
 
 void AddRadarStatsCommand(CLI::App& app, CommandContext& context) {
   CLI::App* radar = CommandGroup(app, "radar", "Radar model: configurations and signal chain");
-  CLI::App* cmd = radar->add_subcommand(
-      "stats",
-      "Points per frame, ghost fractions (also at corners and the worst frame), lidar/radar point ratio");
+  CLI::App* cmd = radar->add_subcommand("stats",
+                                        "Points per frame, ghost fractions (also at corners and "
+                                        "the worst frame), lidar/radar point ratio");
   struct Flags {
     std::string run, truth;
     bool no_truth = false;

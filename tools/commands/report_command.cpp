@@ -67,6 +67,14 @@ Json ReadJsonFile(const std::string& path) {
   return json;
 }
 
+// A table row of `json`: the whole number at `count_key`, then each of `keys` to 3 decimals.
+std::vector<std::string> JsonRow(const Json& json, const char* count_key,
+                                 const std::vector<const char*>& keys) {
+  std::vector<std::string> row{std::to_string(json.value(count_key, 0))};
+  for (const char* key : keys) row.push_back(FormatFixed(json.value(key, 0.0), 3));
+  return row;
+}
+
 // A CSV cell for people: a number with more than 3 decimals rounded to 3, any other text as is.
 std::string CellText(const std::string& cell) {
   const std::optional<double> v = ParseNumber(cell);
@@ -293,11 +301,9 @@ void ReportWriter::Localize(const std::string& dir) {
                       json.value("error_taken_at", std::string("?")) + "; " +
                       ProvenanceText(json.value("provenance", Json()))}});
   page_.Table({"trials", "translation mean m", "median m", "orientation mean rad", "median rad"},
-              {{std::to_string(json.value("trials", 0)),
-                FormatFixed(json.value("translation_mean_m", 0.0), 3),
-                FormatFixed(json.value("translation_median_m", 0.0), 3),
-                FormatFixed(json.value("orientation_mean_rad", 0.0), 3),
-                FormatFixed(json.value("orientation_median_rad", 0.0), 3)}},
+              {JsonRow(json, "trials",
+                       {"translation_mean_m", "translation_median_m", "orientation_mean_rad",
+                        "orientation_median_rad"})},
               dir + "/localization.json");
 }
 
@@ -327,11 +333,9 @@ void ReportWriter::Upsampling(const std::string& dir) {
                   "CDFs over the frames of RadarHD's Chamfer and modified Hausdorff distances "
                   "(eval/pc_distance.m, bin size 0) of " + predictions + " against " + labels}});
   page_.Table({"frames", "Chamfer median m", "mean m", "modified Hausdorff median m", "mean m"},
-              {{std::to_string(json.value("frames_scored", 0)),
-                FormatFixed(json.value("chamfer_median_m", 0.0), 3),
-                FormatFixed(json.value("chamfer_mean_m", 0.0), 3),
-                FormatFixed(json.value("modified_hausdorff_median_m", 0.0), 3),
-                FormatFixed(json.value("modified_hausdorff_mean_m", 0.0), 3)}},
+              {JsonRow(json, "frames_scored",
+                       {"chamfer_median_m", "chamfer_mean_m", "modified_hausdorff_median_m",
+                        "modified_hausdorff_mean_m"})},
               dir + "/polar_scores.json");
 }
 

@@ -86,8 +86,8 @@ void AddSceneImportCommand(CLI::App& app, CommandContext& /*context*/) {
       "import", "Make a scene from a ROS map (--map) or from a mesh and a material table (--mesh)");
   auto flags = std::make_shared<SceneImportFlags>();
   CLI::Option* map = cmd->add_option("--map", flags->map, "ROS map YAML (map_server format)");
-  CLI::Option* mesh = cmd->add_option("--mesh", flags->mesh,
-                                      "Mesh file (OBJ, PLY, glTF, STL, ...: whatever assimp reads)");
+  CLI::Option* mesh = cmd->add_option(
+      "--mesh", flags->mesh, "Mesh file (OBJ, PLY, glTF, STL, ...: whatever assimp reads)");
   map->excludes(mesh);
   cmd->add_option("--materials", flags->materials,
                   "With --mesh: table from part names to constructions (e.g. "

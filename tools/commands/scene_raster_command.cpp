@@ -27,20 +27,24 @@ void AddSceneRasterCommand(CLI::App& app, CommandContext& /*context*/) {
   };
   auto flags = std::make_shared<Flags>();
   cmd->add_option("--scene", flags->scene, "Floor-plan YAML")->required();
-  cmd->add_option("--out", flags->out, "ROS map YAML to write; the image and <stem>_labels.png go beside it")
+  cmd->add_option("--out", flags->out,
+                  "ROS map YAML to write; the image and <stem>_labels.png go beside it")
       ->required();
   cmd->add_option("--resolution", flags->options.resolution, "Cell size, m")->capture_default_str();
   cmd->add_option("--band-min", flags->options.band_min_z, "Lowest height of the slice band, m")
       ->capture_default_str();
   cmd->add_option("--band-max", flags->options.band_max_z, "Highest height of the slice band, m")
       ->capture_default_str();
-  cmd->add_option("--margin", flags->options.margin, "Border around the scene, m")->capture_default_str();
+  cmd->add_option("--margin", flags->options.margin, "Border around the scene, m")
+      ->capture_default_str();
   cmd->add_option("--constructions", flags->constructions,
                   "Construction library YAML (default: the bundled configs/constructions.yaml)");
   cmd->callback([flags] {
     std::string error;
-    if (!flags->options.IsValid(&error)) ThrowInputError("--" + error.substr(0, error.find(':')), error);
-    const TriangleMesh mesh = LoadSceneMesh(flags->scene, SceneConstructionLibrary(flags->constructions));
+    if (!flags->options.IsValid(&error))
+      ThrowInputError("--" + error.substr(0, error.find(':')), error);
+    const TriangleMesh mesh =
+        LoadSceneMesh(flags->scene, SceneConstructionLibrary(flags->constructions));
     const GroundTruth truth = RasteriseGroundTruth(mesh, flags->options);
     SaveRosMap(flags->out, truth.occupancy);
     const std::string labels = LabelImagePath(flags->out);

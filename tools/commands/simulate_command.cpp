@@ -18,12 +18,12 @@
 #include "sim/core/atomic_file.h"
 #include "sim/core/error.h"
 #include "sim/core/json.h"
-#include "sim/core/number_text.h"
 #include "sim/core/log.h"
+#include "sim/core/number_text.h"
 #include "sim/core/progress.h"
-#include "sim/scene/embree/embree_scene.h"
 #include "sim/recording/record_codec.h"
 #include "sim/recording/recording_reader.h"
+#include "sim/scene/embree/embree_scene.h"
 #include "sim/scene/io/scene_loader.h"
 #include "sim/simulation/rig_randomisation.h"
 #include "sim/simulation/simulation.h"
@@ -115,7 +115,8 @@ void RunSimulate(const SimulateFlags& flags) {
 
   ConstructionLibrary library = SceneConstructionLibrary(flags.constructions);
   const Json provenance = SimulateProvenance(
-      flags, flags.constructions.empty() ? config::BundledConfig("constructions.yaml") : flags.constructions);
+      flags, flags.constructions.empty() ? config::BundledConfig("constructions.yaml")
+                                         : flags.constructions);
   if (flags.resume && ResumesARun(flags, provenance)) options.start = RecordingStart::kResume;
   std::string rig;
   if (!flags.randomise.empty()) {
@@ -173,11 +174,12 @@ void AddSimulateCommand(CLI::App& app, CommandContext& /*context*/) {
       ->capture_default_str();
   cmd->add_option("--constructions", flags->constructions,
                   "Construction library YAML (default: the bundled configs/constructions.yaml)");
-  cmd->add_option("--randomise", flags->randomise,
-                  "Domain randomisation: draw the rig (radar height and pitch, chain gain and "
-                  "phase errors, noise figure) and the surfaces' roughness and scattering lobe "
-                  "from --seed within this YAML's ranges (e.g. configs/randomisation/radarhd.yaml); "
-                  "the draws go to OUT/rig.yaml");
+  cmd->add_option(
+      "--randomise", flags->randomise,
+      "Domain randomisation: draw the rig (radar height and pitch, chain gain and "
+      "phase errors, noise figure) and the surfaces' roughness and scattering lobe "
+      "from --seed within this YAML's ranges (e.g. configs/randomisation/radarhd.yaml); "
+      "the draws go to OUT/rig.yaml");
   cmd->add_flag("--no-radar", flags->no_radar, "Do not simulate the radar");
   cmd->add_flag("--no-lidar", flags->no_lidar,
                 "Do not simulate the lidar (survey mode never does)");

@@ -200,7 +200,8 @@ void AddStressCommand(CLI::App& app, CommandContext& context) {
       "stress", "Smoke stress test: one route at several visibilities, lidar and radar scored");
   auto f = std::make_shared<StressFlags>();
   f->scenario.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  cmd->add_option("--scene", f->scenario.scene_path, "Scene: floor-plan, mesh-scene or ROS-map YAML")
+  cmd->add_option("--scene", f->scenario.scene_path,
+                  "Scene: floor-plan, mesh-scene or ROS-map YAML")
       ->required();
   cmd->add_option("--out", f->out, "Output folder")->required();
   cmd->add_option("--visibility", f->visibility,

@@ -151,7 +151,8 @@ void RunExport(const ExportFlags& f) {
       run.run = "runs/" + run.id;
       SimulateScenario(scenario, mesh, *embree, library, f.out + "/" + run.run);
       const RecordingReader reader = RecordingReader::Open(f.out + "/" + run.run);
-      for (const mapping::MapSensor sensor : {mapping::MapSensor::kLidar, mapping::MapSensor::kRadar}) {
+      for (const mapping::MapSensor sensor :
+           {mapping::MapSensor::kLidar, mapping::MapSensor::kRadar}) {
         const std::string name = mapping::ToString(sensor);
         const SensorScore score =
             MapAndScore(reader, sensor, mapping::PoseSource::kOdometry, truth, f.threads);

@@ -205,7 +205,8 @@ TrainOptions ParseTrainOptions(const ConfigNode& root) {
   // A feature network named relative to the config (the bundled configs name the shipped one).
   const std::string& net = o.loss.feature_network;
   if (!net.empty() && fs::path(net).is_relative()) {
-    o.loss.feature_network = (fs::path(root.file()).parent_path() / net).lexically_normal().string();
+    o.loss.feature_network =
+        (fs::path(root.file()).parent_path() / net).lexically_normal().string();
   }
   std::string error;
   if (!o.IsValid(&error)) FailValidation(root, error);

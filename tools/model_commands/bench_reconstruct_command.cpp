@@ -72,7 +72,8 @@ void AddBenchReconstructCommand(CLI::App& app, CommandContext& /*context*/) {
   cmd->callback([flags] {
     const models::ModelSidecar sidecar =
         config::LoadModelSidecar(flags->model, models::ModelKind::kReconstruction);
-    const models::ReconstructionModel model = models::ReconstructionModel::Load(flags->model, sidecar);
+    const models::ReconstructionModel model =
+        models::ReconstructionModel::Load(flags->model, sidecar);
     const BenchPatches patches = RandomPatches(flags->patches, model.patch_size());
     const double n = flags->patches;
     models::ReconstructionModel::SetThreads(1);

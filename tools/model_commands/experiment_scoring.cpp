@@ -153,7 +153,8 @@ void WriteExperimentTables(const ExperimentPlan& plan, const std::vector<RowScor
            << Number(score->l1_dm, 2) << " | " << Number(score->chamfer_m, 3);
       }
       md << " |\n";
-      for (const auto& [name, score] : {std::pair{"lidar", &s.lidar}, std::pair{"truth", &s.truth}}) {
+      for (const auto& [name, score] :
+           {std::pair{"lidar", &s.lidar}, std::pair{"truth", &s.truth}}) {
         csv << "\"" << tests[t].name << "\",\"" << r.row << "\"," << name << ","
             << Number(score->iou, 4) << "," << Number(score->patch_iou, 4) << ","
             << Number(score->l1_dm, 3) << "," << Number(score->chamfer_m, 4) << ","

@@ -58,7 +58,8 @@ void AddReconstructCommand(CLI::App& app, CommandContext& /*context*/) {
   cmd->callback([flags] {
     const models::ModelSidecar sidecar =
         config::LoadModelSidecar(flags->model, models::ModelKind::kReconstruction);
-    const models::ReconstructionModel model = models::ReconstructionModel::Load(flags->model, sidecar);
+    const models::ReconstructionModel model =
+        models::ReconstructionModel::Load(flags->model, sidecar);
     models::ReconstructionModel::SetThreads(flags->threads);
     mapping::RecordingMapOptions map_options;
     map_options.poses = mapping::ParsePoseSource(flags->poses, "--poses");

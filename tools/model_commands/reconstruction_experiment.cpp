@@ -85,7 +85,8 @@ void WriteTrainingSet(const std::vector<std::string>& runs, const ExperimentPlan
   mapping::DatasetOptions options;
   options.threads = plan.threads;
   options.patches.seed = plan.seed;
-  options.patches.augmentations = mapping::AugmentationsForPairs(mapped, options, plan.target_pairs);
+  options.patches.augmentations =
+      mapping::AugmentationsForPairs(mapped, options, plan.target_pairs);
   fs::remove_all(dir);
   Progress progress("experiment: training pairs", mapping::DatasetPairsInShard(mapped, options));
   mapping::WriteDataset(mapped, dir, options, {}, &progress);

@@ -3,10 +3,10 @@
 // to the sensor) into a RadarConfig. Read: profileCfg (with its two IF high-pass corners),
 // chirpCfg, frameCfg, channelCfg, cfarCfg (SDK 1.x with 7 values, 2.x with a leading subFrameIdx,
 // 3.x with a trailing peak-grouping flag; the Doppler pass is on only when a procDirection 1
-// line is present) and multiObjBeamForming. Other commands (sensorStop, adcCfg, guiMonitor, ...) do not change
-// the simulation; they are listed in `ignored_commands`. Antennas, link budget and the sensing
-// radius keep their defaults (a .cfg does not hold them). Errors are InputErrors naming the file
-// and line.
+// line is present) and multiObjBeamForming. Other commands (sensorStop, adcCfg, guiMonitor, ...) do
+// not change the simulation; they are listed in `ignored_commands`. Antennas, link budget and the
+// sensing radius keep their defaults (a .cfg does not hold them). Errors are InputErrors naming the
+// file and line.
 
 #include <string>
 #include <vector>

@@ -14,7 +14,8 @@ AngleEstimator::AngleEstimator(const RadarConfig& config)
       fft_(config.processing.angle_fft_size) {
   // The azimuth row is the lowest z; the elevated row the next z above it.
   double z_low = std::numeric_limits<double>::max(), y0 = -std::numeric_limits<double>::max();
-  for (const VirtualChannel& vc : channels_) z_low = std::min(z_low, vc.position_half_wavelengths.z());
+  for (const VirtualChannel& vc : channels_)
+    z_low = std::min(z_low, vc.position_half_wavelengths.z());
   double z_high = std::numeric_limits<double>::max();
   for (const VirtualChannel& vc : channels_) {
     const Eigen::Vector3d& p = vc.position_half_wavelengths;

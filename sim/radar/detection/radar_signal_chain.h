@@ -68,7 +68,8 @@ class RadarSignalChain {
   RangeDopplerCube SynthesizeRangeDopplerCube(const std::vector<RadarPath>& paths, uint64_t seed,
                                               const LayeredRangeSpectra* layered = nullptr) const;
   // Range profile, Doppler FFT, detection, angles and labels on a range-FFT cube.
-  RadarDetections ProcessRangeCube(RangeDopplerCube cube, const std::vector<RadarPath>& paths) const;
+  RadarDetections ProcessRangeCube(RangeDopplerCube cube,
+                                   const std::vector<RadarPath>& paths) const;
   // Detection, angles and labels on a range-Doppler cube (no range profile).
   RadarDetections ProcessRangeDopplerCube(const RangeDopplerCube& cube,
                                           const std::vector<RadarPath>& paths) const;

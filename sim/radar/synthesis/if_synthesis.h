@@ -13,12 +13,12 @@
 //     IF filter chain at the path's beat frequency, if_filter.h; e_v the channel's gain and
 //     phase error, VirtualChannel::error).
 // Dropped: the residual video phase S tau^2 / 2 (a constant phase per path, 0.35 rad at 6 m) and
-// the element offsets in the beat frequency (under 0.3 % of a range bin). A positive f_D (approaching)
-// turns the phase backwards from chirp to chirp, so the Doppler FFT sees -f_D and the radial
-// velocity (positive receding, as TI reports it) is v = nu lambda / 2.
-// Noise: circular complex Gaussian per sample with E|n|^2 = k T fs F * G_rxchain, white: the
-// receiver noise is referred to the ADC (the data sheet's noise figure is that of the whole
-// chain), so the high-pass corners attenuate near returns, not the noise floor.
+// the element offsets in the beat frequency (under 0.3 % of a range bin). A positive f_D
+// (approaching) turns the phase backwards from chirp to chirp, so the Doppler FFT sees -f_D and the
+// radial velocity (positive receding, as TI reports it) is v = nu lambda / 2. Noise: circular
+// complex Gaussian per sample with E|n|^2 = k T fs F * G_rxchain, white: the receiver noise is
+// referred to the ADC (the data sheet's noise figure is that of the whole chain), so the high-pass
+// corners attenuate near returns, not the noise floor.
 
 #include <complex>
 #include <cstdint>
@@ -73,7 +73,8 @@ AdcCube SynthesizeDirect(const RadarConfig& config, const std::vector<RadarPath>
 AdcCube SynthesizeFast(const RadarConfig& config, const std::vector<RadarPath>& paths);
 
 // Per-path factors of the fast synthesis: x[v][l][n] = sum_p channel[p][v * loops + l] *
-// exp(j 2 pi sample_cycles[p] n). Shared with the range-domain synthesis (range_domain_synthesis.h).
+// exp(j 2 pi sample_cycles[p] n). Shared with the range-domain synthesis
+// (range_domain_synthesis.h).
 struct PathPhasors {
   int rows = 0;                                 // channels * loops
   std::vector<std::complex<float>> channel;     // [p][row], amplitude and carrier phase

@@ -37,7 +37,8 @@ bool RangeProfileOptions::IsValid(std::string* error) const {
     return false;
   }
   if (!(spectral_dynamic_range_db >= 0 && exact_spectral_range_db >= 0)) {
-    if (error != nullptr) *error = "spectral_dynamic_range_db, exact_spectral_range_db: expected >= 0";
+    if (error != nullptr)
+      *error = "spectral_dynamic_range_db, exact_spectral_range_db: expected >= 0";
     return false;
   }
   if (!std::isfinite(adc_full_scale_dbm)) {

@@ -15,10 +15,11 @@
 // transfer-matrix reflection of the path's LAST reflecting construction (ConstructionResponse,
 // precomputed on the f_n grid once per construction), mixed over TE/TM as the tracer mixed it.
 // (conj: the slab's exp(+j omega t) convention against the dechirped IF, where a delay turns the
-// phase forward; see SpectralFactor.) Approximations (documented): only the last reflecting surface's spectrum is applied (for the
-// direct echo that a surveyed surface gives, the only one); earlier reflections, transmissions
-// and the roughness factor keep their carrier values; the echo's extra group delay inside a
-// construction comes from R(f)'s phase slope, so it is exact for the last surface.
+// phase forward; see SpectralFactor.) Approximations (documented): only the last reflecting
+// surface's spectrum is applied (for the direct echo that a surveyed surface gives, the only one);
+// earlier reflections, transmissions and the roughness factor keep their carrier values; the echo's
+// extra group delay inside a construction comes from R(f)'s phase slope, so it is exact for the
+// last surface.
 //
 // The profile is TI's range profile (ti_range_profile.h): the zero-Doppler bin of the 2-D FFT
 // of a radar at rest, per virtual channel, in the xWR14xx demo's fixed-point scaling; the mean

@@ -10,15 +10,19 @@ bool BeamGridOptions::IsValid(std::string* error) const {
     return false;
   };
   if (!(spacing_deg > 0 && spacing_deg <= 10)) return fail("spacing_deg: expected in (0, 10]");
-  if (!(azimuth_span_deg > 0 && azimuth_span_deg <= 360)) return fail("azimuth_span_deg: expected in (0, 360]");
-  if (!(elevation_span_deg > 0 && elevation_span_deg < 180)) return fail("elevation_span_deg: expected in (0, 180)");
+  if (!(azimuth_span_deg > 0 && azimuth_span_deg <= 360))
+    return fail("azimuth_span_deg: expected in (0, 360]");
+  if (!(elevation_span_deg > 0 && elevation_span_deg < 180))
+    return fail("elevation_span_deg: expected in (0, 180)");
   return true;
 }
 
 std::vector<BeamRay> MakeBeamGrid(const BeamGridOptions& options) {
   const double d = options.spacing_deg * M_PI / 180.0;
-  const int n_az = std::max(1, static_cast<int>(std::lround(options.azimuth_span_deg / options.spacing_deg)));
-  const int n_el = std::max(1, static_cast<int>(std::lround(options.elevation_span_deg / options.spacing_deg)));
+  const int n_az =
+      std::max(1, static_cast<int>(std::lround(options.azimuth_span_deg / options.spacing_deg)));
+  const int n_el =
+      std::max(1, static_cast<int>(std::lround(options.elevation_span_deg / options.spacing_deg)));
   const double az0 = -0.5 * n_az * d;
   const double el0 = -0.5 * n_el * d;
   std::vector<BeamRay> rays;

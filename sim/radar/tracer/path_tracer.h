@@ -42,7 +42,7 @@ struct PathTracerOptions {
   int max_interactions = 6;           // reflections plus transmissions per path
   double max_range_m = 12.0;          // m, per segment (beyond the 9 m unambiguous range)
   double min_relative_power = 1e-8;   // a branch whose power fraction falls below is dropped
-  double polarization_deg = 90.0;     // E-field angle from the sensor's y axis toward z (90: vertical)
+  double polarization_deg = 90.0;  // E-field angle from the sensor's y axis toward z (90: vertical)
   bool specular = true;               // coherent reflections (reception sphere)
   bool diffuse = true;                // next-event diffuse returns
   bool transmission = true;           // rays through thin constructions

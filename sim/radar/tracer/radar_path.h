@@ -40,7 +40,7 @@ struct RadarPath {
   std::complex<double> gain{0, 0};           // see the contract above
   double doppler_hz = 0;                     // Doppler shift from the sensor's own motion
   int bounces = 1;                           // surface interactions on the way (1 = direct echo)
-  uint32_t last_element = 0;                 // element index (TriangleMesh::element_ids) last touched
+  uint32_t last_element = 0;  // element index (TriangleMesh::element_ids) last touched
   SemanticClass last_class = SemanticClass::kOther;
   PathReflection last_reflection;            // the last reflecting surface's coefficient
 

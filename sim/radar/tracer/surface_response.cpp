@@ -16,8 +16,10 @@ SurfaceResponseTable::SurfaceResponseTable(const std::vector<std::string>& const
     constructions_.push_back(&c);
     for (int i = 0; i < samples_; ++i) {
       const double theta = 0.5 * M_PI * i / (samples_ - 1);
-      const SlabCoefficients te = ConstructionCoefficients(c, frequency_hz, theta, Polarization::kTE);
-      const SlabCoefficients tm = ConstructionCoefficients(c, frequency_hz, theta, Polarization::kTM);
+      const SlabCoefficients te =
+          ConstructionCoefficients(c, frequency_hz, theta, Polarization::kTE);
+      const SlabCoefficients tm =
+          ConstructionCoefficients(c, frequency_hz, theta, Polarization::kTM);
       table_.push_back({te.reflection, tm.reflection, te.transmission, tm.transmission});
     }
   }

@@ -41,7 +41,8 @@ std::vector<Eigen::Vector2d> ParsePoints(const ConfigNode& node) {
   for (size_t i = 0; i < node.size(); ++i) {
     const ConfigNode p = node.At(i);
     const std::vector<double> xy = p.As<std::vector<double>>();
-    if (xy.size() != 2) p.Fail("expected a point [x, y], got " + std::to_string(xy.size()) + " numbers");
+    if (xy.size() != 2)
+      p.Fail("expected a point [x, y], got " + std::to_string(xy.size()) + " numbers");
     points.emplace_back(xy[0], xy[1]);
   }
   return points;
@@ -81,12 +82,15 @@ std::string Num(double v) {
 // A YAML scalar for a string: plain when that reads back as the same string, else quoted.
 std::string Str(const std::string& s) {
   bool plain = !s.empty();
-  for (char c : s) plain = plain && (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.' || c == '/');
+  for (char c : s)
+    plain = plain && (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' ||
+                      c == '.' || c == '/');
   if (plain) {
     // Words YAML would read as something else (numbers, booleans, null).
     static const std::set<std::string> special = {"true", "false", "yes", "no", "on", "off",
                                                   "null", "y", "n", "True", "False", "Null", "~"};
-    plain = !special.count(s) && !(std::isdigit(static_cast<unsigned char>(s[0])) || s[0] == '-' || s[0] == '.');
+    plain = !special.count(s) &&
+            !(std::isdigit(static_cast<unsigned char>(s[0])) || s[0] == '-' || s[0] == '.');
   }
   if (plain) return s;
   std::string q = "\"";
@@ -145,7 +149,9 @@ class Checker {
   std::string where_;
 };
 
-std::string PointText(const Eigen::Vector2d& p) { return "(" + Num(p.x()) + ", " + Num(p.y()) + ")"; }
+std::string PointText(const Eigen::Vector2d& p) {
+  return "(" + Num(p.x()) + ", " + Num(p.y()) + ")";
+}
 
 void CheckPolyline(const Checker& c, const std::vector<Eigen::Vector2d>& points, bool closed) {
   c.Points(points);
@@ -224,20 +230,21 @@ FloorPlan ParseFloorPlan(const std::string& yaml_text, const std::string& name,
   plan.ceiling_height = root.Get("ceiling_height", plan.ceiling_height);
   plan.floor_construction = root.Get("floor_construction", plan.floor_construction);
   plan.ceiling_construction = root.Get("ceiling_construction", plan.ceiling_construction);
-  plan.walls = ParseList<Wall>(root, "walls", &l->walls, [](const ConfigNode& e, const std::string& id) {
-    e.RejectUnknownKeys({"id", "polyline", "closed", "thickness", "height", "construction"});
-    Wall w;
-    w.id = id;
-    e.RequireKey("polyline");
-    w.polyline = ParsePoints(e["polyline"]);
-    if (w.polyline.size() < 2) e["polyline"].Fail("expected at least two vertices");
-    w.closed = e.Get("closed", w.closed);
-    w.thickness = e.Get("thickness", w.thickness);
-    w.height = e.Get("height", w.height);
-    w.construction = e.Get("construction", w.construction);
-    return w;
-  });
-  plan.openings = ParseList<Opening>(root, "openings", &l->openings, [](const ConfigNode& e, const std::string& id) {
+  plan.walls =
+      ParseList<Wall>(root, "walls", &l->walls, [](const ConfigNode& e, const std::string& id) {
+        e.RejectUnknownKeys({"id", "polyline", "closed", "thickness", "height", "construction"});
+        Wall w;
+        w.id = id;
+        e.RequireKey("polyline");
+        w.polyline = ParsePoints(e["polyline"]);
+        if (w.polyline.size() < 2) e["polyline"].Fail("expected at least two vertices");
+        w.closed = e.Get("closed", w.closed);
+        w.thickness = e.Get("thickness", w.thickness);
+        w.height = e.Get("height", w.height);
+        w.construction = e.Get("construction", w.construction);
+        return w;
+      });
+  const auto opening = [](const ConfigNode& e, const std::string& id) {
     e.RejectUnknownKeys({"id", "kind", "wall", "position", "width", "sill", "height",
                          "panel_thickness", "construction", "open"});
     Opening o;
@@ -252,20 +259,22 @@ FloorPlan ParseFloorPlan(const std::string& yaml_text, const std::string& name,
     o.construction = e.Get("construction", o.construction);
     o.open = e.Get("open", o.open);
     return o;
-  });
-  plan.objects = ParseList<FloorObject>(root, "objects", &l->objects, [](const ConfigNode& e, const std::string& id) {
-    e.RejectUnknownKeys({"id", "kind", "footprint", "base", "height", "construction"});
-    FloorObject o;
-    o.id = id;
-    if (e.Has("kind")) o.kind = ParseObjectKind(e["kind"]);
-    e.RequireKey("footprint");
-    o.footprint = ParsePoints(e["footprint"]);
-    if (o.footprint.size() < 3) e["footprint"].Fail("expected at least three vertices");
-    o.base = e.Get("base", o.base);
-    o.height = e.Get("height", o.height);
-    o.construction = e.Get("construction", o.construction);
-    return o;
-  });
+  };
+  plan.openings = ParseList<Opening>(root, "openings", &l->openings, opening);
+  plan.objects = ParseList<FloorObject>(
+      root, "objects", &l->objects, [](const ConfigNode& e, const std::string& id) {
+        e.RejectUnknownKeys({"id", "kind", "footprint", "base", "height", "construction"});
+        FloorObject o;
+        o.id = id;
+        if (e.Has("kind")) o.kind = ParseObjectKind(e["kind"]);
+        e.RequireKey("footprint");
+        o.footprint = ParsePoints(e["footprint"]);
+        if (o.footprint.size() < 3) e["footprint"].Fail("expected at least three vertices");
+        o.base = e.Get("base", o.base);
+        o.height = e.Get("height", o.height);
+        o.construction = e.Get("construction", o.construction);
+        return o;
+      });
   return plan;
 }
 
@@ -279,7 +288,8 @@ FloorPlan LoadFloorPlan(const std::string& path, FloorPlanLines* lines) {
 
 std::string FloorPlanToYaml(const FloorPlan& plan) {
   std::ostringstream s;
-  s << "# millimap floor plan (schema: scenes/README.md). Metres, REP-103 frame, z = 0 is the floor.\n";
+  s << "# millimap floor plan (schema: scenes/README.md). "
+       "Metres, REP-103 frame, z = 0 is the floor.\n";
   s << "name: " << Str(plan.name) << "\n";
   s << "level: " << plan.level << "\n";
   s << "ceiling_height: " << Num(plan.ceiling_height) << "\n";
@@ -374,8 +384,8 @@ void ValidateFloorPlan(const FloorPlan& plan, const ConstructionLibrary& library
               "panel_thickness " + Num(o.panel_thickness) + " m exceeds the wall's thickness " +
                   Num(w.thickness) + " m");
     const OpeningSpan span = LocateOpening(w, o);
-    c.Require(span.segment >= 0, "position " + Num(o.position) + " m lies beyond the end of wall '" +
-                                     w.id + "'");
+    c.Require(span.segment >= 0,
+              "position " + Num(o.position) + " m lies beyond the end of wall '" + w.id + "'");
     const int n = static_cast<int>(w.polyline.size());
     const double length = (w.polyline[(span.segment + 1) % n] - w.polyline[span.segment]).norm();
     const double lo = JointSetback(w, span.segment, false);

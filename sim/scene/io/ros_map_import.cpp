@@ -37,7 +37,8 @@ cv::Mat OccupiedWithoutSpeckle(const RosMap& map, int min_pixels, RosMapImportSt
     }
   }
   cv::Mat labels, blob_stats, centroids;
-  const int n = cv::connectedComponentsWithStats(occupied, labels, blob_stats, centroids, 8, CV_32S);
+  const int n =
+      cv::connectedComponentsWithStats(occupied, labels, blob_stats, centroids, 8, CV_32S);
   std::vector<uint8_t> keep(n, 0);
   for (int i = 1; i < n; ++i) {
     keep[i] = blob_stats.at<int>(i, cv::CC_STAT_AREA) >= min_pixels;

@@ -26,7 +26,8 @@ cv::Mat ThinZhangSuen(const cv::Mat& mask) {
           if (!img.at<uint8_t>(y, x)) continue;
           // P2..P9 clockwise from north.
           std::array<int, 8> p;
-          for (int k = 0; k < 8; ++k) p[k] = img.at<uint8_t>(y + kNeighbours[k].y, x + kNeighbours[k].x);
+          for (int k = 0; k < 8; ++k)
+            p[k] = img.at<uint8_t>(y + kNeighbours[k].y, x + kNeighbours[k].x);
           int b = 0, a = 0;
           for (int k = 0; k < 8; ++k) {
             b += p[k];
@@ -118,7 +119,8 @@ std::vector<PixelChain> TraceSkeleton(const cv::Mat& skeleton) {
       PixelChain chain;
       walk(p, k, &chain);
       // The walk ends back at p: drop the repeated first pixel.
-      if (chain.pixels.size() > 1 && chain.pixels.back() == chain.pixels.front()) chain.pixels.pop_back();
+      if (chain.pixels.size() > 1 && chain.pixels.back() == chain.pixels.front())
+        chain.pixels.pop_back();
       chain.closed = true;
       chains.push_back(std::move(chain));
     }

@@ -84,7 +84,8 @@ void ExtrudeWall(const Wall& wall, const std::vector<const Opening*>& openings,
     double s = 0;
     EndCorners from = start;
     for (const auto& [span, o] : spans) {
-      if (span.start > s + kEps) piece(from, cut(span.start, h), 0, wall.height, tag, wall.thickness);
+      if (span.start > s + kEps)
+        piece(from, cut(span.start, h), 0, wall.height, tag, wall.thickness);
       const EndCorners lo = cut(span.start, h), hi = cut(span.end, h);
       piece(lo, hi, 0, o->sill, tag, wall.thickness);                        // below a window
       piece(lo, hi, o->sill + o->height, wall.height, tag, wall.thickness);  // lintel

@@ -25,7 +25,7 @@ struct TriangleTag {
 
 struct TriangleMesh {
   std::vector<Eigen::Vector3f> vertices;        // m, in the scene frame
-  std::vector<Eigen::Vector3i> triangles;       // vertex indices, counter-clockwise seen from outside
+  std::vector<Eigen::Vector3i> triangles;  // vertex indices, counter-clockwise seen from outside
   std::vector<TriangleTag> tags;                // one per triangle
   std::vector<std::string> construction_names;  // names in the construction library
   std::vector<std::string> element_ids;         // plan element ids ("w3", "door7", "floor")

@@ -15,7 +15,8 @@ double Construction::TotalThickness() const {
 std::string Construction::ToString() const {
   std::ostringstream s;
   s << name << " (" << millimap::ToString(semantic_class) << "):";
-  for (const MaterialLayer& layer : layers) s << " " << layer.material << " " << layer.thickness_m * 1000 << " mm";
+  for (const MaterialLayer& layer : layers)
+    s << " " << layer.material << " " << layer.thickness_m * 1000 << " mm";
   return s.str();
 }
 

@@ -114,7 +114,8 @@ void MarkOutline(const std::vector<Segment>& segments, const Grid& grid, cv::Mat
     const double pull = std::min(2e-3, 0.25 * length);
     const Eigen::Vector2d p = s.p + nudge + pull * unit, q = s.q + nudge - pull * unit;
     int i = static_cast<int>(std::floor(p.x())), j = static_cast<int>(std::floor(p.y()));
-    const int i_end = static_cast<int>(std::floor(q.x())), j_end = static_cast<int>(std::floor(q.y()));
+    const int i_end = static_cast<int>(std::floor(q.x())),
+              j_end = static_cast<int>(std::floor(q.y()));
     const int step_i = d.x() > 0 ? 1 : -1, step_j = d.y() > 0 ? 1 : -1;
     const double inf = std::numeric_limits<double>::infinity();
     const double dt_i = d.x() != 0 ? std::abs(1 / d.x()) : inf;
@@ -149,11 +150,13 @@ std::vector<double> SliceLevels(const TriangleMesh& mesh, double z0, double z1) 
     if (v.z() > z0 && v.z() < z1) z.push_back(v.z());
   }
   std::sort(z.begin(), z.end());
-  z.erase(std::unique(z.begin(), z.end(), [](double a, double b) { return b - a < 1e-6; }), z.end());
+  z.erase(std::unique(z.begin(), z.end(), [](double a, double b) { return b - a < 1e-6; }),
+          z.end());
   std::vector<double> levels;
   constexpr size_t kMaxLevels = 64;
   if (z.size() - 1 > kMaxLevels) {
-    for (size_t k = 0; k < kMaxLevels; ++k) levels.push_back(z0 + (k + 0.5) * (z1 - z0) / kMaxLevels);
+    for (size_t k = 0; k < kMaxLevels; ++k)
+      levels.push_back(z0 + (k + 0.5) * (z1 - z0) / kMaxLevels);
   } else {
     for (size_t k = 0; k + 1 < z.size(); ++k) levels.push_back(0.5 * (z[k] + z[k + 1]));
   }
@@ -196,7 +199,8 @@ bool GroundTruthOptions::IsValid(std::string* error) const {
 }
 
 GroundTruthOptions OptionsOnGridOf(const RosMap& reference, GroundTruthOptions options) {
-  RequireInput(reference.origin.z() == 0, reference.ToString(), "a rotated map (yaw != 0) has no axis-aligned grid");
+  RequireInput(reference.origin.z() == 0, reference.ToString(),
+               "a rotated map (yaw != 0) has no axis-aligned grid");
   options.resolution = reference.resolution;
   options.grid_width = reference.width();
   options.grid_height = reference.height();
@@ -249,7 +253,8 @@ GroundTruth RasteriseGroundTruth(const TriangleMesh& mesh, const GroundTruthOpti
   }
   // Seal gaps for the flood fill on a copy padded with empty cells, so the closing neither
   // seals the margin along the border nor shifts anything.
-  const int gap = options.seal_gap > 0 ? static_cast<int>(std::ceil(options.seal_gap / grid.resolution)) : 0;
+  const int gap =
+      options.seal_gap > 0 ? static_cast<int>(std::ceil(options.seal_gap / grid.resolution)) : 0;
   const int k = 2 * ((gap + 1) / 2) + 1;  // odd (centred) square of side >= gap + 1 cells
   cv::Mat barrier;
   cv::copyMakeBorder(occupied, barrier, k, k, k, k, cv::BORDER_CONSTANT, 0);

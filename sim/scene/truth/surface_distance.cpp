@@ -52,12 +52,14 @@ SurfaceDistance::SurfaceDistance(const TriangleMesh& mesh, float cell_m)
       thi = thi.cwiseMax(mesh.vertices[tri[k]]);
     }
     const Eigen::Vector3i a = ((tlo - origin_) / cell_).array().floor().cast<int>().cwiseMax(0);
-    const Eigen::Vector3i b = ((thi - origin_) / cell_).array().floor().cast<int>().cwiseMin(dims_.array() - 1);
+    const Eigen::Vector3i b =
+        ((thi - origin_) / cell_).array().floor().cast<int>().cwiseMin(dims_.array() - 1);
     for (int z = a.z(); z <= b.z(); ++z)
       for (int y = a.y(); y <= b.y(); ++y)
         for (int x = a.x(); x <= b.x(); ++x) visit(static_cast<size_t>(Key(x, y, z)));
   };
-  for (size_t t = 0; t < mesh.num_triangles(); ++t) for_each_cell(t, [&](size_t c) { ++count[c + 1]; });
+  for (size_t t = 0; t < mesh.num_triangles(); ++t)
+    for_each_cell(t, [&](size_t c) { ++count[c + 1]; });
   for (size_t c = 0; c < cells; ++c) count[c + 1] += count[c];
   cell_start_ = count;
   triangles_.resize(count[cells]);
@@ -72,8 +74,12 @@ int64_t SurfaceDistance::Key(int x, int y, int z) const {
 }
 
 float SurfaceDistance::Distance(const Eigen::Vector3f& p, float max_radius) const {
-  const Eigen::Vector3i a = ((p.array() - max_radius - origin_.array()) / cell_).floor().cast<int>().max(0);
-  const Eigen::Vector3i b = ((p.array() + max_radius - origin_.array()) / cell_).floor().cast<int>().min(dims_.array() - 1);
+  const Eigen::Vector3i a =
+      ((p.array() - max_radius - origin_.array()) / cell_).floor().cast<int>().max(0);
+  const Eigen::Vector3i b = ((p.array() + max_radius - origin_.array()) / cell_)
+                                .floor()
+                                .cast<int>()
+                                .min(dims_.array() - 1);
   float best = max_radius * max_radius;
   for (int z = a.z(); z <= b.z(); ++z) {
     for (int y = a.y(); y <= b.y(); ++y) {
@@ -81,8 +87,8 @@ float SurfaceDistance::Distance(const Eigen::Vector3f& p, float max_radius) cons
         const int64_t c = Key(x, y, z);
         for (uint32_t i = cell_start_[c]; i < cell_start_[c + 1]; ++i) {
           const Eigen::Vector3i& t = mesh_.triangles[triangles_[i]];
-          const Eigen::Vector3f q = ClosestPointOnTriangle(p, mesh_.vertices[t[0]],
-                                                           mesh_.vertices[t[1]], mesh_.vertices[t[2]]);
+          const Eigen::Vector3f q = ClosestPointOnTriangle(
+              p, mesh_.vertices[t[0]], mesh_.vertices[t[1]], mesh_.vertices[t[2]]);
           best = std::min(best, (q - p).squaredNorm());
         }
       }

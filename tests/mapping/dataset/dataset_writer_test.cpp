@@ -113,9 +113,12 @@ TEST(DatasetWriter, WritesTheAlignedLayoutAndManifest) {
     const std::string split = line.find(",test,") != std::string::npos ? "test" : "train";
     test += split == "test";
     const std::string file = line.substr(line.rfind(',') + 1);
-    const cv::Mat a = cv::imread((fs::path(dir) / (split + "_A") / file).string(), cv::IMREAD_UNCHANGED);
-    const cv::Mat b = cv::imread((fs::path(dir) / (split + "_B") / file).string(), cv::IMREAD_UNCHANGED);
-    const cv::Mat t = cv::imread((fs::path(dir) / (split + "_truth") / file).string(), cv::IMREAD_UNCHANGED);
+    const cv::Mat a =
+        cv::imread((fs::path(dir) / (split + "_A") / file).string(), cv::IMREAD_UNCHANGED);
+    const cv::Mat b =
+        cv::imread((fs::path(dir) / (split + "_B") / file).string(), cv::IMREAD_UNCHANGED);
+    const cv::Mat t =
+        cv::imread((fs::path(dir) / (split + "_truth") / file).string(), cv::IMREAD_UNCHANGED);
     ASSERT_EQ(a.type(), CV_8UC3) << file;
     ASSERT_EQ(b.type(), CV_8UC1) << file;
     ASSERT_EQ(t.type(), CV_8UC1) << file;
@@ -143,9 +146,12 @@ TEST(DatasetWriter, WritesTheAlignedLayoutAndManifest) {
   // Its images are the top-left 64 x 64 px of the run's layers: R radar, G trajectory, B lidar.
   const std::string split = line.find(",test,") != std::string::npos ? "test" : "train";
   const std::string file = line.substr(line.rfind(',') + 1);
-  const cv::Mat a = cv::imread((fs::path(dir) / (split + "_A") / file).string(), cv::IMREAD_UNCHANGED);
-  const cv::Mat b = cv::imread((fs::path(dir) / (split + "_B") / file).string(), cv::IMREAD_UNCHANGED);
-  const cv::Mat t = cv::imread((fs::path(dir) / (split + "_truth") / file).string(), cv::IMREAD_UNCHANGED);
+  const cv::Mat a =
+      cv::imread((fs::path(dir) / (split + "_A") / file).string(), cv::IMREAD_UNCHANGED);
+  const cv::Mat b =
+      cv::imread((fs::path(dir) / (split + "_B") / file).string(), cv::IMREAD_UNCHANGED);
+  const cv::Mat t =
+      cv::imread((fs::path(dir) / (split + "_truth") / file).string(), cv::IMREAD_UNCHANGED);
   const DatasetRun& run = Runs()[0];
   const cv::Rect tile(0, 0, 64, 64);
   cv::Mat channels[3];
@@ -277,7 +283,8 @@ TEST(ShardSpec, ParsesAndRejects) {
   EXPECT_TRUE(s.Contains(4));
   EXPECT_FALSE(s.Contains(2));
   EXPECT_EQ(s.ManifestName(), "manifest-2-of-3.csv");
-  for (const char* bad : {"3/2", "0/0", "0/3", "x", "1/", "/2", "-1/2", "1/2/3", "1/x", "", " 1/2"}) {
+  for (const char* bad :
+       {"3/2", "0/0", "0/3", "x", "1/", "/2", "-1/2", "1/2/3", "1/x", "", " 1/2"}) {
     try {
       ParseShardSpec(bad, "--shard");
       ADD_FAILURE() << "accepted '" << bad << "'";

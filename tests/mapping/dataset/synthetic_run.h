@@ -44,7 +44,8 @@ struct SyntheticRunOptions {
 
 inline std::vector<double> ExtrinsicOf(const Eigen::Isometry3d& t) {
   const Eigen::Quaterniond q(t.linear());
-  return {t.translation().x(), t.translation().y(), t.translation().z(), q.x(), q.y(), q.z(), q.w()};
+  return {
+      t.translation().x(), t.translation().y(), t.translation().z(), q.x(), q.y(), q.z(), q.w()};
 }
 
 inline double Yaw(const Eigen::Isometry3d& pose) {

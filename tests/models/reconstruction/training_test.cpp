@@ -104,7 +104,8 @@ TEST(Training, ResumingEqualsNotStopping) {
   const ModelSidecar stopped = TrainReconstruction(first, RunOn(dir + "/ds", dir + "/resumed"));
   EXPECT_FALSE(stopped.progress.finished);
   EXPECT_EQ(stopped.progress.step, 5);
-  const ModelSidecar sidecar = config::LoadModelSidecar(dir + "/resumed", ModelKind::kReconstruction);
+  const ModelSidecar sidecar =
+      config::LoadModelSidecar(dir + "/resumed", ModelKind::kReconstruction);
   EXPECT_EQ(sidecar.progress.step, 5);
   TrainOptions rest = sidecar.options;
   rest.max_steps = 0;

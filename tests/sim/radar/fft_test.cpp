@@ -18,7 +18,8 @@ TEST(Fft, EqualsTheDefinitionOfTheDft) {
     Fft(n).Forward(y.data());
     for (int k = 0; k < n; ++k) {
       std::complex<double> sum(0, 0);
-      for (int i = 0; i < n; ++i) sum += std::complex<double>(x[i]) * std::polar(1.0, -2 * M_PI * k * i / n);
+      for (int i = 0; i < n; ++i)
+        sum += std::complex<double>(x[i]) * std::polar(1.0, -2 * M_PI * k * i / n);
       EXPECT_NEAR(y[k].real(), sum.real(), 1e-4 * std::sqrt(n)) << "n " << n << " k " << k;
       EXPECT_NEAR(y[k].imag(), sum.imag(), 1e-4 * std::sqrt(n)) << "n " << n << " k " << k;
     }

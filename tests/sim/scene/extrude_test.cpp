@@ -102,8 +102,9 @@ TEST(Extrude, SlabFacesCarryTheDistanceToTheirOppositeFace) {
   size_t main_faces = 0;
   for (size_t i = 0; i < mesh.num_triangles(); ++i) {
     const Eigen::Vector3i& t = mesh.triangles[i];
-    const Eigen::Vector3f normal =
-        (mesh.vertices[t[1]] - mesh.vertices[t[0]]).cross(mesh.vertices[t[2]] - mesh.vertices[t[0]]).normalized();
+    const Eigen::Vector3f normal = (mesh.vertices[t[1]] - mesh.vertices[t[0]])
+                                       .cross(mesh.vertices[t[2]] - mesh.vertices[t[0]])
+                                       .normalized();
     const std::string& id = mesh.element_ids[mesh.tags[i].element];
     const float slab = mesh.tags[i].slab_thickness;
     if (id == "w" || id == "door") {

@@ -55,6 +55,8 @@ inline ConstructionLibrary TestLibrary() {
   return lib;
 }
 
-inline std::string CorridorPath() { return std::string(MILLIMAP_SOURCE_DIR) + "/scenes/corridor.yaml"; }
+inline std::string CorridorPath() {
+  return std::string(MILLIMAP_SOURCE_DIR) + "/scenes/corridor.yaml";
+}
 
 }  // namespace millimap::testing

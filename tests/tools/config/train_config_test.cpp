@@ -53,8 +53,9 @@ TEST(TrainConfig, BundledDefaultIsMilliMapsLossesOnASmallNetwork) {
   EXPECT_DOUBLE_EQ(o.loss.prior, 5);
   EXPECT_EQ(o.loss.prior_kernels, models::PriorKernels::kLine);
   // Resolved against the config's folder.
-  EXPECT_EQ(o.loss.feature_network,
-            (fs::path(MILLIMAP_SOURCE_DIR) / "models/pretrained/features").lexically_normal().string());
+  EXPECT_EQ(
+      o.loss.feature_network,
+      (fs::path(MILLIMAP_SOURCE_DIR) / "models/pretrained/features").lexically_normal().string());
   const models::FeatureTrainOptions f =
       LoadFeatureTrainConfig(std::string(MILLIMAP_SOURCE_DIR) + "/configs/train/features.yaml");
   EXPECT_DOUBLE_EQ(f.drop_fraction, 0.5);

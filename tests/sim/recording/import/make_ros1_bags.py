@@ -66,6 +66,17 @@ def transform(parent, child, xyz, yaw, t):
     return ts
 
 
+def odometry(t, x):
+    """base_link at x along the odom frame's x axis, facing along it."""
+    odom = Odometry()
+    odom.header.stamp = stamp(t)
+    odom.header.frame_id = 'odom'
+    odom.child_frame_id = 'base_link'
+    odom.pose.pose.position.x = x
+    odom.pose.pose.orientation.w = 1.0
+    return odom
+
+
 def write_sensors(path, compression):
     # Small chunks (4 KiB), so that a bag holds several and salvage has whole ones to keep.
     with rosbag.Bag(path, 'w', compression=compression, chunk_threshold=4096) as bag:
@@ -89,13 +100,7 @@ def write_sensors(path, compression):
                       stamp(t + 0.01))
         for k in range(10):  # odometry: 20 Hz, 1 m/s along x
             t = T0 + 0.05 * k
-            odom = Odometry()
-            odom.header.stamp = stamp(t)
-            odom.header.frame_id = 'odom'
-            odom.child_frame_id = 'base_link'
-            odom.pose.pose.position.x = 0.05 * k
-            odom.pose.pose.orientation.w = 1.0
-            bag.write('/odom', odom, stamp(t + 0.001))
+            bag.write('/odom', odometry(t, 0.05 * k), stamp(t + 0.001))
         for k in range(4):  # IMU turned 90 degrees: its x is the body's y
             t = T0 + 0.1 * k
             imu = Imu()
@@ -171,13 +176,7 @@ def write_long_drive(path):
             if k % 2 == 0:
                 lidar.header.stamp = stamp(t)
                 bag.write('/velodyne_points', lidar, stamp(t + 0.01))
-            odom = Odometry()
-            odom.header.stamp = stamp(t)
-            odom.header.frame_id = 'odom'
-            odom.child_frame_id = 'base_link'
-            odom.pose.pose.position.x = 0.05 * k
-            odom.pose.pose.orientation.w = 1.0
-            bag.write('/odom', odom, stamp(t + 0.001))
+            bag.write('/odom', odometry(t, 0.05 * k), stamp(t + 0.001))
 
 
 def main():

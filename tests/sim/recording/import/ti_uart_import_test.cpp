@@ -149,8 +149,8 @@ TEST(TiUartImport, Sdk2QFormatPointsOnTheXwr1443HaveNoSnr) {
   PutU16(points, static_cast<uint16_t>(-64));  // x = -0.5 m (TI: left)
   PutU16(points, 256);                         // y = 2 m forward
   PutU16(points, 32);                          // z = 0.25 m
-  const std::string capture = WriteCapture(
-      dir, Frame(kSdk2, kXwr1443, 1, 1, {{1, points}}) + Frame(kSdk2, kXwr1443, 2, 1, {{1, points}}));
+  const std::string capture = WriteCapture(dir, Frame(kSdk2, kXwr1443, 1, 1, {{1, points}}) +
+                                                    Frame(kSdk2, kXwr1443, 2, 1, {{1, points}}));
   const TiUartImportResult result = ImportTiUart(Options(capture), dir + "/run");
   EXPECT_EQ(result.frames, 2u);
   const RecordingReader run = RecordingReader::Open(dir + "/run");
