@@ -121,7 +121,11 @@ TEST(FaultCli, SlowTrainKilledAtRandomPointsResumesToTheSameWeights) {
   const double wall_s = WallSeconds(train(root + "/whole", false), &exit_code);
   ASSERT_EQ(exit_code, 0);
   int kills = 0, refused = 0, identical = 0;
-  for (const double at : KillPoints(wall_s, 31)) {
+  // One point anywhere; two in the last quarter, past the first of four epochs' checkpoints
+  // (about half way, after torch's start-up), so that a resume from a checkpoint is tried.
+  std::vector<double> points = KillPoints(wall_s, 31);
+  for (size_t i = 1; i < points.size(); ++i) points[i] = 0.75 * wall_s + 0.25 * points[i];
+  for (const double at : points) {
     const std::string out = root + "/killed_" + std::to_string(kills);
     if (!RunMillimapKilledAfter(train(out, false), at)) continue;
     ++kills;
@@ -141,6 +145,7 @@ TEST(FaultCli, SlowTrainKilledAtRandomPointsResumesToTheSameWeights) {
             << " s run, " << refused << " refused (before the first checkpoint), " << identical
             << " resumed to the same weights\n";
   EXPECT_GE(kills, 2);
+  EXPECT_GE(identical, 1);
   EXPECT_EQ(identical + refused, kills);
 }
 
