@@ -15,6 +15,8 @@ endif()
 option(MILLIMAP_WERROR "Treat project warnings as errors (CI turns it on)" OFF)
 option(MILLIMAP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(MILLIMAP_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(MILLIMAP_PYTHON "Build the millimap Python module (tools/python) when pybind11 is present"
+  ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(MillimapTargets)
@@ -40,6 +42,9 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
 find_package(SQLite3 REQUIRED)
+# Debian's python3: the tests' ROS 1 fixture writer (python3-rosbag) and the Python module's
+# interpreter, not whatever python3 comes first on PATH.
+find_program(MILLIMAP_DEBIAN_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
 
 add_subdirectory(sim)
 add_subdirectory(mapping)

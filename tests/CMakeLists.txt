@@ -4,10 +4,6 @@
 # is "slow" instead. `ctest -L unit` runs the fast ones.
 include(GoogleTest)
 
-# Debian's python3 (python3-rosbag writes the ROS 1 fixtures), not whatever python3 comes first
-# on PATH.
-find_program(MILLIMAP_DEBIAN_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
-
 file(GLOB_RECURSE test_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 set(test_dirs)
 foreach(f ${test_files})
@@ -64,3 +60,12 @@ foreach(dir ${test_dirs})
   gtest_discover_tests(${name} TEST_FILTER "*Slow*" PROPERTIES LABELS slow
     DISCOVERY_TIMEOUT 120 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endforeach()
+
+# The Python module's test (tests/python), where the module is built (tools/python): against
+# the programs, so e2e.
+if(TARGET millimap_python)
+  add_test(NAME python.MillimapModule
+    COMMAND ${MILLIMAP_DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/python/millimap_module_test.py)
+  set_tests_properties(python.MillimapModule PROPERTIES LABELS e2e
+    ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:millimap_python>;MILLIMAP_BINARY=$<TARGET_FILE:millimap>;MILLIMAP_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endif()

@@ -48,3 +48,6 @@ target_link_libraries(millimap-import PRIVATE millimap_cli millimap_ros1_import 
   millimap_sim)
 millimap_configure_target(millimap-import)
 add_dependencies(millimap millimap-import)
+
+# The millimap Python module (tools/python), when pybind11 is installed.
+add_subdirectory(python)

@@ -27,6 +27,8 @@ packages=(
   python3-sensor-msgs python3-nav-msgs python3-tf2-msgs python3-geometry-msgs python3-std-msgs
   slurm-wlm munge                   # the one-node Slurm cluster of tools/slurm-local.sh (test)
   chromium                          # headless, the report's browser test (tests/e2e)
+  pybind11-dev python3-dev python3-numpy  # the millimap Python module (tools/python)
+  python3-matplotlib                # the README's Python example plots with it
 )
 
 SUDO=""

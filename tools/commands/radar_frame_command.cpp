@@ -8,6 +8,7 @@
 // The sensor stands still at (x, y, height) in the scene frame looking along yaw (degrees from
 // +x toward +y); the points are in the radar frame (x forward, y left, z up).
 
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -16,19 +17,14 @@
 
 #include <Eigen/Geometry>
 
+#include "mapping/occupancy_grid.h"
 #include "sim/core/error.h"
 #include "sim/core/log.h"
 #include "sim/core/number_text.h"
-#include "sim/radar/radar_simulator.h"
 #include "sim/recording/pcd_writer.h"
-#include "sim/scene/embree/embree_scene.h"
-#include "sim/scene/io/scene_loader.h"
-#include "sim/smoke/smoke_field.h"
 #include "tools/commands/commands.h"
 #include "tools/config/config_paths.h"
-#include "tools/config/construction_config.h"
-#include "tools/config/radar_config_loader.h"
-#include "tools/config/smoke_config.h"
+#include "tools/config/radar_frame_setup.h"
 
 namespace millimap::tools {
 namespace {
@@ -44,11 +40,7 @@ Eigen::Isometry3d ParsePose(const std::string& text, double height) {
     values.push_back(*v);
   }
   RequireInput(values.size() == 3, "--pose", "'" + text + "': expected x,y,yaw (m, m, degrees)");
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.translation() = Eigen::Vector3d(values[0], values[1], height);
-  pose.linear() =
-      Eigen::AngleAxisd(values[2] * M_PI / 180.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  return pose;
+  return mapping::PlanarPose(values[0], values[1], values[2] * M_PI / 180.0, height);
 }
 
 }  // namespace
@@ -76,17 +68,9 @@ void AddRadarFrameCommand(CLI::App& app, CommandContext& context) {
   cmd->add_option("--out", flags->out, "Output PCD file")->required();
   cmd->callback([flags, &context] {
     const Eigen::Isometry3d pose = ParsePose(flags->pose, flags->height);
-    const RadarConfig radar = config::LoadRadarConfig(flags->radar);
-    const ConstructionLibrary library = config::LoadBundledConstructionLibrary();
-    const TriangleMesh mesh = LoadSceneMesh(flags->scene, library);
-    const auto scene = EmbreeScene::Create(mesh);
-    RadarSimulator simulator(*scene, library, radar,
-                             config::LoadRadarSimulatorOptions(flags->radar));
-    const std::unique_ptr<SmokeField> smoke =
-        CreateSmokeField(config::LoadSmokeSpecOrConfig(flags->smoke));
-    simulator.SetSmoke(smoke.get());
-    const RadarDetections detections =
-        simulator.Simulate(pose, Eigen::Vector3d::Zero(), flags->seed);
+    const std::unique_ptr<config::TracedScene> scene = config::TracedScene::Load(flags->scene);
+    const config::FrameRadar radar(*scene, flags->radar, flags->smoke);
+    const RadarDetections detections = radar.Simulate(pose, Eigen::Vector3d::Zero(), flags->seed);
     WriteRadarPcd(flags->out, detections.points);
     MM_LOG_INFO("wrote {}: {} points", flags->out, detections.points.size());
     context.exit_code = 0;
