@@ -1,5 +1,6 @@
 #include "tools/python/numpy_conversions.h"
 
+#include <array>
 #include <cstdint>
 #include <cstring>
 #include <string>
@@ -59,26 +60,32 @@ py::array LidarPointsArray(const std::vector<LidarPoint>& points) {
   return std::move(array);
 }
 
-py::array PosesArray(const std::vector<PoseStamped>& poses) {
-  py::array_t<double> array({static_cast<py::ssize_t>(poses.size()), py::ssize_t{8}});
+namespace {
+
+// items.size() x N float64, row i = row_of(items[i]).
+template <size_t N, typename T, typename RowOf>
+py::array TableArray(const std::vector<T>& items, RowOf row_of) {
+  py::array_t<double> array({static_cast<py::ssize_t>(items.size()), py::ssize_t{N}});
   auto out = array.mutable_unchecked<2>();
-  for (size_t i = 0; i < poses.size(); ++i) {
-    const PoseStamped& p = poses[i];
-    const double row[8] = {p.t, p.x, p.y, p.z, p.qx, p.qy, p.qz, p.qw};
-    for (py::ssize_t c = 0; c < 8; ++c) out(i, c) = row[c];
+  for (size_t i = 0; i < items.size(); ++i) {
+    const std::array<double, N> row = row_of(items[i]);
+    for (size_t c = 0; c < N; ++c) out(i, c) = row[c];
   }
   return std::move(array);
 }
 
+}  // namespace
+
+py::array PosesArray(const std::vector<PoseStamped>& poses) {
+  return TableArray<8>(poses, [](const PoseStamped& p) {
+    return std::array<double, 8>{p.t, p.x, p.y, p.z, p.qx, p.qy, p.qz, p.qw};
+  });
+}
+
 py::array ImuArray(const std::vector<ImuSample>& samples) {
-  py::array_t<double> array({static_cast<py::ssize_t>(samples.size()), py::ssize_t{7}});
-  auto out = array.mutable_unchecked<2>();
-  for (size_t i = 0; i < samples.size(); ++i) {
-    const ImuSample& s = samples[i];
-    const double row[7] = {s.t, s.wx, s.wy, s.wz, s.ax, s.ay, s.az};
-    for (py::ssize_t c = 0; c < 7; ++c) out(i, c) = row[c];
-  }
-  return std::move(array);
+  return TableArray<7>(samples, [](const ImuSample& s) {
+    return std::array<double, 7>{s.t, s.wx, s.wy, s.wz, s.ax, s.ay, s.az};
+  });
 }
 
 py::array ImageArray(const cv::Mat& image) {
