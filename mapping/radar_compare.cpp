@@ -9,7 +9,7 @@
 #include "sim/core/json.h"
 #include "sim/core/number_text.h"
 
-namespace millimap {
+namespace millimap::mapping {
 namespace {
 
 bool HasField(const StreamInfo& stream, const std::string& name) {
@@ -161,4 +161,4 @@ std::string RadarComparison::ToJson() const {
   return JsonLine(j);
 }
 
-}  // namespace millimap
+}  // namespace millimap::mapping

@@ -19,7 +19,7 @@
 
 #include "sim/recording/recording_reader.h"
 
-namespace millimap {
+namespace millimap::mapping {
 
 struct RadarCompareOptions {
   double max_range_m = std::numeric_limits<double>::infinity();  // m
@@ -52,4 +52,4 @@ double KolmogorovSmirnovDistance(std::vector<double> a, std::vector<double> b);
 RadarComparison CompareRadarRuns(const RecordingReader& sim, const RecordingReader& real,
                                  const RadarCompareOptions& options = {});
 
-}  // namespace millimap
+}  // namespace millimap::mapping

@@ -8,7 +8,7 @@
 #include "mapping/radar_run_stats.h"
 #include "sim/core/number_text.h"
 
-namespace millimap {
+namespace millimap::mapping {
 namespace {
 
 constexpr int kPanelW = 420, kPanelH = 260, kColumns = 2, kBins = 30;
@@ -85,4 +85,4 @@ cv::Mat DrawRadarComparison(const RadarComparison& c) {
   return img;
 }
 
-}  // namespace millimap
+}  // namespace millimap::mapping

@@ -8,10 +8,10 @@
 
 #include "mapping/radar_compare.h"
 
-namespace millimap {
+namespace millimap::mapping {
 
 // A BGR image: panels of 420 x 260 pixels, two a row. Quantities not compared get a panel that
 // says why.
 cv::Mat DrawRadarComparison(const RadarComparison& comparison);
 
-}  // namespace millimap
+}  // namespace millimap::mapping

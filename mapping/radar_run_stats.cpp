@@ -10,7 +10,7 @@
 #include "sim/core/error.h"
 #include "sim/core/json.h"
 
-namespace millimap {
+namespace millimap::mapping {
 namespace {
 
 double Median(std::vector<double> values) { return Percentile(std::move(values), 50); }
@@ -228,4 +228,4 @@ std::string RadarRunStats::ToJson() const {
   return JsonLine(json);
 }
 
-}  // namespace millimap
+}  // namespace millimap::mapping

@@ -31,7 +31,7 @@
 #include "sim/core/ros_map.h"
 #include "sim/recording/recording_reader.h"
 
-namespace millimap {
+namespace millimap::mapping {
 
 struct RadarRunStatsOptions {
   double corner_long_m = 3.0;   // m, free reach of both arms of a corner
@@ -88,4 +88,4 @@ bool RouteTurnsACorridorCorner(const RosMap& truth, const std::vector<PoseStampe
 RadarRunStats ComputeRadarRunStats(const RecordingReader& run, const RosMap* truth,
                                    const RadarRunStatsOptions& options = {});
 
-}  // namespace millimap
+}  // namespace millimap::mapping

@@ -7,7 +7,7 @@
 #include "sim/core/error.h"
 #include "sim/core/random.h"
 
-namespace millimap {
+namespace millimap::mapping {
 namespace {
 
 struct Observation {
@@ -135,4 +135,4 @@ EgoVelocity EstimateEgoVelocity(const std::vector<RadarPoint>& points,
   return result;
 }
 
-}  // namespace millimap
+}  // namespace millimap::mapping

@@ -21,7 +21,7 @@
 
 #include "sim/recording/recording.h"
 
-namespace millimap {
+namespace millimap::mapping {
 
 struct EgoVelocityOptions {
   double min_range_m = 0.3;     // m; nearer points are dropped (TX-RX coupling, near field)
@@ -56,4 +56,4 @@ EgoVelocity EstimateEgoVelocity(const std::vector<RadarPoint>& points,
                                 const EgoVelocityOptions& options, uint64_t seed,
                                 const Eigen::Vector2d* prior = nullptr);
 
-}  // namespace millimap
+}  // namespace millimap::mapping

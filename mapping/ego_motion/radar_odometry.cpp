@@ -11,7 +11,7 @@
 #include "sim/core/error.h"
 #include "sim/core/number_text.h"
 
-namespace millimap {
+namespace millimap::mapping {
 namespace {
 
 bool HasField(const StreamInfo& stream, const char* name) {
@@ -73,7 +73,7 @@ bool RadarOdometryOptions::IsValid(std::string* error) const {
 std::string RadarOdometry::ToString() const {
   std::ostringstream s;
   s << poses.size() << " poses from radar ego-motion, yaw rate from "
-    << millimap::ToString(yaw_rate_source) << ", " << frames_without_fit
+    << mapping::ToString(yaw_rate_source) << ", " << frames_without_fit
     << " frames without a fit";
   return s.str();
 }
@@ -202,4 +202,4 @@ OdometryError CompareWithTruth(const RecordingReader& run, const RadarOdometry& 
   return e;
 }
 
-}  // namespace millimap
+}  // namespace millimap::mapping

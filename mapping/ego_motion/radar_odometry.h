@@ -25,7 +25,7 @@
 #include "mapping/ego_motion/radar_ego_velocity.h"
 #include "sim/recording/recording_reader.h"
 
-namespace millimap {
+namespace millimap::mapping {
 
 // Ego-velocity options for a radar whose Doppler is unambiguous within +-`max_velocity_mps`
 // and quantised to `velocity_resolution_mps` bins (RadarConfig::MaxVelocity and
@@ -80,4 +80,4 @@ struct OdometryError {
 // InputError when the run has no truth poses.
 OdometryError CompareWithTruth(const RecordingReader& run, const RadarOdometry& odometry);
 
-}  // namespace millimap
+}  // namespace millimap::mapping

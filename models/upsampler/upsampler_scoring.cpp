@@ -50,9 +50,9 @@ ThresholdScore BestThreshold(const torch::Tensor& probabilities, const Upsampler
   for (size_t k = 0; k < t; ++k) {
     const std::vector<double> c(chamfer.begin() + k * n, chamfer.begin() + (k + 1) * n);
     const std::vector<double> m(mhd.begin() + k * n, mhd.begin() + (k + 1) * n);
-    const double median = Percentile(c, 50);
+    const double median = mapping::Percentile(c, 50);
     if (best.chamfer_median_m < 0 || median < best.chamfer_median_m) {
-      best = {thresholds[k], median, Percentile(m, 50)};
+      best = {thresholds[k], median, mapping::Percentile(m, 50)};
     }
   }
   return best;

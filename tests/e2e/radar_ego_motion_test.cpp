@@ -24,11 +24,12 @@ namespace {
 namespace fs = std::filesystem;
 using testing::RunMillimap;
 
-RadarOdometryOptions OptionsForBundledRadar() {
+mapping::RadarOdometryOptions OptionsForBundledRadar() {
   const RadarConfig radar =
       config::LoadRadarConfig(std::string(MILLIMAP_SOURCE_DIR) + "/configs/radar/awr1443.yaml");
-  RadarOdometryOptions options;
-  options.ego = EgoVelocityOptionsForRadar(radar.MaxVelocity(), radar.VelocityResolution());
+  mapping::RadarOdometryOptions options;
+  options.ego =
+      mapping::EgoVelocityOptionsForRadar(radar.MaxVelocity(), radar.VelocityResolution());
   return options;
 }
 
@@ -57,19 +58,19 @@ TEST(RadarEgoMotion, SimulatedRobotRunVelocityAndDrift) {
                              "/scenes/corridor.yaml --seed 5 --duration 12 --no-lidar --out " +
                              run_dir);
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  const RadarOdometryOptions options = OptionsForBundledRadar();
+  const mapping::RadarOdometryOptions options = OptionsForBundledRadar();
   const RecordingReader run = RecordingReader::Open(run_dir);
-  const RadarOdometry lever = EstimateRadarOdometry(run, options);
-  EXPECT_EQ(lever.yaw_rate_source, YawRateSource::kLeverArm);
-  const OdometryError lever_error = CompareWithTruth(run, lever);
+  const mapping::RadarOdometry lever = mapping::EstimateRadarOdometry(run, options);
+  EXPECT_EQ(lever.yaw_rate_source, mapping::YawRateSource::kLeverArm);
+  const mapping::OdometryError lever_error = mapping::CompareWithTruth(run, lever);
   std::cout << "[ego-motion] robot run, lever-arm yaw: " << lever_error.ToString() << ", "
             << lever.frames_without_fit << "/" << lever.frames.size() << " frames without a fit\n";
 
   ReplaceImuSamples(run_dir, SimulatedGyro(run.truth_poses(), 11));
   const RecordingReader with_imu = RecordingReader::Open(run_dir);
-  const RadarOdometry gyro = EstimateRadarOdometry(with_imu, options);
-  EXPECT_EQ(gyro.yaw_rate_source, YawRateSource::kImu);
-  const OdometryError gyro_error = CompareWithTruth(with_imu, gyro);
+  const mapping::RadarOdometry gyro = mapping::EstimateRadarOdometry(with_imu, options);
+  EXPECT_EQ(gyro.yaw_rate_source, mapping::YawRateSource::kImu);
+  const mapping::OdometryError gyro_error = mapping::CompareWithTruth(with_imu, gyro);
   std::cout << "[ego-motion] robot run, gyro yaw: " << gyro_error.ToString() << "\n";
 
   EXPECT_GT(lever_error.path_length_m, 3.0);

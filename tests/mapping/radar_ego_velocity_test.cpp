@@ -10,7 +10,7 @@
 #include "mapping/ego_motion/radar_odometry.h"
 #include "sim/core/random.h"
 
-namespace millimap {
+namespace millimap::mapping {
 namespace {
 
 // Static points around the sensor moving at `v` (sensor frame), radial velocity -u . v,
@@ -89,4 +89,4 @@ TEST(RadarEgoVelocity, TooFewPointsGiveNoEstimateAndSameSeedSameAnswer) {
 }
 
 }  // namespace
-}  // namespace millimap
+}  // namespace millimap::mapping

@@ -10,7 +10,7 @@
 #include "sim/recording/recording_writer.h"
 #include "tests/support/test_folder.h"
 
-namespace millimap {
+namespace millimap::mapping {
 namespace {
 
 // 10 m x 10 m at 0.05 m, all occupied but an L of corridors 1.5 m wide:
@@ -148,4 +148,4 @@ TEST(RadarRunStats, FiguresOfASmallRecording) {
 }
 
 }  // namespace
-}  // namespace millimap
+}  // namespace millimap::mapping

@@ -43,11 +43,11 @@ void AddRadarCompareCommand(CLI::App& app, CommandContext& context) {
     const IncompleteRuns incomplete = AllowIncomplete(flags->allow_incomplete);
     const RecordingReader sim = RecordingReader::Open(flags->sim, incomplete);
     const RecordingReader real = RecordingReader::Open(flags->real, incomplete);
-    RadarCompareOptions options;
+    mapping::RadarCompareOptions options;
     options.max_range_m = flags->max_range;
-    const RadarComparison comparison = CompareRadarRuns(sim, real, options);
+    const mapping::RadarComparison comparison = mapping::CompareRadarRuns(sim, real, options);
     if (!flags->plot.empty()) {
-      WriteImage(flags->plot, DrawRadarComparison(comparison));
+      WriteImage(flags->plot, mapping::DrawRadarComparison(comparison));
       MM_LOG_INFO("wrote {}", flags->plot);
     }
     std::printf("%s", flags->json ? (comparison.ToJson() + "\n").c_str()

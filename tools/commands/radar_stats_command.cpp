@@ -56,7 +56,8 @@ void AddRadarStatsCommand(CLI::App& app, CommandContext& context) {
       truth = config::RasteriseRunScene(run, options);
       if (!truth) MM_LOG_WARN("no corner statistic without the scene's truth");
     }
-    const RadarRunStats stats = ComputeRadarRunStats(run, truth ? &*truth : nullptr);
+    const mapping::RadarRunStats stats =
+        mapping::ComputeRadarRunStats(run, truth ? &*truth : nullptr);
     std::printf("%s\n", (flags->json ? stats.ToJson() : stats.ToString()).c_str());
     context.exit_code = 0;
   });

@@ -252,13 +252,12 @@ void ReportWriter::RealRun(const std::string& run_dir) {
     return;
   }
   const RecordingReader sim = RecordingReader::Open(f_.runs.front());
-  const RadarComparison c = CompareRadarRuns(sim, run);
-  page_.Figures({{Save(DrawRadarComparison(c), name + "_radar_statistics"),
-                  "simulated (" + f_.runs.front() + ", seed " +
-                      std::to_string(sim.header().seed) + ") against real (" + run_dir +
-                      ") radar (`millimap radar compare`)"}});
+  const mapping::RadarComparison c = mapping::CompareRadarRuns(sim, run);
+  page_.Figures({{Save(mapping::DrawRadarComparison(c), name + "_radar_statistics"),
+                  "simulated (" + f_.runs.front() + ", seed " + std::to_string(sim.header().seed) +
+                      ") against real (" + run_dir + ") radar (`millimap radar compare`)"}});
   std::vector<std::vector<std::string>> rows;
-  for (const RadarQuantityComparison& q : c.quantities) {
+  for (const mapping::RadarQuantityComparison& q : c.quantities) {
     rows.push_back({q.name + (q.unit.empty() ? "" : " (" + q.unit + ")"),
                     q.compared ? FormatFixed(q.sim_median, 3) : "-",
                     q.compared ? FormatFixed(q.real_median, 3) : "-",
