@@ -20,7 +20,6 @@ add_dependencies(millimap_cli millimap_version)
 # library calls. It links no libtorch: the commands that need it are forwarded to
 # millimap-models (tools/commands/model_forwarding.h).
 file(GLOB command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
-list(FILTER command_sources EXCLUDE REGEX "/commands/import_command.cpp$")
 add_executable(millimap ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp ${command_sources})
 target_include_directories(millimap PRIVATE ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
 # octomap: only for `millimap bench mapping` (the reference our occupancy grid is timed against).
@@ -39,10 +38,10 @@ target_link_libraries(millimap-models PRIVATE millimap_cli millimap_models milli
 millimap_configure_target(millimap-models)
 add_dependencies(millimap millimap-models)
 
-# millimap-import: the `import` subcommands (tools/commands/import_command.cpp), started by
-# `millimap` for them: the ROS 1 libraries load only there.
-add_executable(millimap-import ${CMAKE_CURRENT_SOURCE_DIR}/import_commands/main.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/commands/import_command.cpp)
+# millimap-import: the `import` subcommands (tools/import_commands), started by `millimap` for
+# them: the ROS 1 libraries load only there.
+file(GLOB import_command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/import_commands/*.cpp)
+add_executable(millimap-import ${import_command_sources})
 target_include_directories(millimap-import PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(millimap-import PRIVATE millimap_cli millimap_ros1_import millimap_mapping
   millimap_sim)

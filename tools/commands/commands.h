@@ -29,8 +29,7 @@ void AddRadarFrameCommand(CLI::App& app, CommandContext& context);
 void AddBenchRadarCommand(CLI::App& app, CommandContext& context);
 void AddRadarStatsCommand(CLI::App& app, CommandContext& context);
 void AddRadarCompareCommand(CLI::App& app, CommandContext& context);
-// import bag|mcap|db3|ti-uart: built into millimap-import (tools/import_commands), not here.
-void AddImportCommands(CLI::App& app, CommandContext& context);
+// import bag|mcap|db3|ti-uart: in millimap-import (tools/import_commands/import_commands.h).
 void AddLocalizeCommand(CLI::App& app, CommandContext& context);
 void AddStressCommand(CLI::App& app, CommandContext& context);
 void AddSuiteExportCommand(CLI::App& app, CommandContext& context);

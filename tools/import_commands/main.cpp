@@ -4,7 +4,7 @@
 // (tools/commands/model_forwarding.h); it can also be run directly.
 
 #include "tools/cli/command_line.h"
-#include "tools/commands/commands.h"
+#include "tools/import_commands/import_commands.h"
 
 int main(int argc, char** argv) {
   using namespace millimap::tools;

@@ -32,7 +32,7 @@
 #include "sim/recording/recording_reader.h"
 #include "sim/recording/recording_update.h"
 #include "tools/cli/number_checks.h"
-#include "tools/commands/commands.h"
+#include "tools/import_commands/import_commands.h"
 
 namespace millimap::tools {
 namespace {
@@ -71,12 +71,14 @@ void AddEgoMotionOdometry(const std::string& run_dir, const std::optional<RadarC
     MM_LOG_WARN("{}: no odometry, and the radar has no velocity field for ego-motion", run_dir);
     return;
   }
-  RadarOdometryOptions options;
-  if (cfg) options.ego = EgoVelocityOptionsForRadar(cfg->MaxVelocity(), cfg->VelocityResolution());
-  const RadarOdometry odometry = EstimateRadarOdometry(run, options);
+  mapping::RadarOdometryOptions options;
+  if (cfg)
+    options.ego =
+        mapping::EgoVelocityOptionsForRadar(cfg->MaxVelocity(), cfg->VelocityResolution());
+  const mapping::RadarOdometry odometry = mapping::EstimateRadarOdometry(run, options);
   ReplaceOdomPoses(run_dir, odometry.poses);
   MM_LOG_INFO("{}: poses_odom: {}", run_dir, odometry.ToString());
-  if (odometry.yaw_rate_source == YawRateSource::kNone) {
+  if (odometry.yaw_rate_source == mapping::YawRateSource::kNone) {
     MM_LOG_WARN("{}: no IMU and the radar sits at the body origin: the heading is not tracked",
                 run_dir);
   }
