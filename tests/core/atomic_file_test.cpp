@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "sim/core/error.h"
+#include "tests/support/test_folder.h"
 
 namespace millimap {
 namespace {
@@ -23,11 +24,8 @@ std::string Read(const fs::path& p) {
 
 class AtomicFileTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("millimap_atomic_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
+  // Not created: the writers make the folders they write into.
+  void SetUp() override { dir_ = fs::path(testing::TestFolder()) / "dir"; }
   fs::path dir_;
 };
 

@@ -4,13 +4,12 @@
 
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
 #include <filesystem>
 #include <fstream>
 #include <string>
 
 #include "tests/e2e/cli_runner.h"
+#include "tests/support/test_folder.h"
 
 namespace millimap {
 namespace {
@@ -19,9 +18,7 @@ namespace fs = std::filesystem;
 using testing::RunMillimap;
 
 TEST(BenchDatasetCli, SlowTinyBuildingWritesTheAskedPairs) {
-  const fs::path work =
-      fs::temp_directory_path() / ("millimap_bench_ds_" + std::to_string(::getpid()));
-  fs::remove_all(work);
+  const fs::path work = fs::path(testing::TestFolder()) / "work";
   const auto r = RunMillimap("-q bench dataset --json --floors 1 --duration 2 --pairs 40 --work " +
                              work.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -46,7 +43,6 @@ TEST(BenchDatasetCli, SlowTinyBuildingWritesTheAskedPairs) {
     }
   }
   EXPECT_EQ(images, pairs);
-  fs::remove_all(work);
 }
 
 TEST(BenchDatasetCli, BadFloorsExitTwo) {

@@ -2,7 +2,6 @@
 // Recording, and the bad inputs they refuse with one line and exit 2.
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -58,10 +57,7 @@ std::string WriteSurvey(const fs::path& dir, const std::string& name, double bin
 }
 
 TEST(ClassifyCli, TrainEvalMapAndBench) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("millimap_classify_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = testing::TestFolder();
   const std::string run = WriteSurvey(dir, "survey", 0.04);
   const std::string model = (dir / "model").string();
   auto r = RunMillimap("-q classify train --classifier knn --quick --folds 2 --runs " + run +
@@ -109,15 +105,15 @@ TEST(ClassifyCli, TrainEvalMapAndBench) {
   r = RunMillimap("-q bench classify --model " + model + " --sois 200 --json");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_GT(testing::LastJsonObject(r.output)["us_per_soi_single"].get<double>(), 0);
-  fs::remove_all(dir);
 }
 
 // The shipped CNN (models/pretrained/surface_cnn, trained on office seed 1) on a survey of an
 // office floor it never saw, five stops of each class (30 profiles a stop).
 TEST(ClassifyCli, ShippedCnnClassifiesTheSurfacesOfAnUnseenOfficeFloor) {
   const std::string dir = testing::TestFolder();
-  ASSERT_EQ(RunMillimap("-q scene generate --style office --floors 1 --seed 77 --out " + dir +
-                        "/b").exit_code, 0);
+  ASSERT_EQ(RunMillimap("-q scene generate --style office --floors 1 --seed 77 --out " + dir + "/b")
+                .exit_code,
+            0);
   // Keys not given keep the bundled defaults (configs/trajectory/survey_sample.yaml does the same).
   std::ofstream(dir + "/five_per_class.yaml") << "survey:\n  targets:\n    max_per_class: 5\n";
   auto r = RunMillimap("-q simulate --mode survey --seed 5 --trajectory " + dir +
@@ -132,10 +128,7 @@ TEST(ClassifyCli, ShippedCnnClassifiesTheSurfacesOfAnUnseenOfficeFloor) {
 }
 
 TEST(ClassifyCli, BadInputsGetOneLineAndExit2) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("millimap_classify_bad_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = testing::TestFolder();
   const std::string run = WriteSurvey(dir, "survey", 0.04);
   const std::string model = (dir / "model").string();
   ASSERT_EQ(
@@ -164,7 +157,6 @@ TEST(ClassifyCli, BadInputsGetOneLineAndExit2) {
              "no range profiles");
   expect_bad("classify eval --model " + (dir / "nowhere").string() + " --runs " + run,
              "no model sidecar");
-  fs::remove_all(dir);
 }
 
 }  // namespace

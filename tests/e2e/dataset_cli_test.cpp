@@ -5,14 +5,13 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
-#include <unistd.h>
-
 #include <filesystem>
 #include <string>
 
 #include "sim/core/ros_map_io.h"
 #include "tests/e2e/cli_runner.h"
 #include "tests/mapping/dataset/synthetic_run.h"
+#include "tests/support/test_folder.h"
 #include "tools/fixtures/box_room.h"
 
 namespace millimap {
@@ -22,19 +21,12 @@ namespace fs = std::filesystem;
 class DatasetCli : public ::testing::Test {
  protected:
   void SetUp() override {
-    // One folder per test and process: ctest runs these tests in parallel.
-    root_ = fs::temp_directory_path() /
-            ("millimap_e2e_dataset_" +
-             std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
-             std::to_string(::getpid()));
-    fs::remove_all(root_);
-    fs::create_directories(root_);
+    root_ = testing::TestFolder();
     run_ = (root_ / "run_a").string();
     mapping::testing::WriteSyntheticRun(run_);
     SaveRosMap((root_ / "truth.yaml").string(),
                mapping::BoxRoomRaster(mapping::testing::SyntheticRunOptions().room, 0.1), "png");
   }
-  void TearDown() override { fs::remove_all(root_); }
   std::string Path(const std::string& name) const { return (root_ / name).string(); }
   fs::path root_;
   std::string run_;
@@ -61,8 +53,10 @@ TEST_F(DatasetCli, ShardedAndMergedEqualsUnsharded) {
   ASSERT_EQ(testing::RunMillimap("-q dataset --merge " + Path("parts")).exit_code, 0);
   EXPECT_EQ(std::system(("diff -r " + Path("whole") + " " + Path("parts")).c_str()), 0);
   // Killed after 5 pairs, then resumed.
-  ASSERT_EQ(testing::RunMillimap("-q dataset" + common + " --out " + Path("resumed") +
-                                 " --max-pairs 5").exit_code, 0);
+  ASSERT_EQ(
+      testing::RunMillimap("-q dataset" + common + " --out " + Path("resumed") + " --max-pairs 5")
+          .exit_code,
+      0);
   EXPECT_FALSE(fs::exists(Path("resumed/manifest.csv")));
   ASSERT_EQ(testing::RunMillimap("-q dataset" + common + " --out " + Path("resumed")).exit_code, 0);
   EXPECT_EQ(std::system(("diff -r " + Path("whole") + " " + Path("resumed")).c_str()), 0);
@@ -79,8 +73,8 @@ TEST_F(DatasetCli, BadInputExitsTwoWithOneLine) {
   empty.lidar = false;
   empty.radar = false;
   mapping::testing::WriteSyntheticRun(Path("empty_run"), empty);
-  const testing::CliResult r = testing::RunMillimap(
-      "map --run " + Path("empty_run") + " --sensor radar --out " + Path("e.yaml"));
+  const testing::CliResult r = testing::RunMillimap("map --run " + Path("empty_run") +
+                                                    " --sensor radar --out " + Path("e.yaml"));
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("empty_run"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("no radar frames"), std::string::npos) << r.output;

@@ -12,6 +12,7 @@
 #include "sim/core/ros_map_io.h"
 #include "sim/recording/recording_reader.h"
 #include "tests/e2e/cli_runner.h"
+#include "tests/support/test_folder.h"
 
 namespace millimap {
 namespace {
@@ -22,15 +23,13 @@ using testing::RunMillimap;
 class ImportCli : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = (fs::temp_directory_path() / ("millimap_import_cli_" + std::to_string(::getpid())))
-               .string();
+    dir_ = (testing::ProcessTestRoot() / "ImportCli").string();
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     const std::string command = std::string(MILLIMAP_PYTHON3) + " " + MILLIMAP_SOURCE_DIR +
                                 "/tests/sim/recording/import/make_ros1_bags.py " + dir_;
     ASSERT_EQ(std::system(command.c_str()), 0) << command;
   }
-  static void TearDownTestSuite() { fs::remove_all(dir_); }
   static std::string dir_;
 };
 std::string ImportCli::dir_;
@@ -40,7 +39,8 @@ TEST_F(ImportCli, ZeroStampBagWithoutOdometryMapsOnEgoMotionPoses) {
   auto r = RunMillimap("import bag " + dir_ + "/zero_stamps.bag --out " + run);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("/ti_mmwave/radar_scan_pcl  sensor_msgs/PointCloud2  (40 messages)"),
-            std::string::npos) << r.output;
+            std::string::npos)
+      << r.output;
   EXPECT_NE(r.output.find("record time"), std::string::npos) << r.output;
   const RecordingReader reader = RecordingReader::Open(run);
   ASSERT_EQ(reader.odom_poses().size(), 40u);
@@ -82,12 +82,12 @@ TEST_F(ImportCli, BadBagsExitWithTwoAndOneClearLine) {
                   "/u");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("no topic '/radar' (topics: /chatter [std_msgs/String]"),
-            std::string::npos) << r.output;
+            std::string::npos)
+      << r.output;
   r = RunMillimap("import bag " + dir_ + "/unknown_compression.bag --out " + dir_ + "/v");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("xz2"), std::string::npos) << r.output;
-  r = RunMillimap("import bag " + dir_ + "/unknown_compression.bag --salvage --out " + dir_ +
-                  "/w");
+  r = RunMillimap("import bag " + dir_ + "/unknown_compression.bag --salvage --out " + dir_ + "/w");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("salvage: dropped"), std::string::npos) << r.output;
   r = RunMillimap("import ti-uart " + dir_ + "/none.dat --out " + dir_ + "/x");

@@ -23,26 +23,19 @@
 
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
-#include <filesystem>
 #include <fstream>
 #include <string>
 
 #include "tests/e2e/cli_runner.h"
+#include "tests/support/test_folder.h"
 
 namespace millimap {
 namespace {
 
-namespace fs = std::filesystem;
 using testing::RunMillimap;
 
 TEST(LidarTruthCli, SlowLidarMapOfKnownPlanReachesIou09) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("millimap_lidar_truth_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  const std::string d = dir.string() + "/";
+  const std::string d = testing::TestFolder() + "/";
   const std::string plan = std::string(MILLIMAP_SOURCE_DIR) + "/scenes/three_rooms.yaml";
   // The bundled VLP-16 with 1 cm range noise (the file's other keys, its mount included, kept).
   {
@@ -77,7 +70,6 @@ TEST(LidarTruthCli, SlowLidarMapOfKnownPlanReachesIou09) {
   r = RunMillimap(compare + " --min-iou 0.9");
   EXPECT_EQ(r.exit_code, 1) << r.output;
   std::printf("full raster: %s", r.output.c_str());
-  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -2,14 +2,13 @@
 
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
 #include <filesystem>
 #include <string>
 
 #include "mapping/occupancy_grid.h"
 #include "sim/core/ros_map_io.h"
 #include "tests/e2e/cli_runner.h"
+#include "tests/support/test_folder.h"
 #include "tools/fixtures/box_room.h"
 
 namespace millimap {
@@ -17,13 +16,11 @@ namespace {
 
 using testing::RunMillimap;
 
-// A temporary folder with the box room's truth, a lidar map of it and a sparse one.
+// The test's folder with the box room's truth, a lidar map of it and a sparse one.
 class EvaluateCli : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("millimap_evaluate_" + std::to_string(::getpid()));
-    std::filesystem::create_directories(dir_);
+    dir_ = testing::TestFolder();
     const mapping::BoxRoom room;
     mapping::OccupancyGridOptions options;
     options.max_range = 30;
@@ -38,7 +35,6 @@ class EvaluateCli : public ::testing::Test {
     SaveRosMap(Path("dense.yaml"), dense.ToRosMap());
     SaveRosMap(Path("sparse.yaml"), sparse.ToRosMap());
   }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
   std::string Path(const std::string& name) const { return (dir_ / name).string(); }
   std::string Args(const std::string& map) const {
     return "evaluate --map " + Path(map) + " --truth " + Path("truth.yaml");
@@ -49,8 +45,8 @@ class EvaluateCli : public ::testing::Test {
 TEST_F(EvaluateCli, JsonKeysAndPassingThresholds) {
   const auto r = RunMillimap(Args("dense.yaml") + " --json --min-iou 0.9 --max-chamfer 0.05");
   EXPECT_EQ(r.exit_code, 0) << r.output;
-  for (const char* key : {"\"iou_occupied\"", "\"miou\"", "\"l1\"", "\"chamfer_m\"",
-                          "\"mod_hausdorff_m\""}) {
+  for (const char* key :
+       {"\"iou_occupied\"", "\"miou\"", "\"l1\"", "\"chamfer_m\"", "\"mod_hausdorff_m\""}) {
     EXPECT_NE(r.output.find(key), std::string::npos) << key << " in " << r.output;
   }
 }

@@ -3,18 +3,16 @@
 
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
 #include <filesystem>
 #include <fstream>
+#include <opencv2/imgcodecs.hpp>
 #include <sstream>
 #include <string>
-
-#include <opencv2/imgcodecs.hpp>
 
 #include "sim/core/ros_map_io.h"
 #include "sim/scene/io/floor_plan_io.h"
 #include "tests/e2e/cli_runner.h"
+#include "tests/support/test_folder.h"
 #include "tools/config/construction_config.h"
 
 namespace millimap {
@@ -40,12 +38,7 @@ void ExpectOneLineError(const CliResult& r, const std::string& what) {
 
 class SceneCli : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("millimap_scene_cli_" + std::to_string(::getpid()));
-    std::filesystem::create_directories(dir_);
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
+  void SetUp() override { dir_ = testing::TestFolder(); }
   std::string Path(const std::string& name) const { return (dir_ / name).string(); }
   void Write(const std::string& name, const std::string& text) const {
     std::ofstream(dir_ / name) << text;
@@ -57,8 +50,8 @@ const std::string kCorridor = std::string(MILLIMAP_SOURCE_DIR) + "/scenes/corrid
 
 TEST_F(SceneCli, GenerateIsDeterministicAndValid) {
   for (const char* out : {"a", "b"}) {
-    const auto r = RunMillimap("-q scene generate --style rooms --floors 1 --seed 5 --out " +
-                               Path(out));
+    const auto r =
+        RunMillimap("-q scene generate --style rooms --floors 1 --seed 5 --out " + Path(out));
     ASSERT_EQ(r.exit_code, 0) << r.output;
   }
   ASSERT_EQ(RunMillimap("-q scene generate --style rooms --floors 1 --seed 6 --out " + Path("c"))
@@ -75,8 +68,7 @@ TEST_F(SceneCli, GenerateIsDeterministicAndValid) {
 }
 
 TEST_F(SceneCli, GenerateRejectsAnUnknownStyle) {
-  ExpectOneLineError(RunMillimap("-q scene generate --style castle --out " + Path("x")),
-                     "--style");
+  ExpectOneLineError(RunMillimap("-q scene generate --style castle --out " + Path("x")), "--style");
   EXPECT_FALSE(std::filesystem::exists(dir_ / "x" / "floor_0.yaml"));
 }
 
@@ -90,8 +82,8 @@ TEST_F(SceneCli, ImportMapGivesAValidPlan) {
 }
 
 TEST_F(SceneCli, RasterWritesTheMapAndTheLabels) {
-  const auto r = RunMillimap("-q scene raster --scene " + kCorridor +
-                             " --resolution 0.1 --out " + Path("gt.yaml"));
+  const auto r = RunMillimap("-q scene raster --scene " + kCorridor + " --resolution 0.1 --out " +
+                             Path("gt.yaml"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   ASSERT_TRUE(std::filesystem::exists(dir_ / "gt.pgm"));
   const RosMap map = LoadRosMap(Path("gt.yaml"));
@@ -138,9 +130,9 @@ TEST_F(SceneCli, BadScenesExitTwoNamingTheFile) {
       }
     }
   }
-  ExpectOneLineError(RunMillimap("-q scene import --map " + Path("missing.yaml") + " --out " +
-                                 Path("out.yaml")),
-                     Path("missing.yaml"));
+  ExpectOneLineError(
+      RunMillimap("-q scene import --map " + Path("missing.yaml") + " --out " + Path("out.yaml")),
+      Path("missing.yaml"));
 }
 
 }  // namespace

@@ -7,9 +7,9 @@
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <unistd.h>
 
 #include "tests/e2e/cli_runner.h"
+#include "tests/support/test_folder.h"
 
 namespace millimap {
 namespace {
@@ -25,9 +25,7 @@ std::vector<std::string> Lines(const fs::path& file) {
 }
 
 TEST(SemanticExperimentCli, SlowQuickRunWritesTheTables) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("millimap_semantic_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
+  const fs::path dir = fs::path(testing::TestFolder()) / "out";
   const auto r = RunMillimap("-q experiment semantic --quick --threads 2 --out " + dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   // Six classifiers, two splits each, every figure a fraction.
@@ -60,7 +58,6 @@ TEST(SemanticExperimentCli, SlowQuickRunWritesTheTables) {
   ASSERT_EQ(again.exit_code, 0) << again.output;
   EXPECT_NE(again.output.find("reusing the complete survey"), std::string::npos);
   EXPECT_EQ(Lines(dir / "table.csv"), table);
-  fs::remove_all(dir);
 }
 
 }  // namespace

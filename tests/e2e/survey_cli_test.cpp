@@ -9,6 +9,7 @@
 
 #include "sim/recording/recording_reader.h"
 #include "tests/e2e/cli_runner.h"
+#include "tests/support/test_folder.h"
 
 namespace millimap {
 namespace {
@@ -17,10 +18,7 @@ namespace fs = std::filesystem;
 using testing::RunMillimap;
 
 TEST(SurveyCli, RecordsLabelledProfilesAndTheRadarToolsRefuseClearly) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("millimap_survey_cli_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = testing::TestFolder();
   // The corridor scene, starting in its west-east corridor (the default start is in the
   // doorless room C), one stop per class, short dwells: 0.2 s = 3 profiles at 10 Hz.
   const std::string trajectory = (dir / "survey.yaml").string();
@@ -43,7 +41,7 @@ TEST(SurveyCli, RecordsLabelledProfilesAndTheRadarToolsRefuseClearly) {
   std::set<SemanticClass> labels;
   for (size_t i = 0; i < reader.num_profiles(); ++i) labels.insert(reader.ReadProfile(i).label);
   EXPECT_EQ(labels, (std::set<SemanticClass>{SemanticClass::kWall, SemanticClass::kDoor,
-                                              SemanticClass::kLift}));
+                                             SemanticClass::kLift}));
 
   r = RunMillimap("-q radar stats --no-truth --run " + run);
   EXPECT_EQ(r.exit_code, 2) << r.output;
@@ -55,7 +53,6 @@ TEST(SurveyCli, RecordsLabelledProfilesAndTheRadarToolsRefuseClearly) {
                   std::string(MILLIMAP_SOURCE_DIR) + "/scenes/corridor.yaml --out " + run + "2");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("--smoke"), std::string::npos) << r.output;
-  fs::remove_all(dir);
 }
 
 }  // namespace

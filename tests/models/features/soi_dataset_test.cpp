@@ -1,28 +1,21 @@
 #include "models/features/soi_dataset.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
-
-#include <filesystem>
 
 #include "models/features/classification_report.h"
 #include "models/features/grouped_folds.h"
 #include "sim/core/error.h"
 #include "sim/recording/recording_writer.h"
+#include "tests/support/test_folder.h"
 
 namespace millimap {
 namespace {
-
-namespace fs = std::filesystem;
 
 // A survey-like Recording: `stops` bursts of 5 profiles at 10 Hz, 4 s apart, alternating wall
 // and door; each profile 64 bins at 0.04 m with a rise at bin 12 (0.48 m) and a far echo rise
 // at bin 50 (2 m, outside the default search window).
 std::string WriteRun(const std::string& name, int stops, double bin_m = 0.04) {
-  const std::string dir =
-      (fs::temp_directory_path() / ("millimap_soi_" + name + "_" + std::to_string(::getpid())))
-          .string();
-  fs::remove_all(dir);
+  const std::string dir = testing::TestFolder(name);
   RecordingHeader header;
   header.mode = "survey";
   header.profiles.present = true;
@@ -68,7 +61,6 @@ TEST(SoiDataset, OneSoiPerProfileGroupedByStop) {
   SoiOptions wide;
   wide.search_max_m = 3.0;
   EXPECT_EQ(LoadSoiDataset({run}, wide).samples[0].start_bin, 50);
-  fs::remove_all(run);
 }
 
 TEST(SoiDataset, RunsOfAnotherBinSizeOrWithoutProfilesAreBadInput) {
@@ -81,7 +73,6 @@ TEST(SoiDataset, RunsOfAnotherBinSizeOrWithoutProfilesAreBadInput) {
   }
   const std::string empty = WriteRun("none", 0);
   EXPECT_THROW(LoadSoiDataset({empty}, SoiOptions{}), InputError);
-  for (const auto& d : {a, b, empty}) fs::remove_all(d);
 }
 
 TEST(GroupedFolds, NoStopOnBothSidesAndEveryClassInEveryFold) {

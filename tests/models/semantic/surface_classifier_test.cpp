@@ -1,21 +1,18 @@
 #include "models/semantic/surface_classifier.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <algorithm>
-#include <filesystem>
 
 #include "models/semantic/rsa_classifier.h"
 #include "models/semantic/surface_evaluation.h"
 #include "models/semantic/surface_training.h"
 #include "sim/core/error.h"
 #include "tests/models/semantic/synthetic_sois.h"
+#include "tests/support/test_folder.h"
 
 namespace millimap::models {
 namespace {
-
-namespace fs = std::filesystem;
 
 class EveryClassifier : public ::testing::TestWithParam<ClassifierKind> {};
 
@@ -38,11 +35,9 @@ TEST_P(EveryClassifier, CheckpointRoundTripGivesIdenticalOutputs) {
   const SoiDataset train = testing::SyntheticSois(4, 5, 3);
   const SurfaceModel model = TrainFixedSurfaceModel(
       train, GetParam(), HyperparameterGrid(GetParam(), true).front(), 7, 0.92);
-  const fs::path dir =
-      fs::temp_directory_path() /
-      ("millimap_model_" + std::string(ToString(GetParam())) + "_" + std::to_string(::getpid()));
-  model.Save(dir.string());
-  const SurfaceModel back = SurfaceModel::Load(dir.string());
+  const std::string dir = testing::TestFolder() + "/model";
+  model.Save(dir);
+  const SurfaceModel back = SurfaceModel::Load(dir);
   EXPECT_EQ(back.info().kind, GetParam());
   const FeatureMatrix x = SoiFeatures(testing::SyntheticSois(2, 5, 4));
   EXPECT_EQ(back.Probabilities(x), model.Probabilities(x));
@@ -50,7 +45,6 @@ TEST_P(EveryClassifier, CheckpointRoundTripGivesIdenticalOutputs) {
   const SurfaceModel again = TrainFixedSurfaceModel(
       train, GetParam(), HyperparameterGrid(GetParam(), true).front(), 7, 0.92);
   EXPECT_EQ(again.Probabilities(x), model.Probabilities(x));
-  fs::remove_all(dir);
 }
 
 INSTANTIATE_TEST_SUITE_P(Kinds, EveryClassifier,

@@ -15,19 +15,13 @@
 #include "sim/radar/synthesis/survey_profiles.h"
 #include "sim/recording/recording_reader.h"
 #include "tests/sim/trajectory/survey_scenes.h"
+#include "tests/support/test_folder.h"
 
 namespace millimap {
 namespace {
 
 namespace fs = std::filesystem;
 using testing_util::SurveyScene;
-
-std::string TempDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() /
-                       ("millimap_survey_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  return dir.string();
-}
 
 // Every file of a directory tree, by relative path.
 std::map<std::string, std::string> Files(const std::string& dir) {
@@ -67,7 +61,7 @@ class SurveySimulationTest : public ::testing::Test {
 };
 
 TEST_F(SurveySimulationTest, ProfilesAreLabelledWithTheSurfaceInFrontAtTheStandoff) {
-  const std::string dir = TempDir("labels");
+  const std::string dir = testing::TestFolder() + "/run";
   const SimulationSummary summary = Run(Options(2), dir);
   SCOPED_TRACE(summary.ToString());
   EXPECT_EQ(summary.survey_stops, 2u);
@@ -121,11 +115,11 @@ TEST_F(SurveySimulationTest, ProfilesAreLabelledWithTheSurfaceInFrontAtTheStando
     EXPECT_GE(soi, 5);
     EXPECT_LE(soi, 12);
   }
-  fs::remove_all(dir);
 }
 
 TEST_F(SurveySimulationTest, SameBytesOnOneAndTwoThreadsAndDurationKeepsWholeDwells) {
-  const std::string a = TempDir("t1"), b = TempDir("t2"), cut = TempDir("cut");
+  const std::string root = testing::TestFolder();
+  const std::string a = root + "/t1", b = root + "/t2", cut = root + "/cut";
   Run(Options(1), a);
   Run(Options(2), b);
   const auto files_a = Files(a);
@@ -144,13 +138,12 @@ TEST_F(SurveySimulationTest, SameBytesOnOneAndTwoThreadsAndDurationKeepsWholeDwe
     EXPECT_EQ(part.ReadProfile(i), full.ReadProfile(i));
   }
   EXPECT_LE(part.truth_poses().back().t, o.duration_s + 1e-9);
-  for (const std::string& dir : {a, b, cut}) fs::remove_all(dir);
 }
 
 TEST_F(SurveySimulationTest, SmokeAndNoRadarAreInputErrorsNamingTheFlag) {
   auto message = [this](const SimulationOptions& o) {
     try {
-      Run(o, TempDir("bad"));
+      Run(o, testing::TestFolder() + "/run");
     } catch (const InputError& e) {
       return std::string(e.what());
     }

@@ -10,6 +10,7 @@
 #include "sim/recording/import/ros1/ros1_bag_source.h"
 #include "sim/recording/import/ros_bag_import.h"
 #include "sim/recording/recording_reader.h"
+#include "tests/support/test_folder.h"
 
 namespace millimap {
 namespace {
@@ -19,14 +20,13 @@ namespace fs = std::filesystem;
 class Ros1BagImport : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = (fs::temp_directory_path() / ("millimap_ros1_" + std::to_string(::getpid()))).string();
+    dir_ = (testing::ProcessTestRoot() / "Ros1BagImport").string();
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     const std::string command = std::string(MILLIMAP_PYTHON3) + " " + MILLIMAP_SOURCE_DIR +
                                 "/tests/sim/recording/import/make_ros1_bags.py " + dir_;
     ASSERT_EQ(std::system(command.c_str()), 0) << command << " (python3-rosbag installed?)";
   }
-  static void TearDownTestSuite() { fs::remove_all(dir_); }
 
   static std::string Bag(const std::string& name) { return dir_ + "/" + name + ".bag"; }
   static std::string Out(const std::string& name) { return dir_ + "/out_" + name; }

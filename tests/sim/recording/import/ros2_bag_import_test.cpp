@@ -12,6 +12,7 @@
 #include "sim/recording/import/ros_bag_import.h"
 #include "sim/recording/recording_reader.h"
 #include "tests/sim/recording/import/ros2_fixtures.h"
+#include "tests/support/test_folder.h"
 
 namespace millimap {
 namespace {
@@ -21,14 +22,6 @@ using testing::McapWriter;
 
 constexpr uint64_t kT0 = 1700000000ull * 1000000000ull;  // ns
 const char* kRadarTopic = "/ti_mmwave/radar_scan_pcl";
-
-std::string TempDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() /
-                       ("millimap_ros2_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir.string();
-}
 
 std::string RadarMessage(int k) {
   const double stamp = 1700000000.0 + 0.1 * k;
@@ -88,7 +81,7 @@ TEST(Crc32, StandardCheckValue) {
 }
 
 TEST(Ros2McapImport, EveryCompressionWithAndWithoutSummary) {
-  const std::string dir = TempDir("mcap");
+  const std::string dir = testing::TestFolder();
   for (const char* compression : {"", "zstd", "lz4"}) {
     for (bool summary : {false, true}) {
       SCOPED_TRACE(std::string(compression) + (summary ? " with summary" : " without summary"));
@@ -101,11 +94,10 @@ TEST(Ros2McapImport, EveryCompressionWithAndWithoutSummary) {
       ExpectTheFourFrames(name + ".run");
     }
   }
-  fs::remove_all(dir);
 }
 
 TEST(Ros2McapImport, TruncatedFileIsRefusedOrItsWholeMessagesKept) {
-  const std::string dir = TempDir("mcap_cut");
+  const std::string dir = testing::TestFolder();
   const std::string bytes = Mcap("zstd", false);
   // Cut inside the second chunk: the first chunk's two frames are whole.
   const std::string path = dir + "/cut.mcap";
@@ -123,11 +115,10 @@ TEST(Ros2McapImport, TruncatedFileIsRefusedOrItsWholeMessagesKept) {
   const size_t frames = RecordingReader::Open(dir + "/b").num_radar_frames();
   EXPECT_GE(frames, 2u);
   EXPECT_LT(frames, 4u);
-  fs::remove_all(dir);
 }
 
 TEST(Ros2McapImport, UnknownCompressionAndShortCdrAreRefused) {
-  const std::string dir = TempDir("mcap_bad");
+  const std::string dir = testing::TestFolder();
   std::string path = dir + "/brotli.mcap";
   testing::WriteFile(path, Mcap("brotli", true));
   try {
@@ -148,12 +139,10 @@ TEST(Ros2McapImport, UnknownCompressionAndShortCdrAreRefused) {
     FAIL() << "a CDR buffer shorter than its header imported";
   } catch (const InputError& e) {
     const std::string what = e.what();
-    EXPECT_NE(what.find("shorter than its 4-byte encapsulation header"), std::string::npos)
-        << what;
+    EXPECT_NE(what.find("shorter than its 4-byte encapsulation header"), std::string::npos) << what;
     EXPECT_NE(what.find(path + ": offset "), std::string::npos) << what;
   }
   EXPECT_EQ(ImportMcap(path, dir + "/c", true).dropped_messages, 1u);
-  fs::remove_all(dir);
 }
 
 const std::vector<std::tuple<int, std::string, std::string>> kTopics = {
@@ -177,12 +166,13 @@ std::vector<testing::SqliteRow> SplitRows(int file, Pack&& pack) {
 
 std::string Metadata(const std::string& files, const std::string& mode) {
   return "rosbag2_bagfile_information:\n  version: 5\n  storage_identifier: sqlite3\n"
-         "  relative_file_paths: [" + files + "]\n  compression_format: \"" +
-         (mode.empty() ? "" : "zstd") + "\"\n  compression_mode: \"" + mode + "\"\n";
+         "  relative_file_paths: [" +
+         files + "]\n  compression_format: \"" + (mode.empty() ? "" : "zstd") +
+         "\"\n  compression_mode: \"" + mode + "\"\n";
 }
 
 TEST(Ros2SqliteImport, RosbagZstdMessageAndFileCompression) {
-  const std::string dir = TempDir("db3_zstd");
+  const std::string dir = testing::TestFolder();
   // MESSAGE: each message's data is one zstd frame.
   fs::create_directories(dir + "/message");
   testing::WriteSqliteBag(dir + "/message/bag_0.db3", kTopics, SplitRows(0, testing::ZstdFrame));
@@ -201,11 +191,10 @@ TEST(Ros2SqliteImport, RosbagZstdMessageAndFileCompression) {
   const RosImportResult result = ImportRosBag(*source, {}, dir + "/file_run");
   EXPECT_EQ(result.header.radar.frames, 2u);
   EXPECT_EQ(result.header.poses_odom, 2u);
-  fs::remove_all(dir);
 }
 
 TEST(Ros2SqliteImport, BagFolderWithTwoSplitFiles) {
-  const std::string dir = TempDir("db3");
+  const std::string dir = testing::TestFolder();
   auto same = [](const std::string& b) { return b; };
   for (int file = 0; file < 2; ++file) {
     testing::WriteSqliteBag(dir + "/bag_" + std::to_string(file) + ".db3", kTopics,
@@ -226,7 +215,6 @@ TEST(Ros2SqliteImport, BagFolderWithTwoSplitFiles) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("junk.db3"), std::string::npos) << e.what();
   }
-  fs::remove_all(dir);
 }
 
 }  // namespace

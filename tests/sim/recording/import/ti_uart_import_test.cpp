@@ -6,16 +6,14 @@
 
 #include <cmath>
 #include <cstring>
-#include <filesystem>
 #include <fstream>
 
 #include "sim/core/error.h"
 #include "sim/recording/recording_reader.h"
+#include "tests/support/test_folder.h"
 
 namespace millimap {
 namespace {
-
-namespace fs = std::filesystem;
 
 void PutU32(std::string& b, uint32_t v) {
   for (int i = 0; i < 4; ++i) b.push_back(static_cast<char>((v >> (8 * i)) & 0xFF));
@@ -67,7 +65,7 @@ constexpr uint32_t kXwr1843 = 0xA1843, kXwr1443 = 0xA1443;
 // SDK 3.x: two points (TI axes) with side info and a 4-bin range profile.
 std::string Sdk3Frame(uint32_t number) {
   std::string points, side, profile;
-  for (float v : {1.0f, 2.0f, 0.5f, -0.75f}) PutF32(points, v);    // x right, y forward, z, v
+  for (float v : {1.0f, 2.0f, 0.5f, -0.75f}) PutF32(points, v);  // x right, y forward, z, v
   for (float v : {-0.5f, 4.0f, 0.0f, 0.25f}) PutF32(points, v);
   PutU16(side, 153);  // 15.3 dB
   PutU16(side, 200);
@@ -76,14 +74,6 @@ std::string Sdk3Frame(uint32_t number) {
   for (uint16_t q9 : {512, 1024, 0, 7680}) PutU16(profile, q9);
   return Frame(kSdk3, kXwr1843, number, 2,
                {{1, points}, {7, side}, {2, profile}, {6, std::string(24, '\0')}});
-}
-
-std::string TempDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() /
-                       ("millimap_ti_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir.string();
 }
 
 std::string WriteCapture(const std::string& dir, const std::string& bytes) {
@@ -102,11 +92,10 @@ TiUartImportOptions Options(const std::string& capture) {
 }
 
 TEST(TiUartImport, Sdk3PointsSideInfoAndProfileFollowTheContract) {
-  const std::string dir = TempDir("sdk3");
+  const std::string dir = testing::TestFolder();
   // Junk before the first frame (a capture started mid-stream), then frames 10, 11 and 13.
-  const std::string capture =
-      WriteCapture(dir, std::string("\x07\x99junk", 6) + Sdk3Frame(10) + Sdk3Frame(11) +
-                            Sdk3Frame(13));
+  const std::string capture = WriteCapture(
+      dir, std::string("\x07\x99junk", 6) + Sdk3Frame(10) + Sdk3Frame(11) + Sdk3Frame(13));
   const TiUartImportResult result = ImportTiUart(Options(capture), dir + "/run");
   EXPECT_EQ(result.frames, 3u);
   EXPECT_EQ(result.skipped_leading_bytes, 6u);
@@ -135,17 +124,16 @@ TEST(TiUartImport, Sdk3PointsSideInfoAndProfileFollowTheContract) {
   EXPECT_NEAR(p.bins[1], 2 * db_per_log2, 1e-5);
   EXPECT_NEAR(p.bins[3], 15 * db_per_log2, 1e-4);
   EXPECT_NE(run.header().radar.sensor.find("xWR1843"), std::string::npos);
-  fs::remove_all(dir);
 }
 
 TEST(TiUartImport, Sdk2QFormatPointsOnTheXwr1443HaveNoSnr) {
-  const std::string dir = TempDir("sdk2");
+  const std::string dir = testing::TestFolder();
   std::string points;
-  PutU16(points, 1);  // numObj
-  PutU16(points, 7);  // xyzQFormat: value / 128 m
-  PutU16(points, 40);                         // rangeIdx
-  PutU16(points, static_cast<uint16_t>(-3));  // dopplerIdx
-  PutU16(points, 5000);                       // peakVal
+  PutU16(points, 1);                           // numObj
+  PutU16(points, 7);                           // xyzQFormat: value / 128 m
+  PutU16(points, 40);                          // rangeIdx
+  PutU16(points, static_cast<uint16_t>(-3));   // dopplerIdx
+  PutU16(points, 5000);                        // peakVal
   PutU16(points, static_cast<uint16_t>(-64));  // x = -0.5 m (TI: left)
   PutU16(points, 256);                         // y = 2 m forward
   PutU16(points, 32);                          // z = 0.25 m
@@ -162,11 +150,10 @@ TEST(TiUartImport, Sdk2QFormatPointsOnTheXwr1443HaveNoSnr) {
   EXPECT_FLOAT_EQ(f.points[0].velocity, -0.375f);  // -3 bins x 0.125 m/s
   for (const FieldSpec& field : run.header().radar.fields) EXPECT_NE(field.name, "snr_db");
   EXPECT_FALSE(run.header().profiles.present);
-  fs::remove_all(dir);
 }
 
 TEST(TiUartImport, CutMidFrameIsRefusedOrSalvaged) {
-  const std::string dir = TempDir("cut");
+  const std::string dir = testing::TestFolder();
   const std::string whole = Sdk3Frame(1) + Sdk3Frame(2);
   const std::string capture = WriteCapture(dir, whole + Sdk3Frame(3).substr(0, 50));
   try {
@@ -184,11 +171,10 @@ TEST(TiUartImport, CutMidFrameIsRefusedOrSalvaged) {
   EXPECT_EQ(result.frames, 2u);
   EXPECT_EQ(result.dropped_frames, 1u);
   EXPECT_EQ(RecordingReader::Open(dir + "/salvaged").num_radar_frames(), 2u);
-  fs::remove_all(dir);
 }
 
 TEST(TiUartImport, OverlongTlvAndFrameNumbersGoingBackAreRefused) {
-  const std::string dir = TempDir("bad");
+  const std::string dir = testing::TestFolder();
   std::string bad = Sdk3Frame(1);
   // The first TLV's length (after the 40-byte header and its type) made to overrun the frame.
   const uint32_t huge = 4000;
@@ -205,14 +191,12 @@ TEST(TiUartImport, OverlongTlvAndFrameNumbersGoingBackAreRefused) {
   TiUartImportOptions salvage = Options(capture);
   salvage.salvage = true;
   EXPECT_EQ(ImportTiUart(salvage, dir + "/c").dropped_frames, 1u);
-  fs::remove_all(dir);
 }
 
 TEST(TiUartImport, CaptureWithoutMagicWordIsRefused) {
-  const std::string dir = TempDir("nomagic");
+  const std::string dir = testing::TestFolder();
   const std::string capture = WriteCapture(dir, std::string(100, 'x'));
   EXPECT_THROW(ImportTiUart(Options(capture), dir + "/run"), InputError);
-  fs::remove_all(dir);
 }
 
 }  // namespace
