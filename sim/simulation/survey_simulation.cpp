@@ -9,6 +9,7 @@
 #include "sim/core/parallel_for.h"
 #include "sim/core/progress.h"
 #include "sim/radar/synthesis/survey_profiles.h"
+#include "sim/recording/range_profile_unit.h"
 #include "sim/recording/recording_writer.h"
 #include "sim/scene/truth/ground_truth.h"
 #include "sim/simulation/simulation_internal.h"

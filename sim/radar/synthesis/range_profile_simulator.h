@@ -74,10 +74,6 @@ struct RangeProfileOptions {
   bool IsValid(std::string* error) const;
 };
 
-// Unit of RangeProfileSimulator::Profile values, for the recording's stream header: the quantity
-// of sim/recording/README.md ("Range profiles").
-constexpr const char* kRangeProfileUnit = "dB (TI range profile: 20 log10(2) Q9 / 512)";
-
 class RangeProfileSimulator {
  public:
   // Everything passed in must outlive the simulator. InputError on invalid options or config,

@@ -6,6 +6,7 @@
 
 #include "sim/core/error.h"
 #include "sim/recording/import/ti_uart_frame.h"
+#include "sim/recording/range_profile_unit.h"
 #include "sim/recording/record_codec.h"
 #include "sim/recording/recording_writer.h"
 
@@ -139,7 +140,7 @@ TiUartImportResult ImportTiUart(const TiUartImportOptions& options, const std::s
       if (with_profiles) {
         header.profiles = header.radar;
         header.profiles.fields = ProfileFields();
-        header.profiles.unit = kTiRangeProfileUnit;
+        header.profiles.unit = kRangeProfileUnit;
         header.profiles.bin_size_m = options.range_bin_m;
       }
       writer.emplace(out_dir, header, RecordingWriterOptions{});

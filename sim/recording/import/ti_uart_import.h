@@ -25,10 +25,6 @@
 
 namespace millimap {
 
-// The quantity of the profiles stream (its `unit`), imported and simulated alike.
-constexpr const char* kTiRangeProfileUnit =
-    "dB: 20 log10(2) x (sum over virtual channels of log2 |X|, TI Q9 / 512), zero Doppler";
-
 struct TiUartImportOptions {
   std::string capture;                   // the UART capture file
   std::string cfg_path;                  // the .cfg it ran with (written to the header)

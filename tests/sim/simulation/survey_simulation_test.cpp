@@ -13,6 +13,7 @@
 #include "models/features/soi.h"
 #include "sim/core/error.h"
 #include "sim/radar/synthesis/survey_profiles.h"
+#include "sim/recording/range_profile_unit.h"
 #include "sim/recording/recording_reader.h"
 #include "tests/sim/trajectory/survey_scenes.h"
 #include "tests/support/test_folder.h"

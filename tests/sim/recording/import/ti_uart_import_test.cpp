@@ -9,6 +9,7 @@
 #include <fstream>
 
 #include "sim/core/error.h"
+#include "sim/recording/range_profile_unit.h"
 #include "sim/recording/recording_reader.h"
 #include "tests/support/test_folder.h"
 
@@ -115,7 +116,7 @@ TEST(TiUartImport, Sdk3PointsSideInfoAndProfileFollowTheContract) {
   EXPECT_FLOAT_EQ(f.points[1].y, 0.5f);
   EXPECT_FLOAT_EQ(f.points[1].snr_db, -2.0f);
   ASSERT_EQ(run.num_profiles(), 3u);
-  EXPECT_EQ(run.header().profiles.unit, kTiRangeProfileUnit);
+  EXPECT_EQ(run.header().profiles.unit, kRangeProfileUnit);
   EXPECT_DOUBLE_EQ(run.header().profiles.bin_size_m, 0.05);
   const RangeProfile p = run.ReadProfile(1);
   ASSERT_EQ(p.bins.size(), 4u);
