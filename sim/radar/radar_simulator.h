@@ -4,14 +4,14 @@
 // paths of two or more bounces; each point then also gets the geometric label of
 // geometric_ghost_label.h (line of sight through an opaque vertical surface, or nothing vertical
 // within `ghost_distance_m`). Ghosts are never added: they are the detections that multi-bounce
-// paths leave where nothing is. Smoke (SetSmoke): each
-// path's amplitude gain is scaled by exp(-tau_radar / 2), tau_radar the radar's power optical depth
-// along the path (radar_smoke_attenuation.h: soot absorbs and scatters at 77 GHz in the Rayleigh
-// regime, ~1e-3 of its optical extinction per unit length or less). The tracer does not keep each
-// path's segments, so the path is approximated by its arrival leg: out and back along the arrival
-// direction to half the path length, i.e. tau_radar = 2 * ratio * tau_optical(sensor, sensor + (L /
-// 2) arrival). Exact for direct echoes; for multipath it samples the smoke along the leg where the
-// ghost appears.
+// paths leave where nothing is.
+// Smoke (SetSmoke): each path's amplitude gain is scaled by exp(-tau_radar / 2), tau_radar the
+// radar's power optical depth along the path (radar_smoke_attenuation.h: soot absorbs and
+// scatters at 77 GHz in the Rayleigh regime, ~1e-3 of its optical extinction per unit length or
+// less). The tracer does not keep each path's segments, so the path is approximated by its
+// arrival leg: out and back along the arrival direction to half the path length, i.e.
+// tau_radar = 2 * ratio * tau_optical(sensor, sensor + (L / 2) arrival). Exact for direct
+// echoes; for multipath it samples the smoke along the leg where the ghost appears.
 
 #include <Eigen/Geometry>
 

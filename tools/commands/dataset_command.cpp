@@ -1,9 +1,8 @@
 // `millimap dataset`: a pix2pixHD aligned training set from recorded runs
 // (mapping/dataset/dataset_writer.h; layout and formats in mapping/dataset/README.md).
 //
-//   millimap dataset --runs RUN... --out DS [--shard k/N] [--augment N | --target-pairs P] [--seed
-//   S]
-//                    [--test-fraction F] [--split-by tile|run] [--poses odom|truth]
+//   millimap dataset --runs RUN... --out DS [--shard k/N] [--augment N | --target-pairs P]
+//                    [--seed S] [--test-fraction F] [--split-by tile|run] [--poses odom|truth]
 //                    [--truth MAP.yaml...] [--no-truth] [--resolution 0.1] [--radius 6]
 //                    [--threads 2] [--max-drift 0.2] [--max-drift-deg 2]
 //                    [--max-pairs N]

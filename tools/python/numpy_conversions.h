@@ -2,9 +2,9 @@
 // The project's types as numpy arrays and Python objects, for the bindings (module.cpp). Every
 // array is a copy that Python owns.
 //   radar points: structured, one field per RadarFields() entry (sim/recording/recording.h), in
-//                 its order and with its names: x y z velocity snr_db (float32), is_ghost (bool),
-//                 bounces (int32), element (uint32), class (uint8, SemanticClass), ghost_geometric
-//                 (bool)
+//                 its order and with its names: x y z velocity snr_db (float32), is_ghost
+//                 (bool), bounces (int32), element (uint32), class (uint8, SemanticClass),
+//                 ghost_geometric (bool)
 //   lidar points: structured, LidarFields(): x y z intensity (float32), ring (int32)
 //   poses:        N x 8 float64, time x y z qx qy qz qw (the TUM rows of poses_*.txt)
 //   images:       uint8, rows x columns (grey) or rows x columns x 3 (R, G, B)

@@ -6,13 +6,14 @@
 // Virtual element k of the azimuth row sits at y = y0 - k half wavelengths. A far-field return from
 // direction u gives it the phase exp(+j pi kappa u_y k) (see if_synthesis.h; kappa = f_c / f0
 // because positions are in half wavelengths at the start frequency f0 and the carrier at the middle
-// of the ADC window is f_c). The FFT X[m] = sum_k s_k exp(-j 2 pi k m / M) peaks at pi kappa u_y =
-// 2 pi m / M, so u_y = 2 m / (M kappa), m wrapped to [-M/2, M/2) (TI, "Introduction to mmWave
-// Sensing: FMCW Radars", SWRA553: theta = asin(lambda omega / (2 pi d)) with d = lambda / 2).
-// Elevation: the elevated row (dz half wavelengths up) adds exp(-j pi kappa u_z dz); on the AWR1443
-// both rows have the same centroid in k, so arg(E(m) conj(A(m))) = -pi kappa u_z dz. TDM-MIMO: the
-// TX of slot s fires s T_chirp after slot 0, so a target at Doppler frequency nu adds exp(j 2 pi nu
-// s T_chirp) to its channels; Estimate removes it first (TI's Doppler compensation).
+// of the ADC window is f_c). The FFT X[m] = sum_k s_k exp(-j 2 pi k m / M) peaks at
+// pi kappa u_y = 2 pi m / M, so u_y = 2 m / (M kappa), m wrapped to [-M/2, M/2) (TI,
+// "Introduction to mmWave Sensing: FMCW Radars", SWRA553: theta = asin(lambda omega / (2 pi d))
+// with d = lambda / 2).
+// Elevation: the elevated row (dz half wavelengths up) adds exp(-j pi kappa u_z dz); on the
+// AWR1443 both rows have the same centroid in k, so arg(E(m) conj(A(m))) = -pi kappa u_z dz.
+// TDM-MIMO: the TX of slot s fires s T_chirp after slot 0, so a target at Doppler frequency nu adds
+// exp(j 2 pi nu s T_chirp) to its channels; Estimate removes it first (TI's Doppler compensation).
 
 #include <complex>
 #include <vector>

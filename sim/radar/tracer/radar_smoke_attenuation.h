@@ -1,14 +1,16 @@
 #pragma once
-// What smoke does to the 77-81 GHz radar: Rayleigh-regime absorption and scattering by soot. Soot
-// particles (primary spheres 20-50 nm, aggregates up to about 1 um) are far smaller than the 3.8 mm
-// wavelength (k a ~ 2e-3), so the small-sphere (Rayleigh) cross-sections hold (Bohren & Huffman,
-// "Absorption and Scattering of Light by Small Particles", 1983, section 5.2):   C_abs = k
-// Im(alpha_p),  C_sca = k^4 |alpha_p|^2 / (6 pi),  alpha_p = 4 pi a^3 F,   F = (eps - 1) / (eps +
-// 2)  (eps = m^2, the particle's complex permittivity). With N = f_v / (4/3 pi a^3) particles per
-// m^3 (f_v the volume fraction), the power attenuation coefficients are   alpha_abs = N C_abs = (6
-// pi / lambda) f_v Im F,   alpha_sca = 2 k^4 a^3 f_v |F|^2. f_v = rho_soot / rho_particle, with
-// rho_soot from the smoke field's optical extinction (alpha_opt = K_m rho_soot, NIST FDS User's
-// Guide, mass extinction 8.7 m^2/g) and rho_particle ~ 1.8 g/cm^3.
+// What smoke does to the 77-81 GHz radar: Rayleigh-regime absorption and scattering by soot.
+// Soot particles (primary spheres 20-50 nm, aggregates up to about 1 um) are far smaller than the
+// 3.8 mm wavelength (k a ~ 2e-3), so the small-sphere (Rayleigh) cross-sections hold (Bohren &
+// Huffman, "Absorption and Scattering of Light by Small Particles", 1983, section 5.2):
+//   C_abs = k Im(alpha_p),  C_sca = k^4 |alpha_p|^2 / (6 pi),  alpha_p = 4 pi a^3 F,
+//   F = (eps - 1) / (eps + 2)  (eps = m^2, the particle's complex permittivity).
+// With N = f_v / (4/3 pi a^3) particles per m^3 (f_v the volume fraction), the power
+// attenuation coefficients are
+//   alpha_abs = N C_abs = (6 pi / lambda) f_v Im F,   alpha_sca = 2 k^4 a^3 f_v |F|^2.
+// f_v = rho_soot / rho_particle, with rho_soot from the smoke field's optical extinction
+// (alpha_opt = K_m rho_soot, NIST FDS User's Guide, mass extinction 8.7 m^2/g) and
+// rho_particle ~ 1.8 g/cm^3.
 //
 // The permittivity of soot at mm-wave is not well measured, so Im F is bounded instead of
 // guessed: Im F = 3 eps'' / ((eps' + 2)^2 + eps''^2) is at most 3 / (2 (eps' + 2)) <= 0.5 for

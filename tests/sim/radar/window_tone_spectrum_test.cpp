@@ -31,8 +31,8 @@ TEST(CosineWindow, TheDemoWindowsByHand) {
   EXPECT_NEAR(hann[0], 0.0, 1e-7);
   EXPECT_NEAR(hann[5], 0.5 * (1 - std::cos(2 * M_PI * 5 / 15)), 1e-7);
   EXPECT_FLOAT_EQ(hann[3], hann[12]);  // symmetric
-  // The SNR losses: Blackman sum = 0.42 (N - 1), sum w^2 = (0.42^2 + 0.5^2 / 2 + 0.08^2 / 2) (N -
-  // 1) over whole periods, so (sum w)^2 / (N sum w^2) -> 0.42^2 / 0.3046 = 0.579 for large N.
+  // The SNR losses: Blackman sum = 0.42 (N - 1), sum w^2 = (0.42^2 + 0.5^2 / 2 + 0.08^2 / 2)
+  // (N - 1) over whole periods, so (sum w)^2 / (N sum w^2) -> 0.42^2 / 0.3046 = 0.579 for large N.
   EXPECT_NEAR(WindowSnrGain(WindowSamples(kBlackmanWindow, 4001)), 0.1764 / 0.3046, 1e-3);
   EXPECT_NEAR(WindowSnrGain(HannWindow(4001)), 0.25 / 0.375, 1e-3);
   // The demo's choice: Blackman in range, Hann in Doppler.
