@@ -92,6 +92,348 @@ struct TraceScratch {
   std::vector<int32_t> received;       // of those, the ones that reached the receiver, in order
 };
 
+// What every frame's trace reads: the tracer's scene, options and tables.
+struct TracerParts {
+  const EmbreeScene& scene;
+  const PathTracerOptions& options;
+  const SurfaceResponseTable& surfaces;
+  const std::vector<BeamRay>& beam;
+  double frequency_hz;
+  double wavelength;
+};
+
+// Where a propagating branch meets a construction, and what the construction does there.
+struct Interaction {
+  Eigen::Vector3d x, n;  // hit point and normal (world)
+  HitResponse response;
+  std::complex<double> r;     // reflection coefficient, TE and TM mixed
+  std::complex<double> tr;    // transmission coefficient, likewise
+  double rho = 1;             // roughness's specular factor
+  double length = 0;          // unfolded length from the transmitter to x
+  Eigen::Vector3d reflected;  // the specular direction
+  PathReflection reflection;
+  SurfaceHash surface;
+};
+
+// One frame's trace: the sensor's pose and field, the thresholds, the wave of branches in
+// flight, the captured specular paths and the diffuse returns whose shadow rays are on their way.
+// Run() launches the beam grid and steps the wave through Embree until no branch is left; each
+// branch meets its hit in one of the named steps below.
+class FrameTrace {
+ public:
+  FrameTrace(const TracerParts& parts, const Eigen::Isometry3d& sensor_to_world,
+             const Eigen::Vector3d& velocity_world, TraceScratch* scratch)
+      : p_(parts),
+        o_(parts.options),
+        rotation_(sensor_to_world.linear()),
+        rx_(sensor_to_world.translation()),
+        velocity_(rotation_.transpose() * velocity_world),
+        e_field_(rotation_ * Eigen::Vector3d(0, std::cos(o_.polarization_deg * M_PI / 180.0),
+                                             std::sin(o_.polarization_deg * M_PI / 180.0))),
+        capture_angle_(o_.beam.spacing_deg * M_PI / 180.0),
+        max_length_(2 * o_.max_range_m),
+        band_floor_(o_.min_return_gain2 / o_.stopband_gain2),
+        s_(*scratch) {}
+
+  std::vector<RadarPath> Run(PathTracerStats* stats) {
+    Launch();
+    while (!s_.wave.empty()) {
+      IntersectWave(stats);
+      s_.next.clear();
+      for (size_t i = 0; i < s_.wave.size(); ++i) {
+        if (s_.wave[i].shadow_of >= 0) {
+          FollowShadowRay(s_.wave[i], s_.hits[i], s_.responses[i]);
+        } else {
+          FollowBranch(s_.wave[i], s_.hits[i], s_.responses[i]);
+        }
+      }
+      s_.wave.swap(s_.next);
+    }
+    std::vector<RadarPath> paths;
+    paths.reserve(s_.received.size() + captures_.size());
+    for (int32_t i : s_.received) paths.push_back(s_.pending[i]);
+    for (auto& [key, capture] : captures_) paths.push_back(capture.path);
+    if (stats != nullptr) stats->paths += paths.size();
+    return paths;
+  }
+
+ private:
+  // One branch per ray of the beam grid, from the sensor.
+  void Launch() {
+    s_.wave.clear();
+    s_.pending.clear();
+    s_.received.clear();
+    for (size_t i = 0; i < p_.beam.size(); ++i) {
+      Branch b;
+      b.origin = rx_;
+      b.direction = rotation_ * p_.beam[i].direction;
+      b.launch = i;
+      b.t_far = o_.max_range_m;
+      s_.wave.push_back(b);
+    }
+  }
+
+  // The wave's hits in one Embree batch, then the surface responses of those that interact, in
+  // a loop of their own: their table reads miss the cache, and here the misses of many hits
+  // overlap instead of stalling the branching that follows.
+  void IntersectWave(PathTracerStats* stats) {
+    const std::vector<Branch>& wave = s_.wave;
+    s_.rays.resize(wave.size());
+    for (size_t i = 0; i < wave.size(); ++i) {
+      s_.rays[i].origin = wave[i].origin.cast<float>();
+      s_.rays[i].direction = wave[i].direction.cast<float>();
+      s_.rays[i].t_near = static_cast<float>(wave[i].t_near);
+      s_.rays[i].t_far = static_cast<float>(wave[i].t_far);
+    }
+    p_.scene.Intersect(s_.rays, &s_.hits);
+    if (stats != nullptr) {
+      stats->rays_intersected += s_.rays.size();
+      for (const Branch& b : wave) stats->shadow_rays += b.shadow_of >= 0;
+      if (stats->ray_log != nullptr) stats->ray_log->intersect_batches.push_back(s_.rays);
+    }
+    s_.responses.resize(wave.size());
+    for (size_t i = 0; i < wave.size(); ++i) {
+      if (s_.hits[i].hit && static_cast<int64_t>(s_.hits[i].element) != wave[i].inside_element) {
+        s_.responses[i] = Respond(wave[i], s_.hits[i]);
+      }
+    }
+  }
+
+  // |gain|^2 floor of a return of total length `length`: raised beyond the IF pass band.
+  double FloorAt(double length) const {
+    return o_.passband_length_m > 0 && length > o_.passband_length_m ? band_floor_
+                                                                     : o_.min_return_gain2;
+  }
+
+  HitResponse Respond(const Branch& b, const RayHit& hit) const {
+    HitResponse h;
+    const Eigen::Vector3d n = hit.normal.cast<double>();
+    h.cos_i = std::min(1.0, std::abs(n.dot(b.direction)));
+    h.incidence = PolynomialAcos(h.cos_i);
+    h.k = p_.surfaces.At(hit.construction, h.incidence);
+    const Eigen::Vector3d s = b.direction.cross(n);
+    const double s_norm2 = s.squaredNorm();
+    const double e_s = e_field_.dot(s);
+    h.te = s_norm2 < 1e-18 ? 1.0 : e_s * e_s / s_norm2;
+    return h;
+  }
+
+  // `toward_source`: unit vector, world frame, from the receiver back along the last leg.
+  void FinishPath(RadarPath* path, const Branch& b, const Eigen::Vector3d& toward_source) const {
+    path->departure = p_.beam[b.launch].direction;
+    path->arrival = rotation_.transpose() * toward_source;
+    // f_D = -(1/lambda) dL/dt; both ends of the path move with the sensor.
+    path->doppler_hz = velocity_.dot(path->departure + path->arrival) / p_.wavelength;
+  }
+
+  // The branch that carries `b` on through the thin construction it hit: past a slab's main face
+  // (not too oblique, so the far face is not passed by far near the slab's edges) one query
+  // reaches beyond the opposite face; elsewhere (ends, jambs, objects) a second query finds where
+  // the ray leaves the element.
+  Branch Through(const Branch& b, const RayHit& hit, const Eigen::Vector3d& x,
+                 const Eigen::Vector3d& n, double cos_i) const {
+    Branch child = b;
+    child.origin = x - kSurfaceOffset * n;
+    child.length = b.length + hit.distance - kSurfaceOffset * n.dot(b.direction);
+    child.t_far = b.t_far - hit.distance;
+    child.interactions = b.interactions + 1;
+    const float slab = p_.scene.mesh().tags[hit.triangle].slab_thickness;
+    if (slab > 0 && cos_i >= kMinSlabStepCos) {
+      child.inside_element = -1;
+      child.t_near = slab / cos_i + 2 * kSurfaceOffset;
+    } else {
+      child.inside_element = hit.element;
+      child.t_near = 0;
+    }
+    return child;
+  }
+
+  // Shadow step: the diffuse return is received when nothing more lies before the receiver; a
+  // thin construction on the way transmits it (both ways then: the launch ray took its
+  // transmission already), anything else, or too weak a remainder, stops it.
+  void FollowShadowRay(const Branch& b, const RayHit& hit, const HitResponse& h) {
+    RadarPath& path = s_.pending[b.shadow_of];
+    if (!hit.hit) {
+      path.gain = Times(path.gain, b.factor);
+      s_.received.push_back(b.shadow_of);
+      return;
+    }
+    const Eigen::Vector3d x = b.origin + hit.distance * b.direction;
+    const Eigen::Vector3d n = hit.normal.cast<double>();
+    if (static_cast<int64_t>(hit.element) == b.inside_element) {
+      Branch on = b;
+      on.origin = x + kSurfaceOffset * b.direction;
+      on.t_far = b.t_far - hit.distance - kSurfaceOffset;
+      on.inside_element = -1;
+      on.t_near = 0;
+      if (on.t_far > 0) s_.next.push_back(on);
+      return;
+    }
+    if (!o_.transmission || b.interactions >= o_.max_interactions) return;
+    const std::complex<double> tr = h.te * h.k.t_te + (1 - h.te) * h.k.t_tm;
+    Branch on = Through(b, hit, x, n, h.cos_i);
+    on.factor = Times(b.factor, tr);
+    if (std::norm(Times(path.gain, on.factor)) < FloorAt(path.length_m) || on.t_far <= on.t_near) {
+      return;
+    }
+    s_.next.push_back(on);
+  }
+
+  // A propagating branch: its specular capture on the way to the hit, then, at the hit, the
+  // far face of the element it is crossing, or an interaction (diffuse connection, specular
+  // continuation, transmission).
+  void FollowBranch(const Branch& b, const RayHit& hit, const HitResponse& h) {
+    CaptureSpecular(b, hit.hit ? hit.distance : o_.max_range_m);
+    if (!hit.hit) return;
+    if (static_cast<int64_t>(hit.element) == b.inside_element) {
+      Branch on = b;
+      on.origin = b.origin + (hit.distance + kSurfaceOffset) * b.direction;
+      on.length = b.length + hit.distance + kSurfaceOffset;
+      on.t_far = o_.max_range_m;
+      on.inside_element = -1;
+      on.t_near = 0;
+      s_.next.push_back(on);
+      return;
+    }
+    if (b.interactions >= o_.max_interactions) return;
+    const Interaction at = Interact(b, hit, h);
+    if (b.reflections < o_.max_bounces) {
+      ConnectDiffuse(b, hit, at);
+      ContinueSpecular(b, hit, at);
+    }
+    Transmit(b, hit, at);
+  }
+
+  Interaction Interact(const Branch& b, const RayHit& hit, const HitResponse& h) const {
+    const Eigen::Vector3d x = b.origin + hit.distance * b.direction;
+    const Eigen::Vector3d n = hit.normal.cast<double>();
+    const Construction& construction = p_.surfaces.construction(hit.construction);
+    const std::complex<double> r = h.te * h.k.r_te + (1 - h.te) * h.k.r_tm;
+    return Interaction{
+        x,
+        n,
+        h,
+        r,
+        h.te * h.k.t_te + (1 - h.te) * h.k.t_tm,
+        construction.roughness_rms_m > 0
+            ? RoughnessSpecularFactorFromCos(construction.roughness_rms_m, p_.frequency_hz, h.cos_i)
+            : 1.0,
+        b.length + hit.distance,
+        b.direction - 2 * b.direction.dot(n) * n,
+        PathReflection{static_cast<int32_t>(hit.construction), h.incidence, h.te, r},
+        SurfaceHash(b.surfaces, hit.element, n, x)};
+  }
+
+  // Specular capture: does this reflected segment, up to `hit_distance`, pass through the
+  // reception sphere? One path is kept per sequence of surfaces, the one of least miss.
+  void CaptureSpecular(const Branch& b, double hit_distance) {
+    if (!o_.specular || b.reflections < 1) return;
+    const Eigen::Vector3d v = rx_ - b.origin;
+    const double t = v.dot(b.direction);
+    if (!(t > 0 && t < hit_distance)) return;
+    const double miss = (v - t * b.direction).norm();
+    // Image method: unfolded, the transmitter's image lies on the ray's line, b.length + t
+    // behind its closest approach to the receiver, and the receiver `miss` off that line.
+    const double unfolded = b.length + t;
+    const double length = std::sqrt(unfolded * unfolded + miss * miss);
+    const double spread = p_.wavelength / (4 * M_PI * length);
+    if (!(miss < unfolded * capture_angle_ &&
+          std::norm(b.factor) * spread * spread >= FloorAt(length))) {
+      return;
+    }
+    Capture c;
+    c.miss = miss;
+    c.path.length_m = length;
+    c.path.gain = b.factor * spread;
+    c.path.bounces = b.reflections;
+    c.path.last_element = b.element;
+    c.path.last_class = b.semantic_class;
+    c.path.last_reflection = b.reflection;
+    FinishPath(&c.path, b, -b.direction);
+    auto [it, inserted] = captures_.emplace(b.surfaces, c);
+    if (!inserted && miss < it->second.miss) it->second = c;
+  }
+
+  // Diffuse connection: the return from the hit back to the receiver, if it lies in front of
+  // the surface, pending until its shadow ray (launched here) reaches the receiver.
+  void ConnectDiffuse(const Branch& b, const RayHit& hit, const Interaction& at) {
+    const Eigen::Vector3d u = rx_ - at.x;
+    const double d = u.norm();
+    if (!(o_.diffuse && u.dot(at.n) > 0 && at.length + d <= max_length_)) return;
+    const Eigen::Vector3d u_hat = u / d;
+    const double density = DirectiveLobeDensity(at.reflected.dot(u_hat), o_.diffuse_lobe_alpha);
+    const double power = (1 - at.rho * at.rho) * density * p_.beam[b.launch].solid_angle_sr;
+    const std::complex<double> coefficient = Times(b.factor, at.r);
+    const double spread = p_.wavelength / (4 * M_PI * d);
+    const double relative = std::norm(coefficient) * power;
+    if (!(relative > o_.min_relative_power * 1e-3 &&
+          relative * spread * spread >= FloorAt(at.length + d))) {
+      return;
+    }
+    RadarPath path;
+    path.length_m = at.length + d;
+    path.gain = coefficient * std::sqrt(power) * spread;
+    path.bounces = b.reflections + 1;
+    path.last_element = hit.element;
+    path.last_class = hit.semantic_class;
+    path.last_reflection = at.reflection;
+    FinishPath(&path, b, -u_hat);
+    Branch shadow;
+    shadow.origin = at.x + kSurfaceOffset * at.n;
+    shadow.direction = u_hat;
+    shadow.t_far = d - 2 * kSurfaceOffset;
+    shadow.interactions = b.interactions + 1;
+    shadow.launch = b.launch;
+    shadow.shadow_of = static_cast<int32_t>(s_.pending.size());
+    s_.pending.push_back(path);
+    s_.next.push_back(shadow);
+  }
+
+  // Specular continuation: the coherent reflection, on from the hit.
+  void ContinueSpecular(const Branch& b, const RayHit& hit, const Interaction& at) {
+    Branch child = b;
+    child.factor = Times(b.factor, at.r) * at.rho;
+    if (!(std::norm(child.factor) > o_.min_relative_power && at.length < max_length_)) return;
+    child.origin = at.x + kSurfaceOffset * at.n;
+    child.direction = at.reflected;
+    // Lengths run from x: the offset start is that far along the new direction already.
+    child.length = at.length + kSurfaceOffset * at.n.dot(at.reflected);
+    child.t_far = o_.max_range_m;
+    child.reflections = b.reflections + 1;
+    child.interactions = b.interactions + 1;
+    child.element = hit.element;
+    child.semantic_class = hit.semantic_class;
+    child.reflection = at.reflection;
+    child.inside_element = -1;
+    child.t_near = 0;
+    child.surfaces = at.surface.Mix(false);
+    s_.next.push_back(child);
+  }
+
+  // Transmission: on through the thin construction, straight.
+  void Transmit(const Branch& b, const RayHit& hit, const Interaction& at) {
+    if (!o_.transmission) return;
+    Branch child = Through(b, hit, at.x, at.n, at.response.cos_i);
+    child.factor = Times(b.factor, at.tr);
+    child.t_far = o_.max_range_m;
+    if (!(std::norm(child.factor) > o_.min_relative_power && at.length < max_length_)) return;
+    child.surfaces = at.surface.Mix(true);
+    s_.next.push_back(child);
+  }
+
+  const TracerParts& p_;
+  const PathTracerOptions& o_;
+  const Eigen::Matrix3d rotation_;
+  const Eigen::Vector3d rx_;
+  const Eigen::Vector3d velocity_;  // sensor frame
+  const Eigen::Vector3d e_field_;   // world frame
+  const double capture_angle_;      // rad: the reception sphere's radius per unfolded metre
+  const double max_length_;         // m, longest path kept
+  const double band_floor_;
+  TraceScratch& s_;
+  std::map<uint64_t, Capture> captures_;  // ordered: same bytes every run
+};
+
 }  // namespace
 
 bool PathTracerOptions::IsValid(std::string* error) const {
@@ -128,272 +470,10 @@ RadarPathTracer::RadarPathTracer(const EmbreeScene& scene, const ConstructionLib
 std::vector<RadarPath> RadarPathTracer::Trace(const Eigen::Isometry3d& sensor_to_world,
                                               const Eigen::Vector3d& velocity_world,
                                               PathTracerStats* stats) const {
-  const Eigen::Matrix3d rotation = sensor_to_world.linear();
-  const Eigen::Vector3d rx = sensor_to_world.translation();
-  const Eigen::Vector3d velocity = rotation.transpose() * velocity_world;
-  const double pol = options_.polarization_deg * M_PI / 180.0;
-  const Eigen::Vector3d e_field = rotation * Eigen::Vector3d(0, std::cos(pol), std::sin(pol));
-  const double capture_angle = options_.beam.spacing_deg * M_PI / 180.0;
-  const double max_length = 2 * options_.max_range_m;
-  // |gain|^2 floor of a return of total length `length`: raised beyond the IF pass band.
-  const double band_floor = options_.min_return_gain2 / options_.stopband_gain2;
-  auto floor_at = [&](double length) {
-    return options_.passband_length_m > 0 && length > options_.passband_length_m
-               ? band_floor
-               : options_.min_return_gain2;
-  };
-
-  std::vector<RadarPath> paths;
-  std::map<uint64_t, Capture> captures;  // ordered: same bytes every run
-  // `toward_source`: unit vector, world frame, from the receiver back along the last leg.
-  auto finish_path = [&](RadarPath& path, const Branch& b, const Eigen::Vector3d& toward_source) {
-    path.departure = beam_[b.launch].direction;
-    path.arrival = rotation.transpose() * toward_source;
-    // f_D = -(1/lambda) dL/dt; both ends of the path move with the sensor.
-    path.doppler_hz = velocity.dot(path.departure + path.arrival) / wavelength_;
-  };
-
   thread_local TraceScratch scratch;
-  std::vector<Branch>& wave = scratch.wave;
-  std::vector<Branch>& next = scratch.next;
-  std::vector<Ray>& rays = scratch.rays;
-  std::vector<RayHit>& hits = scratch.hits;
-  std::vector<RadarPath>& pending = scratch.pending;
-  std::vector<HitResponse>& responses = scratch.responses;
-  std::vector<int32_t>& received = scratch.received;
-  wave.clear();
-  pending.clear();
-  received.clear();
-  for (size_t i = 0; i < beam_.size(); ++i) {
-    Branch b;
-    b.origin = rx;
-    b.direction = rotation * beam_[i].direction;
-    b.launch = i;
-    b.t_far = options_.max_range_m;
-    wave.push_back(b);
-  }
-  auto respond = [&](const Branch& b, const RayHit& hit) {
-    HitResponse h;
-    const Eigen::Vector3d n = hit.normal.cast<double>();
-    h.cos_i = std::min(1.0, std::abs(n.dot(b.direction)));
-    h.incidence = PolynomialAcos(h.cos_i);
-    h.k = surfaces_.At(hit.construction, h.incidence);
-    const Eigen::Vector3d s = b.direction.cross(n);
-    const double s_norm2 = s.squaredNorm();
-    const double e_s = e_field.dot(s);
-    h.te = s_norm2 < 1e-18 ? 1.0 : e_s * e_s / s_norm2;
-    return h;
-  };
-  // The branch that carries `b` on through the thin construction it hit: past a slab's main face
-  // (not too oblique, so the far face is not passed by far near the slab's edges) one query reaches
-  // beyond the opposite face; elsewhere (ends, jambs, objects) a second query finds where the ray
-  // leaves the element.
-  auto through = [&](const Branch& b, const RayHit& hit, const Eigen::Vector3d& x,
-                     const Eigen::Vector3d& n, double cos_i) {
-    Branch child = b;
-    child.origin = x - kSurfaceOffset * n;
-    child.length = b.length + hit.distance - kSurfaceOffset * n.dot(b.direction);
-    child.t_far = b.t_far - hit.distance;
-    child.interactions = b.interactions + 1;
-    const float slab = scene_.mesh().tags[hit.triangle].slab_thickness;
-    if (slab > 0 && cos_i >= kMinSlabStepCos) {
-      child.inside_element = -1;
-      child.t_near = slab / cos_i + 2 * kSurfaceOffset;
-    } else {
-      child.inside_element = hit.element;
-      child.t_near = 0;
-    }
-    return child;
-  };
-
-  while (!wave.empty()) {
-    rays.resize(wave.size());
-    for (size_t i = 0; i < wave.size(); ++i) {
-      rays[i].origin = wave[i].origin.cast<float>();
-      rays[i].direction = wave[i].direction.cast<float>();
-      rays[i].t_near = static_cast<float>(wave[i].t_near);
-      rays[i].t_far = static_cast<float>(wave[i].t_far);
-    }
-    scene_.Intersect(rays, &hits);
-    if (stats != nullptr) {
-      stats->rays_intersected += rays.size();
-      for (const Branch& b : wave) stats->shadow_rays += b.shadow_of >= 0;
-      if (stats->ray_log != nullptr) stats->ray_log->intersect_batches.push_back(rays);
-    }
-
-    // The surface responses first, in a loop of their own: their table reads miss the cache,
-    // and here the misses of many hits overlap instead of stalling the branching below.
-    responses.resize(wave.size());
-    for (size_t i = 0; i < wave.size(); ++i) {
-      if (hits[i].hit && static_cast<int64_t>(hits[i].element) != wave[i].inside_element) {
-        responses[i] = respond(wave[i], hits[i]);
-      }
-    }
-    next.clear();
-    for (size_t i = 0; i < wave.size(); ++i) {
-      const Branch& b = wave[i];
-      const RayHit& hit = hits[i];
-      if (b.shadow_of >= 0) {
-        // A shadow ray: the return is received when nothing more lies before the receiver; a thin
-        // construction on the way transmits it (both ways then: the launch ray took its
-        // transmission already), anything else, or too weak a remainder, stops it.
-        RadarPath& path = pending[b.shadow_of];
-        if (!hit.hit) {
-          path.gain = Times(path.gain, b.factor);
-          received.push_back(b.shadow_of);
-          continue;
-        }
-        const Eigen::Vector3d x = b.origin + hit.distance * b.direction;
-        const Eigen::Vector3d n = hit.normal.cast<double>();
-        if (static_cast<int64_t>(hit.element) == b.inside_element) {
-          Branch on = b;
-          on.origin = x + kSurfaceOffset * b.direction;
-          on.t_far = b.t_far - hit.distance - kSurfaceOffset;
-          on.inside_element = -1;
-          on.t_near = 0;
-          if (on.t_far > 0) next.push_back(on);
-          continue;
-        }
-        if (!options_.transmission || b.interactions >= options_.max_interactions) continue;
-        const HitResponse& h = responses[i];
-        const std::complex<double> tr = h.te * h.k.t_te + (1 - h.te) * h.k.t_tm;
-        Branch on = through(b, hit, x, n, h.cos_i);
-        on.factor = Times(b.factor, tr);
-        if (std::norm(Times(path.gain, on.factor)) < floor_at(path.length_m) ||
-            on.t_far <= on.t_near) {
-          continue;
-        }
-        next.push_back(on);
-        continue;
-      }
-      const double hit_distance = hit.hit ? hit.distance : options_.max_range_m;
-
-      // Coherent return: does this reflected segment pass through the reception sphere?
-      if (options_.specular && b.reflections >= 1) {
-        const Eigen::Vector3d v = rx - b.origin;
-        const double t = v.dot(b.direction);
-        if (t > 0 && t < hit_distance) {
-          const double miss = (v - t * b.direction).norm();
-          // Image method: unfolded, the transmitter's image lies on the ray's line, b.length + t
-          // behind its closest approach to the receiver, and the receiver `miss` off that line.
-          const double unfolded = b.length + t;
-          const double length = std::sqrt(unfolded * unfolded + miss * miss);
-          const double spread = wavelength_ / (4 * M_PI * length);
-          if (miss < unfolded * capture_angle &&
-              std::norm(b.factor) * spread * spread >= floor_at(length)) {
-            Capture c;
-            c.miss = miss;
-            c.path.length_m = length;
-            c.path.gain = b.factor * spread;
-            c.path.bounces = b.reflections;
-            c.path.last_element = b.element;
-            c.path.last_class = b.semantic_class;
-            c.path.last_reflection = b.reflection;
-            finish_path(c.path, b, -b.direction);
-            auto [it, inserted] = captures.emplace(b.surfaces, c);
-            if (!inserted && miss < it->second.miss) it->second = c;
-          }
-        }
-      }
-      if (!hit.hit) continue;
-      if (static_cast<int64_t>(hit.element) == b.inside_element) {
-        Branch on = b;
-        on.origin = b.origin + (hit.distance + kSurfaceOffset) * b.direction;
-        on.length = b.length + hit.distance + kSurfaceOffset;
-        on.t_far = options_.max_range_m;
-        on.inside_element = -1;
-        on.t_near = 0;
-        next.push_back(on);
-        continue;
-      }
-      if (b.interactions >= options_.max_interactions) continue;
-
-      const Eigen::Vector3d x = b.origin + hit.distance * b.direction;
-      const Eigen::Vector3d n = hit.normal.cast<double>();
-      const HitResponse& h = responses[i];
-      const std::complex<double> r = h.te * h.k.r_te + (1 - h.te) * h.k.r_tm;
-      const std::complex<double> tr = h.te * h.k.t_te + (1 - h.te) * h.k.t_tm;
-      const Construction& construction = surfaces_.construction(hit.construction);
-      const double rho =
-          construction.roughness_rms_m > 0
-              ? RoughnessSpecularFactorFromCos(construction.roughness_rms_m, frequency_hz_, h.cos_i)
-              : 1.0;
-      const double length = b.length + hit.distance;
-      const Eigen::Vector3d reflected = b.direction - 2 * b.direction.dot(n) * n;
-      const PathReflection reflection{static_cast<int32_t>(hit.construction), h.incidence, h.te, r};
-      const SurfaceHash surface(b.surfaces, hit.element, n, x);
-
-      if (b.reflections < options_.max_bounces) {
-        // Diffuse return toward the receiver, if it lies in front of the surface.
-        const Eigen::Vector3d u = rx - x;
-        const double d = u.norm();
-        if (options_.diffuse && u.dot(n) > 0 && length + d <= max_length) {
-          const Eigen::Vector3d u_hat = u / d;
-          const double density =
-              DirectiveLobeDensity(reflected.dot(u_hat), options_.diffuse_lobe_alpha);
-          const double power = (1 - rho * rho) * density * beam_[b.launch].solid_angle_sr;
-          const std::complex<double> coefficient = Times(b.factor, r);
-          const double spread = wavelength_ / (4 * M_PI * d);
-          const double relative = std::norm(coefficient) * power;
-          if (relative > options_.min_relative_power * 1e-3 &&
-              relative * spread * spread >= floor_at(length + d)) {
-            RadarPath p;
-            p.length_m = length + d;
-            p.gain = coefficient * std::sqrt(power) * spread;
-            p.bounces = b.reflections + 1;
-            p.last_element = hit.element;
-            p.last_class = hit.semantic_class;
-            p.last_reflection = reflection;
-            finish_path(p, b, -u_hat);
-            Branch shadow;
-            shadow.origin = x + kSurfaceOffset * n;
-            shadow.direction = u_hat;
-            shadow.t_far = d - 2 * kSurfaceOffset;
-            shadow.interactions = b.interactions + 1;
-            shadow.launch = b.launch;
-            shadow.shadow_of = static_cast<int32_t>(pending.size());
-            pending.push_back(p);
-            next.push_back(shadow);
-          }
-        }
-        // Coherent specular continuation.
-        Branch child = b;
-        child.factor = Times(b.factor, r) * rho;
-        if (std::norm(child.factor) > options_.min_relative_power && length < max_length) {
-          child.origin = x + kSurfaceOffset * n;
-          child.direction = reflected;
-          // Lengths run from x: the offset start is that far along the new direction already.
-          child.length = length + kSurfaceOffset * n.dot(reflected);
-          child.t_far = options_.max_range_m;
-          child.reflections = b.reflections + 1;
-          child.interactions = b.interactions + 1;
-          child.element = hit.element;
-          child.semantic_class = hit.semantic_class;
-          child.reflection = reflection;
-          child.inside_element = -1;
-          child.t_near = 0;
-          child.surfaces = surface.Mix(false);
-          next.push_back(child);
-        }
-      }
-      // Transmission through the thin construction, straight on.
-      if (options_.transmission) {
-        Branch child = through(b, hit, x, n, h.cos_i);
-        child.factor = Times(b.factor, tr);
-        child.t_far = options_.max_range_m;
-        if (std::norm(child.factor) > options_.min_relative_power && length < max_length) {
-          child.surfaces = surface.Mix(true);
-          next.push_back(child);
-        }
-      }
-    }
-    wave.swap(next);
-  }
-  paths.reserve(received.size() + captures.size());
-  for (int32_t i : received) paths.push_back(pending[i]);
-  for (auto& [key, capture] : captures) paths.push_back(capture.path);
-  if (stats != nullptr) stats->paths += paths.size();
-  return paths;
+  const TracerParts parts{scene_, options_, surfaces_, beam_, frequency_hz_, wavelength_};
+  FrameTrace frame(parts, sensor_to_world, velocity_world, &scratch);
+  return frame.Run(stats);
 }
 
 }  // namespace millimap

@@ -3,25 +3,29 @@
 // the path contract). From the sensor, rays are launched over a beam grid wider than the 3 dB field
 // of view; each is followed through up to `max_bounces` reflections, splitting at every hit into a
 // specular (coherent) reflection and a transmission through the thin layered construction, with
-// coefficients from the transfer-matrix tables at the hit's incidence angle. Two kinds of return
-// reach the receiver: - coherent specular paths, captured by a reception sphere of radius L *
-// spacing around the   receiver (Seidel & Rappaport, IEEE Trans. Veh. Technol. 1994) and kept once
-// per sequence of   surfaces, with the image-method amplitude gain = (prod of coefficients) lambda
-// / (4 pi L); - diffuse returns, a next-event connection from every hit back to the receiver,
-// weighted by the directive lobe around the specular direction (directive_scattering.h):
-// |gain|^2 = lambda^2 |prod|^2 |R|^2 (1 - rho^2) p(psi) dOmega / ((4 pi d)^2), with dOmega the
-// launch ray's solid angle and d the connection length. The connection's shadow ray is traced
-// like a transmitted branch: each thin construction it crosses multiplies the return by its
-// transmission coefficient at the crossing's incidence (so a target behind a pane comes back
-// through it, attenuated by its |T|^2 each way), and it stops where the return would fall below
-// min_return_gain2 (a concrete wall) or at max_interactions. A captured path's
-// length is the image distance: sqrt((unfolded length to the ray's closest approach)^2 + miss^2). A
-// ray transmitted through a slab's main face (TriangleTag:: slab_thickness, up to 60 degrees of
-// incidence) resumes beyond the opposite face in the same Embree query, by skipping hits nearer
-// than thickness / cos(theta); elsewhere a second query finds where it leaves the element. The two
-// give the same paths (tested). A return after two or more reflections lands at half its total
-// length along its arrival direction: the ghosts behind walls emerge from these paths, nothing is
-// added by hand.
+// coefficients from the transfer-matrix tables at the hit's incidence angle.
+// Two kinds of return reach the receiver:
+// - coherent specular paths, captured by a reception sphere of radius L * spacing around the
+//   receiver (Seidel & Rappaport, IEEE Trans. Veh. Technol. 1994) and kept once per sequence of
+//   surfaces, with the image-method amplitude gain = (prod of coefficients) lambda / (4 pi L);
+// - diffuse returns, a next-event connection from every hit back to the receiver, weighted by the
+//   directive lobe around the specular direction (directive_scattering.h):
+//   |gain|^2 = lambda^2 |prod|^2 |R|^2 (1 - rho^2) p(psi) dOmega / ((4 pi d)^2),
+//   with dOmega the launch ray's solid angle and d the connection length. The connection's shadow
+//   ray is traced like a transmitted branch: each thin construction it crosses multiplies the
+//   return by its transmission coefficient at the crossing's incidence (so a target behind a pane
+//   comes back through it, attenuated by its |T|^2 each way), and it stops where the return would
+//   fall below min_return_gain2 (a concrete wall) or at max_interactions.
+// A captured path's length is the image distance: sqrt((unfolded length to the ray's closest
+// approach)^2 + miss^2). A ray transmitted through a slab's main face (TriangleTag::slab_thickness,
+// up to 60 degrees of incidence) resumes beyond the opposite face in the same Embree query, by
+// skipping hits nearer than thickness / cos(theta); elsewhere a second query finds where it leaves
+// the element. The two give the same paths (tested).
+// A return after two or more reflections lands at half its total length along its arrival
+// direction: the ghosts behind walls emerge from these paths, nothing is added by hand.
+// Each frame's trace is one structure (FrameTrace, path_tracer.cpp) that steps the wave of
+// branches through Embree; a branch meets its hit in named steps: the shadow ray's, specular
+// capture, diffuse connection, specular continuation and transmission.
 
 #include <Eigen/Geometry>
 
