@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <mutex>
 #include <sstream>
 
 #include "sim/core/error.h"
 #include "sim/core/parallel_for.h"
 #include "sim/core/progress.h"
+#include "sim/core/thread_cpu_time.h"
 #include "sim/lidar/lidar_scan.h"
 #include "sim/recording/recording_writer.h"
 #include "sim/scene/truth/ground_truth.h"
@@ -139,6 +141,21 @@ std::string SimulationSummary::ToString() const {
   return s.str();
 }
 
+std::string SimulationTiming::ToString() const {
+  const double total = total_s();
+  auto share = [total](double s) {
+    std::ostringstream p;
+    p << s << " s (" << std::round(total > 0 ? 100 * s / total : 0) << " %)";
+    return p.str();
+  };
+  std::ostringstream s;
+  s << "time: setup " << share(setup_s) << ", frames " << share(frames_s) << " on " << threads
+    << " threads, writing " << share(writing_s) << "; CPU s in the frames: radar tracing "
+    << radar.tracing_s << ", radar signal " << radar.signal_s << ", ghost labels "
+    << radar.labelling_s << ", lidar " << lidar_cpu_s;
+  return s.str();
+}
+
 SimulationSummary RunSimulation(const TriangleMesh& mesh, const EmbreeScene& scene,
                                 const ConstructionLibrary& library,
                                 const SimulationOptions& options, const std::string& out_dir,
@@ -220,6 +237,13 @@ SimulationSummary RunSimulation(const TriangleMesh& mesh, const EmbreeScene& sce
   // Not cut short: the route ran to its end, which covers every candidate it can reach.
   summary.covered_reachable_area = route.plan.covered == route.plan.candidates &&
                                    truth.end_time() >= route.plan.trajectory.end_time() - 1e-9;
+  SimulationTiming& timing = summary.timing;
+  timing.threads = options.threads;
+  std::mutex timing_mutex;
+  auto seconds_since = [](std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+  };
+  timing.setup_s = seconds_since(wall_start);
   const size_t batch = kFramesPerBatch * static_cast<size_t>(options.threads);
   // Radar and lidar frames go through the same batches, interleaved by time.
   std::vector<RadarFrame> radar_out;
@@ -247,24 +271,38 @@ SimulationSummary RunSimulation(const TriangleMesh& mesh, const EmbreeScene& sce
     radar_out.assign(n_radar, {});
     image_out.assign(n_radar, {});
     lidar_out.assign(n_lidar, {});
+    const auto frames_start = std::chrono::steady_clock::now();
     ParallelFor(0, n_radar + n_lidar, options.threads, [&](size_t job) {
       if (job < n_radar) {
         const size_t k = next_radar + job;
         const double t = radar_times[k];
+        RadarTiming frame_timing;
         RadarDetections detections =
             radar->Simulate(SensorAt(truth, options.radar_extrinsic, t),
                             VelocityAt(truth, options.radar_extrinsic, t),
-                            FrameSeed(options.seed, kRadarStream, k), nullptr, t);
+                            FrameSeed(options.seed, kRadarStream, k), &frame_timing, t);
         radar_out[job] = detections.ToFrame(t);
         image_out[job] = std::move(detections.range_azimuth_image);
+        const std::lock_guard<std::mutex> lock(timing_mutex);
+        timing.radar.tracing_s += frame_timing.tracing_s;
+        timing.radar.signal_s += frame_timing.signal_s;
+        timing.radar.labelling_s += frame_timing.labelling_s;
+        timing.radar.frames += frame_timing.frames;
+        timing.radar.paths += frame_timing.paths;
       } else {
         const size_t k = next_lidar + job - n_radar;
         const double t = lidar_times[k];
+        const double cpu_start = ThreadCpuSeconds();
         lidar_out[job - n_radar] = lidar->Scan(SensorAt(truth, lidar_extrinsic, t), *smoke, t,
                                                FrameSeed(options.seed, kLidarStream, k));
+        const double cpu_s = ThreadCpuSeconds() - cpu_start;
+        const std::lock_guard<std::mutex> lock(timing_mutex);
+        timing.lidar_cpu_s += cpu_s;
       }
       if (progress != nullptr) progress->Advance();
     });
+    const auto writing_start = std::chrono::steady_clock::now();
+    timing.frames_s += std::chrono::duration<double>(writing_start - frames_start).count();
     for (size_t j = 0; j < n_radar; ++j) {
       writer.WriteRadar(radar_out[j]);
       if (header.radar_images.present) writer.WriteRadarImage(image_out[j]);
@@ -278,10 +316,12 @@ SimulationSummary RunSimulation(const TriangleMesh& mesh, const EmbreeScene& sce
     summary.lidar_scans += n_lidar;
     next_radar = radar_end;
     next_lidar = lidar_end;
+    timing.writing_s += seconds_since(writing_start);
   }
+  const auto finish_start = std::chrono::steady_clock::now();
   writer.Finish();
-  summary.wall_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  timing.writing_s += seconds_since(finish_start);
+  summary.wall_s = seconds_since(wall_start);
   return summary;
 }
 

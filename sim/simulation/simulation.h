@@ -56,6 +56,20 @@ struct SimulationOptions {
   bool IsValid(std::string* error) const;
 };
 
+// Where a robot or hand-held run's time went (`simulate --verbose` prints it). Frames are made in
+// parallel batches, and each batch is written before the next starts: wall seconds of the
+// three phases, and the CPU seconds of each sensor's stages summed over the threads.
+struct SimulationTiming {
+  double setup_s = 0;    // wall: route, simulators and their tables, before the first frame
+  double frames_s = 0;   // wall: the parallel batches
+  double writing_s = 0;  // wall: writing the batches (serial), and finishing the Recording
+  int threads = 1;
+  RadarTiming radar;         // CPU: tracing, signal chain (with the RadarHD image), ghost labels
+  double lidar_cpu_s = 0;    // CPU: lidar scans
+  double total_s() const { return setup_s + frames_s + writing_s; }
+  std::string ToString() const;
+};
+
 struct SimulationSummary {
   size_t radar_frames = 0;
   size_t lidar_scans = 0;
@@ -67,6 +81,7 @@ struct SimulationSummary {
   bool covered_reachable_area = false; // the route ran to its end: all it can reach is covered
   double reachable_area_m2 = 0;        // free area the robot can reach, m^2
   double wall_s = 0;
+  SimulationTiming timing;  // robot and hand-held runs
   // Survey mode.
   size_t survey_stops = 0;
   size_t range_profiles = 0;

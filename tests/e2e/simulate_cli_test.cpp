@@ -84,6 +84,42 @@ TEST(SimulateCli, SummarySaysTheLengthDrivenAndWhenTheReachableAreaIsCovered) {
   EXPECT_EQ(r.output.find("reachable area"), std::string::npos) << r.output;
 }
 
+// The number after the first `label` in `text`, up to `unit` (empty: the end), e.g.
+// ("setup 0.2 s", "setup ", " s") is 0.2; -1 when either is missing.
+double NumberAfter(const std::string& text, const std::string& label, const std::string& unit) {
+  const size_t at = text.find(label);
+  if (at == std::string::npos) return -1;
+  const size_t from = at + label.size();
+  const size_t end = unit.empty() ? text.size() : text.find(unit, from);
+  return end == std::string::npos ? -1 : std::stod(text.substr(from, end - from));
+}
+
+TEST(SimulateCli, VerboseSaysWhereTheTimeWentAndThePartsAddUp) {
+  const std::string out = testing::TestFolder("timing");
+  const auto r =
+      RunMillimap(std::string("--verbose simulate --scene ") + MILLIMAP_SOURCE_DIR +
+                  "/scenes/corridor.yaml --seed 4 --duration 1 --threads 2 --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const size_t line = r.output.find("time: ");
+  ASSERT_NE(line, std::string::npos) << r.output;
+  const std::string timing = r.output.substr(line, r.output.find('\n', line) - line);
+  const double setup = NumberAfter(timing, "setup ", " s");
+  const double frames = NumberAfter(timing, "frames ", " s");
+  const double writing = NumberAfter(timing, "writing ", " s");
+  EXPECT_GE(setup, 0) << timing;
+  EXPECT_GT(frames, 0) << timing;
+  EXPECT_GE(writing, 0) << timing;
+  // The summary's wall time holds the three phases.
+  const size_t in = r.output.rfind(", in ", line);
+  ASSERT_NE(in, std::string::npos) << r.output;
+  const double wall = NumberAfter(r.output.substr(in), ", in ", " s");
+  EXPECT_LE(setup + frames + writing, wall * 1.001 + 1e-3) << r.output;
+  // Both sensors' stages ran on the threads.
+  EXPECT_GT(NumberAfter(timing, "radar tracing ", ","), 0) << timing;
+  EXPECT_GT(NumberAfter(timing, "radar signal ", ","), 0) << timing;
+  EXPECT_GT(NumberAfter(timing, "lidar ", ""), 0) << timing;
+}
+
 bool SameTree(const std::string& a, const std::string& b) {
   return std::system(("diff -r " + a + " " + b + " > /dev/null").c_str()) == 0;
 }
@@ -108,8 +144,7 @@ TEST(SimulateCli, ResumeStartsAfreshAndRefusesAnotherRunOrACompleteOne) {
         std::string("--radar ") + MILLIMAP_SOURCE_DIR + "/configs/radar/radarhd.yaml"}) {
     r = RunMillimap(Simulate(out, "--resume " + other));
     EXPECT_EQ(r.exit_code, 2) << other << ": " << r.output;
-    EXPECT_NE(r.output.find("simulate.json: the run was begun with other flags"),
-              std::string::npos)
+    EXPECT_NE(r.output.find("simulate.json: the run was begun with other flags"), std::string::npos)
         << r.output;
   }
   r = RunMillimap(Simulate(out, "--resume --force"));

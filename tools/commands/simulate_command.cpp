@@ -9,7 +9,10 @@
 // same, so that the resumed run is byte for byte the uninterrupted one.
 // Survey mode stops at walls, doors, glass and lift doors and records labelled range profiles
 // (and poses) only (sim/simulation/survey_simulation.h).
+// With --verbose, a robot or hand-held run also logs where its time went (SimulationTiming):
+// scene and Embree, setup, the parallel frames, the serial writing, and each stage's CPU s.
 
+#include <chrono>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -125,8 +128,11 @@ void RunSimulate(const SimulateFlags& flags) {
     ApplyRig(draw, &options, &library);
     rig = draw.ToYaml();
   }
+  const auto scene_start = std::chrono::steady_clock::now();
   const TriangleMesh mesh = LoadSceneMesh(flags.scene, library);
   const auto scene = EmbreeScene::Create(mesh);
+  const double scene_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - scene_start).count();
   if (flags.force) fs::remove_all(flags.out);
   CreateDirectories(flags.out);
   RemoveStaleTemporaries(flags.out);  // of a killed run
@@ -137,6 +143,9 @@ void RunSimulate(const SimulateFlags& flags) {
       RunSimulation(mesh, *scene, library, options, flags.out, &progress);
   progress.Finish();
   MM_LOG_INFO("{}: {}", flags.out, summary.ToString());
+  if (summary.timing.frames_s > 0) {
+    MM_LOG_DEBUG("{}: scene and Embree {} s; {}", flags.out, scene_s, summary.timing.ToString());
+  }
 }
 
 }  // namespace
