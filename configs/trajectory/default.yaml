@@ -7,7 +7,7 @@ pose_rate_hz: 50       # rate of poses_truth.txt and poses_odom.txt, Hz
 robot:                 # automatic coverage route over the scene's ground-truth RosMap
   clearance_m: 0.25            # least distance from the body centre to any non-free cell, m: a
                                # TurtleBot 2-sized base (Kobuki, 351.5 mm across) + 7 cm, which
-                               # passes 0.76 m doors (the 0.1 m planning grid costs ~0.2 m more)
+                               # passes 0.80 m doors (5 cm map, 0.1 m grid: up to 0.3 m more)
   cell_m: 0.1                  # planning grid block, m
   preferred_clearance_m: 0.8   # corridors: no cost penalty beyond this clearance, m
   clearance_weight: 2.0        # step cost factor 1 + weight * (1 - clearance / preferred)
@@ -55,8 +55,8 @@ handheld:              # a person walking with the rig at chest height
   heading_noise_rad: 0.02                  # PDR heading noise per step, rad
   heading_random_walk_rad_per_sqrt_s: 0.005  # gyro bias random walk, rad/sqrt(s)
   route:                                   # walking route (same keys as robot:)
-    clearance_m: 0.25      # as the robot's: passes 0.76 m doors on the 0.1 m planning grid
-                           # (0.3 m kept the walker in its first room on the rooms style)
+    clearance_m: 0.25      # as the robot's: passes 0.80 m doors on the 0.1 m planning grid
+                           # (0.3 m would need 0.90 m doors)
     max_speed_mps: 1.26
     max_accel_mps2: 1.0
     max_turn_rate_rps: 1.5

@@ -19,8 +19,10 @@ namespace millimap {
 
 struct PlannerOptions {
   // Least distance from the path to any blocking cell, m: a TurtleBot 2-sized base (Kobuki,
-  // 351.5 mm across: radius 0.18 m) plus 7 cm for tracking, so that it passes the 0.76-0.86 m
-  // interior doors of the generated buildings (the planning grid costs another ~0.2 m).
+  // 351.5 mm across: radius 0.18 m) plus 7 cm for tracking. On a 5 cm map the map's cells and
+  // the planning grid cost up to 0.3 m more, so it passes every doorway of 0.80 m or wider,
+  // wherever it lies on the grid (the generated buildings' doors are 0.84 m and up), and only
+  // some of 0.76-0.78 m.
   double clearance_m = 0.25;
   double cell_m = 0.1;                 // planning block size, m (rounded to whole map cells)
   double preferred_clearance_m = 0.8;  // no penalty beyond this clearance, m

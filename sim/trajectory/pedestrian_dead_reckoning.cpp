@@ -10,7 +10,7 @@ namespace millimap {
 
 CoverageOptions HandheldOptions::WalkingRoute() {
   CoverageOptions o;
-  o.planner.clearance_m = 0.25;  // as the robot: passes 0.76 m doors on the 0.1 m grid
+  o.planner.clearance_m = 0.25;  // as the robot: passes 0.80 m doors on the 0.1 m grid
   o.motion.max_speed_mps = 1.26;  // 1.8 Hz x 0.7 m
   o.motion.max_accel_mps2 = 1.0;
   o.motion.max_turn_rate_rps = 1.5;

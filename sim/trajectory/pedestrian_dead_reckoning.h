@@ -35,7 +35,7 @@ struct HandheldOptions {
 
   // Pedestrian defaults for `route`: 1.26 m/s (1.8 steps/s of 0.7 m), brisk turns, 0.25 m
   // clearance: a person walks through every door of a building, and on the 0.1 m planning grid
-  // 0.3 m (a shoulder's half-width) kept the walker out of the rooms style's 0.76-0.86 m doors.
+  // 0.3 m (a shoulder's half-width) passes doorways of 0.90 m and up only, not all doors.
   static CoverageOptions WalkingRoute();
   bool IsValid(std::string* error) const;
 };

@@ -98,8 +98,13 @@ RoomsBuilding DrawRoomsBuilding(uint64_t seed) {
   b.p_window = rng.Uniform(0.5, 0.9);
   b.doors.p_solid = rng.Uniform(0.1, 0.5);
   b.doors.p_open = rng.Uniform(0.3, 0.8);
-  b.doors.min_width_cm = 76;
-  b.doors.max_width_cm = 86;
+  // Effective clear widths of 825 mm or more, as doors at right angles to a corridor of at
+  // least 1200 mm need (UK Approved Document M vol. 2, 2015, Table 2, new buildings), in whole
+  // even cm: an open door is an empty hole of this width. The robot's route (0.25 m clearance on
+  // a 0.1 m grid over the 5 cm map) passes 0.80 m holes wherever they lie on the grid, and only
+  // some 0.76-0.78 m ones.
+  b.doors.min_width_cm = 84;
+  b.doors.max_width_cm = 94;
   b.doors.height_cm = DrawCm(rng, 200, 210, 5);
   b.windows.kind = OpeningKind::kWindow;
   const bool single = rng.Bernoulli(0.5);
