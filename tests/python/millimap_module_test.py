@@ -113,6 +113,28 @@ class MillimapModuleTest(unittest.TestCase):
         self.assertEqual(images.shape[1:], (256, 64))
         self.assertEqual(images.max(), 255)  # min-max normalised
 
+    def test_an_imported_recording_has_only_the_fields_it_measured(self):
+        # A ROS 1 bag of a TI radar's clouds (x, y, z, velocity), made by the import tests' own
+        # writer, imported as real data: no simulation labels, so none in the arrays.
+        bags = os.path.join(self.root, "bags")
+        os.makedirs(bags)
+        subprocess.run(["/usr/bin/python3",
+                        os.path.join(SOURCE, "tests/sim/recording/import/make_ros1_bags.py"),
+                        bags], check=True, capture_output=True)
+        imported = os.path.join(self.root, "imported")
+        check_millimap("import", "bag", os.path.join(bags, "zero_stamps.bag"), "--out", imported)
+        recording = millimap.Recording(imported)
+        fields = [f["name"] for f in recording.header["streams"]["radar"]["fields"]]
+        self.assertEqual(fields, ["x", "y", "z", "velocity"])
+        frames = recording.radar_frames()
+        self.assertEqual(len(frames), 40)
+        for i in (0, 39):
+            self.assertEqual(frames[i].dtype.names, tuple(fields))
+            raw = np.fromfile(os.path.join(imported, "radar", f"{i:06d}.bin"), dtype="<f4")
+            np.testing.assert_array_equal(
+                np.stack([frames[i][name] for name in fields], axis=1), raw.reshape(-1, 4))
+        self.assertEqual(recording.lidar_scans(), [])
+
     def test_profiles_agree_with_the_recordings_files(self):
         # A survey of the corridor scene (as tests/e2e/survey_cli_test.cpp): one stop per class
         # within reach, 0.2 s dwells.

@@ -60,6 +60,21 @@ py::array LidarPointsArray(const std::vector<LidarPoint>& points) {
   return std::move(array);
 }
 
+py::array HeaderFields(const py::array& records, const std::vector<FieldSpec>& fields) {
+  const py::tuple known = records.dtype().attr("names");
+  py::list names;
+  for (const FieldSpec& f : fields) {
+    for (const py::handle name : known) {
+      if (name.cast<std::string>() == f.name) names.append(name);
+    }
+  }
+  if (names.size() == known.size()) return records;
+  // A copy laid out without the gaps the left-out fields would leave.
+  return py::module_::import("numpy.lib.recfunctions")
+      .attr("repack_fields")(records[names])
+      .cast<py::array>();
+}
+
 namespace {
 
 // items.size() x N float64, row i = row_of(items[i]).

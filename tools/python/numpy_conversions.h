@@ -28,6 +28,10 @@ void RegisterRecordTypes();
 
 py::array RadarPointsArray(const std::vector<RadarPoint>& points);
 py::array LidarPointsArray(const std::vector<LidarPoint>& points);
+// `records` with only the fields a stream's header lists, in its order (an importer of real
+// data writes only what it measured: a missing field means "not measured", not its default).
+// Names the record type lacks are left out.
+py::array HeaderFields(const py::array& records, const std::vector<FieldSpec>& fields);
 py::array PosesArray(const std::vector<PoseStamped>& poses);
 py::array ImuArray(const std::vector<ImuSample>& samples);  // N x 7: t wx wy wz ax ay az
 // A CV_8UC1 or CV_8UC3 (B, G, R) image; InputError for another type.

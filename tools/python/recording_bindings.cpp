@@ -128,21 +128,23 @@ refused unless allow_incomplete. Bad files raise millimap.InputError naming the 
           "radar_frames",
           [](const Recording& r) {
             return ReadAll(r.reader.num_radar_frames(), [&](size_t i) {
-              return RadarPointsArray(r.reader.ReadRadar(i).points);
+              return HeaderFields(RadarPointsArray(r.reader.ReadRadar(i).points),
+                                  r.reader.header().radar.fields);
             });
           },
-          "Every radar frame, a structured array of points in the radar frame: x, y, z, "
-          "velocity, snr_db, and the simulation's labels is_ghost, bounces, element, class, "
-          "ghost_geometric.")
+          "Every radar frame, a structured array of points in the radar frame with the fields "
+          "the header lists: x, y, z, velocity, snr_db, and in simulated runs the labels "
+          "is_ghost, bounces, element, class, ghost_geometric.")
       .def(
           "lidar_scans",
           [](const Recording& r) {
             return ReadAll(r.reader.num_lidar_scans(), [&](size_t i) {
-              return LidarPointsArray(r.reader.ReadLidar(i).points);
+              return HeaderFields(LidarPointsArray(r.reader.ReadLidar(i).points),
+                                  r.reader.header().lidar.fields);
             });
           },
-          "Every lidar scan, a structured array of points in the lidar frame: x, y, z, "
-          "intensity, ring.")
+          "Every lidar scan, a structured array of points in the lidar frame with the fields the "
+          "header lists: x, y, z, intensity, ring.")
       .def(
           "profiles", [](const Recording& r) { return Profiles(r.reader); },
           "The range profiles: dict of time (N), values (N x bins, float32), label (N, the "
