@@ -7,7 +7,9 @@
 // Floors of one building share the style, the outer footprint and (office) the core, corridor
 // and atrium; their rooms, doors, panes and furniture differ. Every room has at least one door
 // (open or closed; a closed door is a solid panel for the sensors but counts as passable for
-// reachability), and every room is reachable from the corridors through doors.
+// reachability), and every room is reachable from the corridors through doors wide enough for
+// the robot's route (0.84 m and up; tests/sim/scene/generator/robot_reach_test.cpp, with every
+// door open). The route itself stops at closed doors, as a robot does.
 
 #include <vector>
 

@@ -77,10 +77,12 @@ TEST(GeneratedFloorRouteTest, SlowEverySixtySecondRunDrivesOrCoversTheFloorItCan
                   f.floor_free_m2);
       EXPECT_TRUE(f.duration_s >= 54 || f.complete) << ToString(style) << " seed " << seed;
       EXPECT_GT(f.driven_m, 0) << ToString(style) << " seed " << seed;
-      // The floor, not one room: at least a quarter of the free floor connected to the start
-      // (the rest lies within the clearance of walls and furniture). A robot too wide for the
-      // doors is shut in one room, 5-11 m^2 or 5-18 % of it on rooms floors 1 to 10.
-      EXPECT_GE(f.reachable_m2, 0.25 * f.floor_free_m2) << ToString(style) << " seed " << seed;
+      // The floor, not one room: the robot passes every open door (rooms style: 0.84 m and up),
+      // so it reaches 48-57 % (rooms) and 55-69 % (office) of the free floor connected to the
+      // start; the rest lies within the clearance of walls and furniture, or behind closed
+      // doors. With the rooms style's former 0.76 m doors it reached 38 % of it on seed 5, and a
+      // robot too wide for the doors is shut in one room, 5-18 % of it.
+      EXPECT_GE(f.reachable_m2, 0.45 * f.floor_free_m2) << ToString(style) << " seed " << seed;
     }
   }
 }
