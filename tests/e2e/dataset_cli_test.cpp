@@ -69,6 +69,11 @@ TEST_F(DatasetCli, BadInputExitsTwoWithOneLine) {
     EXPECT_EQ(r.exit_code, 2) << shard << ": " << r.output;
     EXPECT_NE(r.output.find("--shard"), std::string::npos) << r.output;
   }
+  const testing::CliResult threads = testing::RunMillimap(
+      "dataset --runs " + run_ + " --no-truth --out " + Path("bad") + " --threads 0");
+  EXPECT_EQ(threads.exit_code, 2) << threads.output;
+  EXPECT_NE(threads.output.find("--threads: expected a number above 0, got 0"), std::string::npos)
+      << threads.output;
   mapping::testing::SyntheticRunOptions empty;
   empty.lidar = false;
   empty.radar = false;

@@ -33,6 +33,7 @@
 #include "sim/simulation/simulation.h"
 #include "tools/cli/number_checks.h"
 #include "tools/commands/commands.h"
+#include "tools/commands/shared_flags.h"
 #include "tools/commands/scene_inputs.h"
 #include "tools/config/construction_config.h"
 #include "tools/config/scene_truth.h"
@@ -203,9 +204,7 @@ void AddBenchDatasetCommand(CLI::App& app, CommandContext& /*context*/) {
       ->capture_default_str();
   cmd->add_option("--poses", flags->poses, "Poses the maps use: odom or truth")
       ->capture_default_str();
-  cmd->add_option("--threads", flags->threads, "Threads (frames, then runs, then pairs)")
-      ->check(Above(0))
-      ->capture_default_str();
+  AddThreadsFlag(cmd, &flags->threads, "Threads (frames, then runs, then pairs)");
   cmd->add_option("--work", flags->work, "Keep the building, runs and dataset in this folder");
   cmd->add_flag("--json", flags->json, "Print one JSON object");
   cmd->callback([flags] { RunBenchDataset(*flags); });

@@ -40,6 +40,7 @@
 #include "sim/core/log.h"
 #include "sim/core/progress.h"
 #include "tools/commands/commands.h"
+#include "tools/commands/shared_flags.h"
 #include "tools/config/scene_truth.h"
 
 namespace millimap::tools {
@@ -261,7 +262,7 @@ void AddDatasetCommand(CLI::App& app, CommandContext& /*context*/) {
                   "(default 0.2: two cells)");
   cmd->add_option("--max-drift-deg", flags->drift.heading_deg,
                   "Warn when its heading drifts more than this, deg (default 2)");
-  cmd->add_option("--threads", flags->threads, "Worker threads (default 2)");
+  AddThreadsFlag(cmd, &flags->threads, "Worker threads (the pairs do not depend on it)");
   cmd->add_option("--max-pairs", flags->max_pairs, "Stop after writing this many pairs");
   AddAllowIncompleteFlag(cmd, &flags->allow_incomplete);
   cmd->callback([flags] { RunDataset(*flags); });

@@ -45,6 +45,7 @@
 #include "sim/recording/recording_reader.h"
 #include "tools/cli/number_checks.h"
 #include "tools/commands/commands.h"
+#include "tools/commands/shared_flags.h"
 #include "tools/commands/evaluation_gates.h"
 #include "tools/commands/line_plot.h"
 #include "tools/commands/provenance.h"
@@ -267,8 +268,7 @@ void AddEvaluateCommand(CLI::App& app, CommandContext& context) {
   cmd->add_flag("--json", o->json, "Print one JSON object");
   AddAllowIncompleteFlag(cmd, &o->allow_incomplete);
   AddEvaluationGateFlags(*cmd, o->gates);
-  cmd->add_option("--threads", o->threads, "Threads casting the observed region (same result)")
-      ->check(Above(0));
+  AddThreadsFlag(cmd, &o->threads, "Threads casting the observed region (same result)");
   cmd->callback([o, &context] { context.exit_code = RunEvaluate(*o); });
 }
 

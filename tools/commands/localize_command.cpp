@@ -27,6 +27,7 @@
 #include "sim/recording/recording_reader.h"
 #include "tools/cli/number_checks.h"
 #include "tools/commands/commands.h"
+#include "tools/commands/shared_flags.h"
 #include "tools/commands/line_plot.h"
 #include "tools/commands/provenance.h"
 
@@ -156,8 +157,7 @@ void AddLocalizeCommand(CLI::App& app, CommandContext& /*context*/) {
       ->check(Above(0))
       ->capture_default_str();
   cmd->add_flag("--json", f->json, "Print one JSON object");
-  cmd->add_option("--threads", f->trials.threads, "Trials run at once (same result)")
-      ->check(Above(0));
+  AddThreadsFlag(cmd, &f->trials.threads, "Trials run at once (same result)");
   AddAllowIncompleteFlag(cmd, &f->allow_incomplete);
   cmd->callback([f] { RunLocalize(*f); });
 }

@@ -40,8 +40,8 @@
 #include "sim/core/number_text.h"
 #include "sim/recording/record_codec.h"
 #include "sim/recording/recording_reader.h"
-#include "tools/cli/number_checks.h"
 #include "tools/commands/commands.h"
+#include "tools/commands/shared_flags.h"
 #include "tools/commands/html_page.h"
 #include "tools/commands/provenance.h"
 #include "tools/commands/reconstruct_child.h"
@@ -393,8 +393,7 @@ void AddReportCommand(CLI::App& app, CommandContext& /*context*/) {
       ->check(CLI::IsMember({"truth", "odom"}))
       ->capture_default_str();
   cmd->add_option("--title", f->title, "Title of the page")->capture_default_str();
-  cmd->add_option("--threads", f->threads, "Threads casting the observed regions (same result)")
-      ->check(Above(0));
+  AddThreadsFlag(cmd, &f->threads, "Threads casting the observed regions (same result)");
   cmd->callback([f] { RunReport(*f); });
 }
 

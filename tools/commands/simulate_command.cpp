@@ -32,6 +32,7 @@
 #include "sim/simulation/simulation.h"
 #include "tools/cli/number_checks.h"
 #include "tools/commands/commands.h"
+#include "tools/commands/shared_flags.h"
 #include "tools/commands/provenance.h"
 #include "tools/commands/scene_inputs.h"
 #include "tools/config/config_paths.h"
@@ -159,10 +160,7 @@ void AddSimulateCommand(CLI::App& app, CommandContext& /*context*/) {
       ->required();
   cmd->add_option("--out", flags->out, "Recording folder to write")->required();
   cmd->add_option("--seed", flags->seed, "Seed of every random draw of the run")->required();
-  cmd->add_option("--radar", flags->files.radar, "Radar config YAML")->capture_default_str();
-  cmd->add_option("--lidar", flags->files.lidar, "Lidar config YAML")->capture_default_str();
-  cmd->add_option("--trajectory", flags->files.trajectory, "Trajectory config YAML")
-      ->capture_default_str();
+  AddRunConfigFlags(cmd, &flags->files);
   cmd->add_option("--smoke", flags->files.smoke,
                   "Smoke config YAML, or a bare spec: clear, visibility=V (m, at 550 nm), soot=RHO "
                   "(g/m^3)")
@@ -178,9 +176,7 @@ void AddSimulateCommand(CLI::App& app, CommandContext& /*context*/) {
                   "dwell ends in time)")
       ->check(AtLeast(0))
       ->capture_default_str();
-  cmd->add_option("--threads", flags->threads, "Frames simulated at once (output is the same)")
-      ->check(Above(0))
-      ->capture_default_str();
+  AddThreadsFlag(cmd, &flags->threads, "Frames simulated at once (output is the same)");
   cmd->add_option("--constructions", flags->constructions,
                   "Construction library YAML (default: the bundled configs/constructions.yaml)");
   cmd->add_option(

@@ -28,6 +28,7 @@
 #include "sim/scene/io/scene_loader.h"
 #include "tools/cli/number_checks.h"
 #include "tools/commands/commands.h"
+#include "tools/commands/shared_flags.h"
 #include "tools/commands/evaluation_gates.h"
 #include "tools/commands/line_plot.h"
 #include "tools/commands/provenance.h"
@@ -226,12 +227,8 @@ void AddStressCommand(CLI::App& app, CommandContext& context) {
       ->check(CLI::IsMember({"radar", "lidar", "both"}))
       ->capture_default_str();
   AddEvaluationGateFlags(*cmd, f->gates);
-  cmd->add_option("--radar", f->scenario.files.radar, "Radar config YAML")->capture_default_str();
-  cmd->add_option("--lidar", f->scenario.files.lidar, "Lidar config YAML")->capture_default_str();
-  cmd->add_option("--trajectory", f->scenario.files.trajectory, "Trajectory config YAML")
-      ->capture_default_str();
-  cmd->add_option("--threads", f->scenario.threads, "Threads (the output does not depend on it)")
-      ->check(Above(0));
+  AddRunConfigFlags(cmd, &f->scenario.files);
+  AddThreadsFlag(cmd, &f->scenario.threads, "Threads (the output does not depend on it)");
   cmd->callback([f, &context] { context.exit_code = RunStress(*f); });
 }
 

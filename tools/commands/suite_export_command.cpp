@@ -28,6 +28,7 @@
 #include "tools/cli/command_line.h"
 #include "tools/cli/number_checks.h"
 #include "tools/commands/commands.h"
+#include "tools/commands/shared_flags.h"
 #include "tools/commands/provenance.h"
 #include "tools/commands/scenario_runs.h"
 #include "tools/commands/scene_inputs.h"
@@ -192,8 +193,7 @@ void AddSuiteExportCommand(CLI::App& app, CommandContext& /*context*/) {
   for (const RunSpec& r : SuiteRuns()) ids += (ids.empty() ? "" : ", ") + r.id;
   cmd->add_option("--only", f->only, "Export only these runs, comma-separated: " + ids)
       ->delimiter(',');
-  cmd->add_option("--threads", f->threads, "Threads (the suite does not depend on it)")
-      ->check(Above(0));
+  AddThreadsFlag(cmd, &f->threads, "Threads (the suite does not depend on it)");
   cmd->callback([f] { RunExport(*f); });
 }
 
