@@ -9,7 +9,6 @@
 
 #include <pybind11/pybind11.h>
 
-#include <cmath>
 #include <string>
 
 #include "mapping/occupancy_grid.h"
