@@ -57,6 +57,15 @@ struct RadarTiming {
   double labelling_s = 0;  // geometric ghost labels
   size_t frames = 0;
   size_t paths = 0;
+
+  RadarTiming& operator+=(const RadarTiming& o) {
+    tracing_s += o.tracing_s;
+    signal_s += o.signal_s;
+    labelling_s += o.labelling_s;
+    frames += o.frames;
+    paths += o.paths;
+    return *this;
+  }
 };
 
 class RadarSimulator {

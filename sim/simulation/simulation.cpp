@@ -284,11 +284,7 @@ SimulationSummary RunSimulation(const TriangleMesh& mesh, const EmbreeScene& sce
         radar_out[job] = detections.ToFrame(t);
         image_out[job] = std::move(detections.range_azimuth_image);
         const std::lock_guard<std::mutex> lock(timing_mutex);
-        timing.radar.tracing_s += frame_timing.tracing_s;
-        timing.radar.signal_s += frame_timing.signal_s;
-        timing.radar.labelling_s += frame_timing.labelling_s;
-        timing.radar.frames += frame_timing.frames;
-        timing.radar.paths += frame_timing.paths;
+        timing.radar += frame_timing;
       } else {
         const size_t k = next_lidar + job - n_radar;
         const double t = lidar_times[k];
@@ -302,7 +298,7 @@ SimulationSummary RunSimulation(const TriangleMesh& mesh, const EmbreeScene& sce
       if (progress != nullptr) progress->Advance();
     });
     const auto writing_start = std::chrono::steady_clock::now();
-    timing.frames_s += std::chrono::duration<double>(writing_start - frames_start).count();
+    timing.frames_s += seconds_since(frames_start);
     for (size_t j = 0; j < n_radar; ++j) {
       writer.WriteRadar(radar_out[j]);
       if (header.radar_images.present) writer.WriteRadarImage(image_out[j]);

@@ -45,11 +45,11 @@
 #include "sim/recording/recording_reader.h"
 #include "tools/cli/number_checks.h"
 #include "tools/commands/commands.h"
-#include "tools/commands/shared_flags.h"
 #include "tools/commands/evaluation_gates.h"
 #include "tools/commands/line_plot.h"
 #include "tools/commands/provenance.h"
 #include "tools/commands/scenario_runs.h"
+#include "tools/commands/shared_flags.h"
 #include "tools/config/scene_truth.h"
 
 namespace millimap::tools {

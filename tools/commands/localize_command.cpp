@@ -27,9 +27,9 @@
 #include "sim/recording/recording_reader.h"
 #include "tools/cli/number_checks.h"
 #include "tools/commands/commands.h"
-#include "tools/commands/shared_flags.h"
 #include "tools/commands/line_plot.h"
 #include "tools/commands/provenance.h"
+#include "tools/commands/shared_flags.h"
 
 namespace millimap::tools {
 namespace {

@@ -41,11 +41,11 @@
 #include "sim/recording/record_codec.h"
 #include "sim/recording/recording_reader.h"
 #include "tools/commands/commands.h"
-#include "tools/commands/shared_flags.h"
 #include "tools/commands/html_page.h"
 #include "tools/commands/provenance.h"
 #include "tools/commands/reconstruct_child.h"
 #include "tools/commands/scenario_runs.h"
+#include "tools/commands/shared_flags.h"
 #include "tools/config/scene_truth.h"
 
 namespace millimap::tools {

@@ -5,9 +5,9 @@
 #include <memory>
 #include <string>
 
-#include "sim/core/image_io.h"
 #include "sim/core/atomic_file.h"
 #include "sim/core/error.h"
+#include "sim/core/image_io.h"
 #include "sim/core/log.h"
 #include "sim/core/ros_map_io.h"
 #include "sim/scene/io/scene_loader.h"

@@ -4,8 +4,8 @@
 #include <memory>
 #include <string>
 
-#include "sim/core/image_io.h"
 #include "sim/core/atomic_file.h"
+#include "sim/core/image_io.h"
 #include "sim/core/log.h"
 #include "sim/scene/drawing/top_view.h"
 #include "sim/scene/io/scene_loader.h"

@@ -28,13 +28,13 @@
 #include "sim/scene/io/scene_loader.h"
 #include "tools/cli/number_checks.h"
 #include "tools/commands/commands.h"
-#include "tools/commands/shared_flags.h"
 #include "tools/commands/evaluation_gates.h"
 #include "tools/commands/line_plot.h"
 #include "tools/commands/provenance.h"
 #include "tools/commands/reconstruct_child.h"
 #include "tools/commands/scenario_runs.h"
 #include "tools/commands/scene_inputs.h"
+#include "tools/commands/shared_flags.h"
 
 namespace millimap::tools {
 namespace {

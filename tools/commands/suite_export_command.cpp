@@ -28,10 +28,10 @@
 #include "tools/cli/command_line.h"
 #include "tools/cli/number_checks.h"
 #include "tools/commands/commands.h"
-#include "tools/commands/shared_flags.h"
 #include "tools/commands/provenance.h"
 #include "tools/commands/scenario_runs.h"
 #include "tools/commands/scene_inputs.h"
+#include "tools/commands/shared_flags.h"
 #include "tools/commands/suite_manifest.h"
 #include "tools/config/config_paths.h"
 
