@@ -170,7 +170,10 @@ TEST(SimulateCli, SlowKilledAtRandomPointsAndResumedIsTheUninterruptedRun) {
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::mt19937 random(29);
-  std::uniform_real_distribution<double> when(0.1 * wall_s, wall_s);
+  // Kill points in the first 60 % of the timed run: timed while ctest runs another test beside
+  // it, the run can take twice as long as the killed ones then do (3.7 s against 1.9 s), and a
+  // kill past a run's end kills nothing.
+  std::uniform_real_distribution<double> when(0.1 * wall_s, 0.6 * wall_s);
   int kills = 0, refused = 0, identical = 0;
   for (int trial = 0; trial < 3; ++trial) {
     const std::string out = testing::TestFolder("killed_" + std::to_string(trial));
