@@ -6,7 +6,8 @@ millimap_library(millimap_core ${CMAKE_CURRENT_SOURCE_DIR}/core
 
 # Version and git hash, regenerated at every build but rewritten only when they change.
 add_custom_target(millimap_version
-  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${PROJECT_BINARY_DIR}/generated/millimap_version.h
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DOUT=${PROJECT_BINARY_DIR}/generated/millimap_version.h
           -DVERSION=${PROJECT_VERSION} -P ${PROJECT_SOURCE_DIR}/cmake/WriteVersion.cmake
   BYPRODUCTS ${PROJECT_BINARY_DIR}/generated/millimap_version.h
   COMMENT "Writing version header")

@@ -20,7 +20,8 @@ $mm scene import --map "$maps/small_house.yaml" --out "$out/small_house.yaml"
 for name in office rooms willow small_house; do
   scene="$out/$name.yaml"
   [ -d "$out/$name" ] && scene="$out/$name/floor_0.yaml"
-  $mm --quiet simulate --scene "$scene" --duration "$duration" --seed 1 --force --out "$out/run_$name"
+  $mm --quiet simulate --scene "$scene" --duration "$duration" --seed 1 --force \
+    --out "$out/run_$name"
   echo "== $name"
   $mm radar stats --run "$out/run_$name" --json | tee "$out/stats_$name.json"
 done

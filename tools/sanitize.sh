@@ -18,5 +18,6 @@ millimap_stage configure cmake -S . -B build-asan -G Ninja -DMILLIMAP_SANITIZE=O
 millimap_stage build cmake --build build-asan --target sanitized_tests
 export ASAN_OPTIONS="abort_on_error=1:detect_leaks=1:suppressions=$PWD/tools/sanitizers/asan.supp"
 export LSAN_OPTIONS="suppressions=$PWD/tools/sanitizers/lsan.supp:print_suppressions=0"
-export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$PWD/tools/sanitizers/ubsan.supp"
+ubsan_suppressions="$PWD/tools/sanitizers/ubsan.supp"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=${ubsan_suppressions}"
 millimap_stage test ctest --test-dir build-asan --output-on-failure -j "$(nproc)" -L unit "$@"

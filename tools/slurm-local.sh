@@ -33,7 +33,10 @@ case "$command" in
   start)
     if [ "$(id -u)" -ne 0 ]; then echo "slurm-local: run as root (slurmd needs it)" >&2; exit 2; fi
     for p in munged slurmctld slurmd; do
-      command -v "$p" >/dev/null || { echo "slurm-local: $p not found (tools/install-deps.sh installs slurm-wlm and munge)" >&2; exit 2; }
+      command -v "$p" >/dev/null || {
+        echo "slurm-local: $p not found (tools/install-deps.sh installs slurm-wlm and munge)" >&2
+        exit 2
+      }
     done
     if [ -f "$dir/slurmctld.pid" ]; then echo "slurm-local: already started in $dir" >&2; exit 2; fi
     mkdir -p "$dir"/{state,spool,log}

@@ -89,7 +89,8 @@ rm -rf "$out/pred"
   > "$out/scores_radar.json"
 "$mm" bench upsample --model "$out/model" --json > "$out/bench.json"
 for f in scores_model scores_radar; do
-  python3 -c "import json,sys; d=json.load(open(sys.argv[1])); d.pop('frames'); print(sys.argv[2], d)" \
+  python3 -c "import json, sys
+d = json.load(open(sys.argv[1])); d.pop('frames'); print(sys.argv[2], d)" \
     "$out/$f.json" "$f"
 done
 cat "$out/bench.json"
