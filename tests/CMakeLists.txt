@@ -31,13 +31,17 @@ foreach(dir ${test_dirs})
     MILLIMAP_BINARY="$<TARGET_FILE:millimap>"
     MILLIMAP_PYTHON3="${MILLIMAP_DEBIAN_PYTHON3}")
   # opencv_imgcodecs: an independent reader of the images the project writes with libpng.
-  target_link_libraries(${name} PRIVATE millimap_config millimap_fixtures millimap_features
-    millimap_mapping millimap_sim GTest::gtest GTest::gmock GTest::gtest_main opencv_imgcodecs)
+  target_link_libraries(${name} PRIVATE millimap_pipeline millimap_config millimap_fixtures
+    millimap_features millimap_mapping millimap_sim GTest::gtest GTest::gmock GTest::gtest_main
+    opencv_imgcodecs)
   set(links_torch OFF)
   if(rel MATCHES "^models" AND NOT rel MATCHES "^models/features")
     # The library's torch header, compiled once: each copy is 0.6 to 0.7 GB on disk.
     target_link_libraries(${name} PRIVATE millimap_models torch)
     target_precompile_headers(${name} REUSE_FROM millimap_models)
+    set(links_torch ON)
+  elseif(rel MATCHES "^tools/experiments")
+    target_link_libraries(${name} PRIVATE millimap_experiments)
     set(links_torch ON)
   endif()
   if(rel MATCHES "^sim/recording/import")
@@ -66,6 +70,8 @@ endforeach()
 if(TARGET millimap_python)
   add_test(NAME python.MillimapModule
     COMMAND ${MILLIMAP_DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/python/millimap_module_test.py)
+  set(python_test_environment "PYTHONPATH=$<TARGET_FILE_DIR:millimap_python>"
+    "MILLIMAP_BINARY=$<TARGET_FILE:millimap>" "MILLIMAP_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
   set_tests_properties(python.MillimapModule PROPERTIES LABELS e2e
-    ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:millimap_python>;MILLIMAP_BINARY=$<TARGET_FILE:millimap>;MILLIMAP_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+    ENVIRONMENT "${python_test_environment}")
 endif()

@@ -11,6 +11,22 @@ millimap_configure_target(millimap_config)
 millimap_library(millimap_fixtures ${CMAKE_CURRENT_SOURCE_DIR}/fixtures
   PUBLIC_DEPS millimap_mapping)
 
+# Drawing for pages and reports: line plots and one self-contained HTML page (tools/figures).
+millimap_library(millimap_figures ${CMAKE_CURRENT_SOURCE_DIR}/figures
+  PUBLIC_DEPS millimap_core opencv_core opencv_imgproc)
+
+# The pipeline the commands run (tools/pipeline): scenarios simulated and scored, the smoke
+# stress test, the frozen evaluation suite, the report page, their gates and provenance.
+millimap_library(millimap_pipeline ${CMAKE_CURRENT_SOURCE_DIR}/pipeline
+  PUBLIC_DEPS millimap_config millimap_figures millimap_mapping millimap_sim)
+add_dependencies(millimap_pipeline millimap_version)
+
+# The paper's experiments, end to end (tools/experiments): the reconstruction tables and the
+# surface-classification table. They train networks, so they link libtorch through
+# millimap_models, whose public headers are torch-free.
+millimap_library(millimap_experiments ${CMAKE_CURRENT_SOURCE_DIR}/experiments
+  PUBLIC_DEPS millimap_pipeline millimap_models millimap_config millimap_mapping millimap_sim)
+
 # The command-line frame both programs share: global flags, error handling, exit status.
 millimap_library(millimap_cli ${CMAKE_CURRENT_SOURCE_DIR}/cli
   PUBLIC_DEPS millimap_core CLI11::CLI11)
@@ -24,8 +40,8 @@ add_executable(millimap ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp ${command_sources})
 target_include_directories(millimap PRIVATE ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
 # octomap: only for `millimap bench mapping` (the reference our occupancy grid is timed against).
 target_include_directories(millimap SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
-target_link_libraries(millimap PRIVATE millimap_cli millimap_config millimap_features
-  millimap_mapping millimap_sim millimap_fixtures octomap)
+target_link_libraries(millimap PRIVATE millimap_cli millimap_pipeline millimap_figures
+  millimap_config millimap_features millimap_mapping millimap_sim millimap_fixtures octomap)
 millimap_configure_target(millimap)
 
 # millimap-models: the subcommands that need libtorch (tools/model_commands), started by
@@ -33,14 +49,15 @@ millimap_configure_target(millimap)
 file(GLOB model_command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/model_commands/*.cpp)
 add_executable(millimap-models ${model_command_sources})
 target_include_directories(millimap-models PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(millimap-models PRIVATE millimap_cli millimap_models millimap_config
-  millimap_mapping millimap_sim)
+target_link_libraries(millimap-models PRIVATE millimap_cli millimap_experiments millimap_models
+  millimap_config millimap_mapping millimap_sim)
 millimap_configure_target(millimap-models)
 add_dependencies(millimap millimap-models)
 
 # millimap-import: the `import` subcommands (tools/import_commands), started by `millimap` for
 # them: the ROS 1 libraries load only there.
-file(GLOB import_command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/import_commands/*.cpp)
+file(GLOB import_command_sources CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/import_commands/*.cpp)
 add_executable(millimap-import ${import_command_sources})
 target_include_directories(millimap-import PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(millimap-import PRIVATE millimap_cli millimap_ros1_import millimap_mapping

@@ -8,6 +8,7 @@
 #include "sim/core/json.h"
 #include "sim/lidar/lidar_bench.h"
 #include "tools/commands/commands.h"
+#include "tools/commands/shared_flags.h"
 #include "tools/config/config_paths.h"
 #include "tools/config/lidar_config.h"
 #include "tools/config/smoke_config.h"
@@ -28,7 +29,7 @@ void AddBenchLidarCommand(CLI::App& app, CommandContext& context) {
     bool json = false;
   };
   auto flags = std::make_shared<Flags>();
-  cmd->add_option("--lidar", flags->lidar, "Lidar config YAML")->capture_default_str();
+  AddLidarConfigFlag(cmd, &flags->lidar);
   cmd->add_option("--smoke", flags->smoke,
                   "Smoke for the smoke timing: a smoke YAML, or visibility=<m> / soot=<g/m^3>")
       ->capture_default_str();

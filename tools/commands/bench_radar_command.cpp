@@ -9,6 +9,7 @@
 #include "sim/core/error.h"
 #include "sim/radar/radar_bench.h"
 #include "tools/commands/commands.h"
+#include "tools/commands/shared_flags.h"
 #include "tools/config/config_paths.h"
 #include "tools/config/construction_config.h"
 #include "tools/config/radar_config_loader.h"
@@ -29,7 +30,7 @@ void AddBenchRadarCommand(CLI::App& app, CommandContext& context) {
     bool json = false;
   };
   auto flags = std::make_shared<Flags>();
-  cmd->add_option("--radar", flags->radar, "Radar config YAML")->capture_default_str();
+  AddRadarConfigFlag(cmd, &flags->radar);
   cmd->add_option("--frames", flags->frames, "Frames timed")->capture_default_str();
   cmd->add_option("--tiles", flags->tiles, "Office floors laid side by side (1 to 4)")
       ->capture_default_str();

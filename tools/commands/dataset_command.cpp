@@ -17,12 +17,10 @@
 // statistics against those of RadarHD's real training split (mapping/radarhd/
 // radarhd_statistics.h).
 //
-// Per run: the radar map and the radar's trajectory (input A), the lidar map (target B), both
-// with the chosen poses, and the true map (mapping/dataset/dataset_runs.h). The log reports each
-// run's lidar map against the truth and its odometry drift, and warns when the drift passes
-// --max-drift / --max-drift-deg (mapping/dataset/run_agreement.h).
-
-#include <spdlog/fmt/fmt.h>
+// The pix2pixHD set is written by tools/pipeline/training_set_job.h: per run the radar map and
+// trajectory (input A), the lidar map (target B), both with the chosen poses, and the true map;
+// the log reports each run's lidar map against the truth and its odometry drift, and warns when
+// the drift passes --max-drift / --max-drift-deg (mapping/dataset/run_agreement.h).
 
 #include <cstdio>
 #include <memory>
@@ -41,7 +39,7 @@
 #include "sim/core/progress.h"
 #include "tools/commands/commands.h"
 #include "tools/commands/shared_flags.h"
-#include "tools/config/scene_truth.h"
+#include "tools/pipeline/training_set_job.h"
 
 namespace millimap::tools {
 namespace {
@@ -66,46 +64,13 @@ struct DatasetFlags {
   bool allow_incomplete = false;
 };
 
-// Per run: the lidar target against the truth, and the odometry's drift; a warning for each
-// run mapped with odometry that drifted past the tolerance (its pairs do not line up).
-void ReportRunAgreement(const std::vector<mapping::DatasetRun>& runs, mapping::PoseSource poses,
-                        const mapping::DriftTolerance& tolerance) {
-  double iou_sum = 0;
-  size_t with_truth = 0, drifted = 0;
-  for (const mapping::DatasetRun& run : runs) {
-    std::string agreement = "no truth";
-    if (run.lidar_agreement) {
-      agreement = fmt::format("occupied IoU {:.3f} (visible faces), Chamfer {:.3f} m",
-                              run.lidar_agreement->iou_occupied, run.lidar_agreement->chamfer_m);
-      iou_sum += run.lidar_agreement->iou_occupied;
-      ++with_truth;
-    }
-    MM_LOG_INFO("{}: lidar vs truth ({} poses): {}; odometry drift {}", run.name,
-                mapping::ToString(poses), agreement, run.odometry_drift.ToString());
-    if (poses == mapping::PoseSource::kOdometry &&
-        mapping::DriftExceeds(run.odometry_drift, tolerance)) {
-      ++drifted;
-      MM_LOG_WARN(
-          "{}: odometry drifted {} from the true poses (tolerance {} m, {} deg): its "
-          "radar and lidar maps do not line up with the truth; use --poses truth or a "
-          "run with better odometry",
-          run.name, run.odometry_drift.ToString(), tolerance.position_m, tolerance.heading_deg);
-    }
-  }
-  if (with_truth > 0) {
-    MM_LOG_INFO(
-        "lidar vs truth over {} runs: mean occupied IoU {:.3f}; {} runs past the drift "
-        "tolerance",
-        with_truth, iou_sum / with_truth, drifted);
-  }
-}
-
 // What is left to do after a job: run it again (stopped by --max-pairs) or merge the shards.
 void ReportCompletion(const std::string& out, bool complete, const mapping::ShardSpec& shard) {
   if (!complete) {
-    MM_LOG_WARN("{}: incomplete (stopped after --max-pairs); run the same command again to "
-                "continue",
-                out);
+    MM_LOG_WARN(
+        "{}: incomplete (stopped after --max-pairs); run the same command again to "
+        "continue",
+        out);
   } else if (!shard.Whole()) {
     MM_LOG_INFO("{}: shard {} done; after all {} shards run `millimap dataset --merge {}`", out,
                 shard.ToString(), shard.count, out);
@@ -176,44 +141,29 @@ void RunDataset(const DatasetFlags& flags) {
     MM_LOG_INFO("{}: merged {} manifest rows into {}", flags.merge, rows, mapping::kManifestFile);
     return;
   }
-  RequireInput(!flags.runs.empty(), "--runs", "expected one or more run directories");
-  RequireInput(!flags.out.empty(), "--out", "expected the dataset directory");
   const mapping::ShardSpec shard =
       flags.shard.empty() ? mapping::ShardSpec{} : mapping::ParseShardSpec(flags.shard, "--shard");
-  mapping::DatasetOptions options;
-  options.patches.augmentations = flags.augment;
-  options.patches.seed = flags.seed;
-  options.test_fraction = flags.test_fraction;
-  options.split_by = mapping::ParseSplitBy(flags.split_by, "--split-by");
-  options.threads = flags.threads;
-  options.stop_after_pairs = flags.max_pairs;
-  std::string error;
-  RequireInput(options.IsValid(&error), "dataset options", error);
-
-  mapping::DatasetRunOptions run_options;
-  run_options.poses = mapping::ParsePoseSource(flags.poses, "--poses");
-  run_options.resolution = flags.resolution;
-  run_options.radar_radius = flags.radius;
-  run_options.truth = flags.truth;
-  run_options.no_truth = flags.no_truth;
-  run_options.threads = flags.threads;
-  run_options.incomplete = AllowIncomplete(flags.allow_incomplete);
-  RequireInput(flags.drift.IsValid(&error), "dataset options", error);
-  const std::vector<mapping::DatasetRun> runs =
-      mapping::BuildDatasetRuns(flags.runs, run_options, config::DatasetSceneTruth());
-  ReportRunAgreement(runs, run_options.poses, flags.drift);
-  if (flags.target_pairs > 0) {
-    options.patches.augmentations =
-        mapping::AugmentationsForPairs(runs, options, flags.target_pairs);
-    MM_LOG_INFO("--target-pairs {}: {} augmented copies per tile", flags.target_pairs,
-                options.patches.augmentations);
-  }
-  Progress progress("dataset " + shard.ToString() + ": pairs",
-                    mapping::DatasetPairsInShard(runs, options, shard));
-  const mapping::DatasetResult result =
-      mapping::WriteDataset(runs, flags.out, options, shard, &progress);
-  progress.Finish();
-  MM_LOG_INFO("{}: {}", flags.out, result.ToString());
+  pipeline::TrainingSetOptions o;
+  o.runs = flags.runs;
+  o.out = flags.out;
+  o.shard = shard;
+  o.dataset.patches.augmentations = flags.augment;
+  o.dataset.patches.seed = flags.seed;
+  o.dataset.test_fraction = flags.test_fraction;
+  o.dataset.split_by = mapping::ParseSplitBy(flags.split_by, "--split-by");
+  o.dataset.threads = flags.threads;
+  o.dataset.stop_after_pairs = flags.max_pairs;
+  o.target_pairs = flags.target_pairs;
+  o.mapping.poses = mapping::ParsePoseSource(flags.poses, "--poses");
+  o.mapping.resolution = flags.resolution;
+  o.mapping.radar_radius = flags.radius;
+  o.mapping.truth = flags.truth;
+  o.mapping.no_truth = flags.no_truth;
+  o.mapping.threads = flags.threads;
+  o.mapping.incomplete = AllowIncomplete(flags.allow_incomplete);
+  o.drift = flags.drift;
+  const pipeline::TrainingSet set = pipeline::WriteTrainingSet(o);
+  const mapping::DatasetResult& result = set.result;
   ReportCompletion(flags.out, result.complete, shard);
 }
 

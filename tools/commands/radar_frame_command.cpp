@@ -8,6 +8,7 @@
 // The sensor stands still at (x, y, height) in the scene frame looking along yaw (degrees from
 // +x toward +y); the points are in the radar frame (x forward, y left, z up).
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <memory>
 #include <optional>
@@ -15,14 +16,13 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Geometry>
-
 #include "mapping/occupancy_grid.h"
 #include "sim/core/error.h"
 #include "sim/core/log.h"
 #include "sim/core/number_text.h"
 #include "sim/recording/pcd_writer.h"
 #include "tools/commands/commands.h"
+#include "tools/commands/shared_flags.h"
 #include "tools/config/config_paths.h"
 #include "tools/config/radar_frame_setup.h"
 
@@ -59,7 +59,7 @@ void AddRadarFrameCommand(CLI::App& app, CommandContext& context) {
   cmd->add_option("--scene", flags->scene, "Scene: floor plan, mesh scene or ROS map YAML")
       ->required();
   cmd->add_option("--pose", flags->pose, "Sensor pose x,y,yaw (m, m, degrees)")->required();
-  cmd->add_option("--radar", flags->radar, "Radar config YAML")->capture_default_str();
+  AddRadarConfigFlag(cmd, &flags->radar);
   cmd->add_option("--height", flags->height, "Sensor height, m")->capture_default_str();
   cmd->add_option("--seed", flags->seed, "Thermal-noise seed")->capture_default_str();
   cmd->add_option("--smoke", flags->smoke,

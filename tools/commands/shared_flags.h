@@ -1,24 +1,26 @@
 #pragma once
 // The flags several commands share, each spelled once here:
 //   --radar, --lidar, --trajectory  the config files of a simulated run (simulate, stress)
-//   --threads N                     how many work at once, N >= 1 (every command that has it)
+//   --threads N                     how many work at once (tools/cli/threads_flag.h)
+//   --min-iou, --min-fscore, --max-chamfer  the evaluation gates (evaluate, stress, suite score)
 
 #include <CLI/CLI.hpp>
 #include <string>
 
-#include "tools/cli/number_checks.h"
+#include "tools/cli/threads_flag.h"
 #include "tools/config/simulation_config.h"
+#include "tools/pipeline/evaluation_gates.h"
 
 namespace millimap::tools {
+
+// --radar or --lidar alone into `path` (the command that simulates one sensor); default shown.
+void AddRadarConfigFlag(CLI::App* command, std::string* path);
+void AddLidarConfigFlag(CLI::App* command, std::string* path);
 
 // --radar, --lidar and --trajectory into `files` (defaults: the bundled configs, shown in --help).
 void AddRunConfigFlags(CLI::App* command, config::SimulationConfigFiles* files);
 
-// --threads into `threads` (its default shown in --help); `what` says what runs at once and
-// whether the output depends on the count.
-template <typename T>
-void AddThreadsFlag(CLI::App* command, T* threads, const std::string& what) {
-  command->add_option("--threads", *threads, what)->check(Above(0))->capture_default_str();
-}
+// --min-iou, --min-fscore and --max-chamfer into `gates`.
+void AddEvaluationGateFlags(CLI::App* command, pipeline::EvaluationGates* gates);
 
 }  // namespace millimap::tools

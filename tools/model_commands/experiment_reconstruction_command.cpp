@@ -1,7 +1,7 @@
 // `millimap experiment reconstruction --out DIR [--quick] [--minutes M] [--work DIR]
 //   [--threads N] [--seed S] [--pairs P] [--floor-duration S] [--real-duration S]
 //   [--no-real-plans]`: milliMap's reconstruction tables in our setting
-// (tools/model_commands/reconstruction_experiment.h). The work folder (default DIR/work)
+// (tools/experiments/reconstruction_experiment.h). The work folder (default DIR/work)
 // keeps buildings, runs, datasets and models, so a rerun skips what is done.
 
 #include <memory>
@@ -10,8 +10,9 @@
 #include "sim/core/error.h"
 #include "tools/cli/command_line.h"
 #include "tools/cli/number_checks.h"
+#include "tools/cli/threads_flag.h"
+#include "tools/experiments/reconstruction_experiment.h"
 #include "tools/model_commands/model_commands.h"
-#include "tools/model_commands/reconstruction_experiment.h"
 
 namespace millimap::tools {
 
@@ -37,16 +38,18 @@ void AddExperimentReconstructionCommand(CLI::App& app, CommandContext& /*context
       ->check(AtLeast(2));
   cmd->add_option("--pairs", flags->pairs, "Training pairs (12000)")->check(AtLeast(1));
   cmd->add_option("--floor-duration", flags->floor_duration,
-                  "Simulated s per generated floor (0: the whole route)")->check(AtLeast(0));
+                  "Simulated s per generated floor (0: the whole route)")
+      ->check(AtLeast(0));
   cmd->add_option("--real-duration", flags->real_duration, "Simulated s per real plan (240)")
       ->check(AtLeast(0));
   cmd->add_flag("--no-real-plans", flags->no_real_plans, "Leave out the two real floor plans");
-  cmd->add_option("--threads", flags->threads, "Threads (default 2)")->check(AtLeast(1));
+  AddThreadsFlag(cmd, &flags->threads, "Threads");
   cmd->add_option("--seed", flags->seed, "Seed of buildings, runs and training (1)")
       ->check(AtLeast(0));
   cmd->callback([flags] {
     const std::string work = flags->work.empty() ? flags->out + "/work" : flags->work;
-    ExperimentPlan plan = flags->quick ? QuickPlan(work, flags->out) : ExperimentPlan{};
+    experiments::ExperimentPlan plan =
+        flags->quick ? experiments::QuickPlan(work, flags->out) : experiments::ExperimentPlan{};
     plan.work = work;
     plan.out = flags->out;
     plan.threads = flags->threads;
@@ -57,7 +60,7 @@ void AddExperimentReconstructionCommand(CLI::App& app, CommandContext& /*context
     if (flags->floor_duration >= 0) plan.floor_duration_s = flags->floor_duration;
     if (flags->real_duration >= 0) plan.real_duration_s = flags->real_duration;
     if (flags->no_real_plans) plan.real_plans = false;
-    RunReconstructionExperiment(plan);
+    experiments::RunReconstructionExperiment(plan);
   });
 }
 

@@ -1,14 +1,15 @@
 // `millimap experiment semantic --out DIR [--quick] [--seed 1] [--threads N]`: milliMap's
-// surface-classification table in our setting, as CSV and Markdown (semantic_experiment.h).
+// surface-classification table in our setting, as CSV and Markdown
+// (tools/experiments/semantic_experiment.h).
 
 #include <cstdio>
 #include <memory>
 #include <string>
 #include <thread>
 
-#include "tools/cli/number_checks.h"
+#include "tools/cli/threads_flag.h"
+#include "tools/experiments/semantic_experiment.h"
 #include "tools/model_commands/model_commands.h"
-#include "tools/model_commands/semantic_experiment.h"
 
 namespace millimap::tools {
 
@@ -18,18 +19,16 @@ void AddExperimentSemanticCommand(CLI::App& app, CommandContext& context) {
       "semantic",
       "Surface classification: every classifier cross-floor and cross-building, confusion, "
       "SOI-width sweep 1..9, out-of-set detection");
-  auto options = std::make_shared<SemanticExperimentOptions>();
+  auto options = std::make_shared<experiments::SemanticExperimentOptions>();
   options->threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   cmd->add_option("--out", options->out, "Output folder (scenes, runs, models, tables)")
       ->required();
   cmd->add_flag("--quick", options->quick, "Small buildings and surveys, quick grids (CI)");
   cmd->add_option("--seed", options->seed, "Seed of the buildings, surveys and training")
       ->capture_default_str();
-  cmd->add_option("--threads", options->threads, "Profiles simulated at once (same output)")
-      ->check(Above(0))
-      ->capture_default_str();
+  AddThreadsFlag(cmd, &options->threads, "Profiles simulated at once (same output)");
   cmd->callback([options, &context] {
-    RunSemanticExperiment(*options);
+    experiments::RunSemanticExperiment(*options);
     std::printf(
         "%s/table.md written (table.csv, width_sweep.csv, confusion_*.csv, "
         "summary.json beside it)\n",

@@ -17,6 +17,7 @@
 #include "sim/core/ros_map_io.h"
 #include "sim/recording/recording_reader.h"
 #include "tools/cli/number_checks.h"
+#include "tools/cli/threads_flag.h"
 #include "tools/config/config_paths.h"
 #include "tools/config/train_config.h"
 #include "tools/model_commands/model_commands.h"
@@ -49,11 +50,10 @@ void AddReconstructCommand(CLI::App& app, CommandContext& /*context*/) {
                   "Observed cover: fraction of a side neighbouring patches share, each cell "
                   "voted on by every patch over it (default 0.5, the training tiles')")
       ->check(Between(0, 0.95));
-  cmd->add_option("--resolution", flags->resolution, "Cell size, m (default 0.1)")
-      ->check(Above(0));
+  cmd->add_option("--resolution", flags->resolution, "Cell size, m (default 0.1)")->check(Above(0));
   cmd->add_option("--radius", flags->radius, "Radar sensing radius, m (default 6)")
       ->check(Above(0));
-  cmd->add_option("--threads", flags->threads, "Inference threads (default 2)")->check(AtLeast(1));
+  AddThreadsFlag(cmd, &flags->threads, "Inference threads");
   AddAllowIncompleteFlag(cmd, &flags->allow_incomplete);
   cmd->callback([flags] {
     const models::ModelSidecar sidecar =

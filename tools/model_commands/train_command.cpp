@@ -24,6 +24,7 @@
 #include "sim/core/error.h"
 #include "sim/core/log.h"
 #include "tools/cli/number_checks.h"
+#include "tools/cli/threads_flag.h"
 #include "tools/config/config_paths.h"
 #include "tools/config/train_config.h"
 #include "tools/model_commands/model_commands.h"
@@ -110,11 +111,12 @@ void RunTrainUpsampler(const TrainFlags& flags, models::TrainRun run) {
   if (run.distributed.rank == 0) {
     const models::EpochMetrics last =
         done.metrics.empty() ? models::EpochMetrics{} : done.metrics.back();
-    MM_LOG_INFO("{}: {} steps in {:.0f} s, validation median Chamfer {:.3f} m, modified "
-                "Hausdorff {:.3f} m at threshold {:.2f}{}",
-                flags.out, done.progress.step, done.progress.elapsed_s, last.val_chamfer_m,
-                last.val_modified_hausdorff_m, done.threshold,
-                done.progress.finished ? "" : " (stopped early; --resume continues)");
+    MM_LOG_INFO(
+        "{}: {} steps in {:.0f} s, validation median Chamfer {:.3f} m, modified "
+        "Hausdorff {:.3f} m at threshold {:.2f}{}",
+        flags.out, done.progress.step, done.progress.elapsed_s, last.val_chamfer_m,
+        last.val_modified_hausdorff_m, done.threshold,
+        done.progress.finished ? "" : " (stopped early; --resume continues)");
   }
 }
 
@@ -139,9 +141,8 @@ void RunTrain(const TrainFlags& flags) {
     run.resume = &resume;
     options = resume.options;
   } else {
-    options = config::LoadTrainConfig(flags.config.empty()
-                                          ? config::BundledConfig("train/default.yaml")
-                                          : flags.config);
+    options = config::LoadTrainConfig(
+        flags.config.empty() ? config::BundledConfig("train/default.yaml") : flags.config);
     if (!flags.target.empty()) options.target = models::ParseTrainTarget(flags.target, "--target");
     if (flags.seed >= 0) options.seed = static_cast<uint64_t>(flags.seed);
     if (!flags.feature_network.empty()) options.loss.feature_network = flags.feature_network;
@@ -179,8 +180,7 @@ void AddTrainCommand(CLI::App& app, CommandContext& /*context*/) {
                   "configs/train/upsampler.yaml)");
   cmd->add_option("--out", flags->out, "Model directory (weights + model.yaml)")->required();
   cmd->add_flag("--resume", flags->resume, "Continue the training in --out from its checkpoint");
-  cmd->add_option("--threads", flags->threads, "Threads of this process (default: the config's)")
-      ->check(AtLeast(1));
+  AddThreadsFlag(cmd, &flags->threads, "Threads of this process (default: the config's)");
   cmd->add_option("--seed", flags->seed, "Seed (default: the config's)")->check(AtLeast(0));
   cmd->add_option("--target", flags->target, "Target: lidar (default) or truth");
   cmd->add_option("--max-steps", flags->max_steps, "Stop after this many steps in all")

@@ -11,6 +11,7 @@
 #include "models/reconstruction/training.h"
 #include "sim/core/log.h"
 #include "tools/cli/number_checks.h"
+#include "tools/cli/threads_flag.h"
 #include "tools/config/config_paths.h"
 #include "tools/config/train_config.h"
 #include "tools/model_commands/model_commands.h"
@@ -29,8 +30,7 @@ void AddTrainFeaturesCommand(CLI::App& app, CommandContext& /*context*/) {
   cmd->add_option("--data", flags->data, "Training set (millimap dataset)")->required();
   cmd->add_option("--out", flags->out, "Model directory (features.pt + model.yaml)")->required();
   cmd->add_option("--config", flags->config, "Config (default: configs/train/features.yaml)");
-  cmd->add_option("--threads", flags->threads, "Threads (default: the config's)")
-      ->check(AtLeast(1));
+  AddThreadsFlag(cmd, &flags->threads, "Threads (default: the config's)");
   cmd->add_option("--max-steps", flags->max_steps, "Stop after this many steps")->check(AtLeast(0));
   cmd->callback([flags] {
     models::FeatureTrainOptions options = config::LoadFeatureTrainConfig(

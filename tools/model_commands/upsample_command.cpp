@@ -20,7 +20,7 @@
 #include "sim/core/image_io.h"
 #include "sim/core/log.h"
 #include "sim/core/progress.h"
-#include "tools/cli/number_checks.h"
+#include "tools/cli/threads_flag.h"
 #include "tools/config/train_config.h"
 #include "tools/model_commands/model_commands.h"
 
@@ -64,15 +64,14 @@ void RunUpsample(const UpsampleFlags& flags) {
     for (size_t k = h; k < images[s].size(); ++k) {
       const std::vector<cv::Mat> frames(images[s].begin() + (k - h), images[s].begin() + k + 1);
       const long index = sequences[s].first_index + long(k);
-      WriteImage(flags.out + "/" +
-                     mapping::RadarhdFileName('L', sequences[s].trajectory, index),
+      WriteImage(flags.out + "/" + mapping::RadarhdFileName('L', sequences[s].trajectory, index),
                  model.Upsample(frames));
       progress.Advance();
     }
   }
   progress.Finish();
-  MM_LOG_INFO("{}: {} lidar-like images from {} trajectories into {} (threshold {})",
-              flags.radar, outputs, sequences.size(), flags.out, sidecar.threshold);
+  MM_LOG_INFO("{}: {} lidar-like images from {} trajectories into {} (threshold {})", flags.radar,
+              outputs, sequences.size(), flags.out, sidecar.threshold);
 }
 
 }  // namespace
@@ -84,11 +83,9 @@ void AddUpsampleCommand(CLI::App& app, CommandContext& /*context*/) {
   cmd->add_option("--model", flags->model,
                   "Upsampler model directory (default: the shipped one, "
                   "models/pretrained/upsampler)");
-  cmd->add_option("--radar", flags->radar, "Folder of R_<traj>_<i>.png radar images")
-      ->required();
+  cmd->add_option("--radar", flags->radar, "Folder of R_<traj>_<i>.png radar images")->required();
   cmd->add_option("--out", flags->out, "Folder for the L_<traj>_<i>.png images")->required();
-  cmd->add_option("--threads", flags->threads, "Inference threads (default 1)")
-      ->check(AtLeast(1));
+  AddThreadsFlag(cmd, &flags->threads, "Inference threads");
   cmd->callback([flags] { RunUpsample(*flags); });
 }
 

@@ -1,0 +1,53 @@
+// The line plots of the reports (tools/figures/line_plot.h): the CDF's steps and the image drawn.
+
+#include "tools/figures/line_plot.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace millimap::figures {
+namespace {
+
+TEST(CdfSeries, StepsUpByOneNthAtEachSortedValue) {
+  const PlotSeries s = CdfSeries("error", {3, 1, 2, 2});
+  EXPECT_EQ(s.label, "error");
+  EXPECT_FALSE(s.markers);
+  // Before and after each step: (1, 0) (1, 1/4) (2, 1/4) (2, 2/4) (2, 2/4) (2, 3/4) (3, 3/4) (3,
+  // 1).
+  const std::vector<double> x{1, 1, 2, 2, 2, 2, 3, 3};
+  const std::vector<double> y{0, 0.25, 0.25, 0.5, 0.5, 0.75, 0.75, 1};
+  EXPECT_EQ(s.x, x);
+  EXPECT_EQ(s.y, y);
+  EXPECT_TRUE(CdfSeries("none", {}).x.empty());
+}
+
+// The image has the asked size and draws each series in its own colour: the first two of the
+// Okabe-Ito palette (BGR 178,114,0 and 0,94,213), exact in the legend's keys; no third series, no
+// third colour.
+TEST(DrawLinePlot, DrawsEachSeriesInItsOwnColour) {
+  LinePlot plot;
+  plot.title = "t";
+  PlotSeries rising{"rising", {0, 1, 2}, {0, 1, 2}};
+  PlotSeries falling{"falling", {0, 1, 2}, {2, std::numeric_limits<double>::quiet_NaN(), 0}};
+  plot.series = {rising, falling};
+  const cv::Mat image = DrawLinePlot(plot, 300, 200);
+  ASSERT_EQ(image.cols, 300);
+  ASSERT_EQ(image.rows, 200);
+  ASSERT_EQ(image.type(), CV_8UC3);
+  const auto count = [&image](const cv::Vec3b& colour) {
+    int n = 0;
+    for (int r = 0; r < image.rows; ++r) {
+      for (int c = 0; c < image.cols; ++c) n += image.at<cv::Vec3b>(r, c) == colour;
+    }
+    return n;
+  };
+  EXPECT_GT(count({178, 114, 0}), 20);
+  EXPECT_GT(count({0, 94, 213}), 20);
+  EXPECT_EQ(count({115, 158, 0}), 0) << "the third colour is for a third series";
+}
+
+}  // namespace
+}  // namespace millimap::figures

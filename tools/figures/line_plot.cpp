@@ -1,0 +1,115 @@
+#include "tools/figures/line_plot.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <opencv2/imgproc.hpp>
+
+namespace millimap::figures {
+namespace {
+
+// Colour-blind-safe series colours (Okabe and Ito, "Color Universal Design", 2008), BGR.
+const cv::Scalar kColours[] = {{178, 114, 0},  {0, 94, 213},   {115, 158, 0}, {167, 121, 204},
+                               {233, 180, 86}, {66, 228, 240}, {0, 0, 0}};
+constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
+
+std::string TickText(double v) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.3g", v);
+  return text;
+}
+
+void Range(const LinePlot& plot, bool x_axis, double* lo, double* hi) {
+  *lo = x_axis ? plot.x_lo : plot.y_lo;
+  *hi = x_axis ? plot.x_hi : plot.y_hi;
+  if (*lo < *hi) return;
+  *lo = 1e300;
+  *hi = -1e300;
+  for (const PlotSeries& s : plot.series) {
+    for (const double v : x_axis ? s.x : s.y) {
+      if (!std::isfinite(v)) continue;
+      *lo = std::min(*lo, v);
+      *hi = std::max(*hi, v);
+    }
+  }
+  if (*lo > *hi) *lo = 0, *hi = 1;
+  if (*hi - *lo < 1e-12) *lo -= 0.5, *hi += 0.5;
+}
+
+}  // namespace
+
+cv::Mat DrawLinePlot(const LinePlot& plot, int width, int height) {
+  cv::Mat image(height, width, CV_8UC3, cv::Scalar(255, 255, 255));
+  const int left = 70, right = 20, top = 56, bottom = 60;
+  const cv::Rect area(left, top, width - left - right, height - top - bottom);
+  double x_lo, x_hi, y_lo, y_hi;
+  Range(plot, true, &x_lo, &x_hi);
+  Range(plot, false, &y_lo, &y_hi);
+  const auto to_pixel = [&](double x, double y) {
+    return cv::Point(
+        area.x + static_cast<int>(std::lround((x - x_lo) / (x_hi - x_lo) * area.width)),
+        area.y + area.height -
+            static_cast<int>(std::lround((y - y_lo) / (y_hi - y_lo) * area.height)));
+  };
+  const cv::Scalar grey(200, 200, 200), black(0, 0, 0);
+  // Ticks and grid lines.
+  std::vector<std::pair<double, std::string>> x_ticks = plot.x_ticks;
+  if (x_ticks.empty()) {
+    for (int i = 0; i <= 4; ++i) {
+      const double v = x_lo + (x_hi - x_lo) * i / 4;
+      x_ticks.emplace_back(v, TickText(v));
+    }
+  }
+  for (const auto& [v, text] : x_ticks) {
+    const cv::Point p = to_pixel(v, y_lo);
+    cv::line(image, p, cv::Point(p.x, area.y), grey, 1);
+    cv::putText(image, text, cv::Point(p.x - 12, p.y + 18), kFont, 0.45, black, 1, cv::LINE_AA);
+  }
+  for (int i = 0; i <= 4; ++i) {
+    const double v = y_lo + (y_hi - y_lo) * i / 4;
+    const cv::Point p = to_pixel(x_lo, v);
+    cv::line(image, p, cv::Point(area.x + area.width, p.y), grey, 1);
+    cv::putText(image, TickText(v), cv::Point(8, p.y + 5), kFont, 0.45, black, 1, cv::LINE_AA);
+  }
+  cv::rectangle(image, area, black, 1);
+  cv::putText(image, plot.title, cv::Point(left, 22), kFont, 0.6, black, 1, cv::LINE_AA);
+  cv::putText(image, plot.x_label, cv::Point(area.x + area.width / 2 - 60, height - 15), kFont, 0.5,
+              black, 1, cv::LINE_AA);
+  cv::putText(image, plot.y_label, cv::Point(8, top - 12), kFont, 0.45, black, 1, cv::LINE_AA);
+  // Series, clipped to the plot area, and the legend.
+  cv::Mat canvas = image(area);
+  for (size_t k = 0; k < plot.series.size(); ++k) {
+    const PlotSeries& s = plot.series[k];
+    const cv::Scalar colour = kColours[k % (sizeof(kColours) / sizeof(kColours[0]))];
+    std::vector<cv::Point> points;
+    for (size_t i = 0; i < std::min(s.x.size(), s.y.size()); ++i) {
+      if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
+      points.push_back(to_pixel(s.x[i], s.y[i]) - area.tl());
+    }
+    if (points.size() > 1) cv::polylines(canvas, points, false, colour, 2, cv::LINE_AA);
+    if (s.markers) {
+      for (const cv::Point& p : points) cv::circle(canvas, p, 4, colour, cv::FILLED, cv::LINE_AA);
+    }
+    const cv::Point key(area.x + area.width - 170, area.y + 18 + 20 * static_cast<int>(k));
+    cv::line(image, key, key + cv::Point(24, 0), colour, 3);
+    cv::putText(image, s.label, key + cv::Point(30, 5), kFont, 0.45, black, 1, cv::LINE_AA);
+  }
+  return image;
+}
+
+PlotSeries CdfSeries(const std::string& label, std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  PlotSeries s;
+  s.label = label;
+  s.markers = false;
+  const double n = static_cast<double>(values.size());
+  for (size_t i = 0; i < values.size(); ++i) {
+    s.x.push_back(values[i]);
+    s.y.push_back(static_cast<double>(i) / n);
+    s.x.push_back(values[i]);
+    s.y.push_back(static_cast<double>(i + 1) / n);
+  }
+  return s;
+}
+
+}  // namespace millimap::figures

@@ -1,0 +1,34 @@
+#pragma once
+// Line plots as PNG images for the reports of `localize` (error CDFs) and `stress` (scores
+// against visibility), drawn with OpenCV's imgproc primitives and written with
+// sim/core/image_io.h: axes with ticks and labels, one coloured polyline per series, a legend.
+
+#include <opencv2/core.hpp>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace millimap::figures {
+
+struct PlotSeries {
+  std::string label;
+  std::vector<double> x, y;  // same length; non-finite points are skipped
+  bool markers = true;       // a dot at every point
+};
+
+struct LinePlot {
+  std::string title, x_label, y_label;
+  std::vector<PlotSeries> series;
+  // Axis ranges; when lo >= hi the range is the data's.
+  double x_lo = 0, x_hi = 0, y_lo = 0, y_hi = 0;
+  // Tick positions with their labels on x (e.g. categories); empty: five evenly spaced.
+  std::vector<std::pair<double, std::string>> x_ticks;
+};
+
+// A BGR image of `plot`, width x height pixels.
+cv::Mat DrawLinePlot(const LinePlot& plot, int width = 640, int height = 420);
+
+// The empirical CDF of `values` as a step series: (v_(i), i / n) before and after each step.
+PlotSeries CdfSeries(const std::string& label, std::vector<double> values);
+
+}  // namespace millimap::figures
