@@ -128,12 +128,16 @@ void ConfigNode::RequireSequence() const {
 }
 
 void ConfigNode::RejectUnknownKeys(std::initializer_list<const char*> known) const {
+  RejectUnknownKeys(std::vector<std::string>(known.begin(), known.end()));
+}
+
+void ConfigNode::RejectUnknownKeys(const std::vector<std::string>& known) const {
   for (const std::string& key : Keys()) {
     bool found = false;
-    for (const char* k : known) found = found || key == k;
+    for (const std::string& k : known) found = found || key == k;
     if (!found) {
       std::string list;
-      for (const char* k : known) list += (list.empty() ? "" : ", ") + std::string(k);
+      for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
       (*this)[key].Fail("unknown key; expected one of: " + list);
     }
   }

@@ -56,6 +56,7 @@ class ConfigNode {
   void RequireSequence() const;
   // An error for any key of this map that is not in `known` (catches typos).
   void RejectUnknownKeys(std::initializer_list<const char*> known) const;
+  void RejectUnknownKeys(const std::vector<std::string>& known) const;
 
   // Throws InputError("<file>:<line>: key '<path>': <what>").
   [[noreturn]] void Fail(const std::string& what) const;
