@@ -41,14 +41,30 @@ GeometricGhostOptions GhostOptions(const RadarSimulatorOptions& options) {
 
 }  // namespace
 
+const FieldTable<RadarSimulatorOptions>& RadarSimulatorFields() {
+  using O = RadarSimulatorOptions;
+  static const FieldTable<RadarSimulatorOptions> table = Join<O>({
+      Inline("", &O::tracer, PathTracerFields()),
+      // ghost_distance_m and opaque_below_db: GeometricGhostOptions::IsValid checks them.
+      {Field("ghost_distance_m", &O::ghost_distance_m, AnyValue(),
+             "m, geometric ghost label: a point farther than this from every vertical surface is "
+             "a ghost"),
+       Field("opaque_below_db", &O::opaque_below_db, AnyValue(),
+             "dB, geometric ghost label: a surface passing less than this one way (normal "
+             "incidence) blocks the line of sight"),
+       Field("min_path_snr_db", &O::min_path_snr_db, Finite(),
+             "dB: returns weaker than this in a range-Doppler cell (at boresight) are dropped"),
+       Field("layered_spectra", &O::layered_spectra, AnyValue(),
+             "paths off layered walls take their reflection across the chirp band (internal "
+             "echoes), not only at the carrier")},
+  });
+  return table;
+}
+
 bool RadarSimulatorOptions::IsValid(std::string* error) const {
   if (!tracer.IsValid(error)) return false;
   if (!GhostOptions(*this).IsValid(error)) return false;
-  if (!std::isfinite(min_path_snr_db)) {
-    if (error != nullptr) *error = "min_path_snr_db: expected a finite number of dB";
-    return false;
-  }
-  return true;
+  return CheckFields(RadarSimulatorFields(), *this, error);
 }
 
 RadarSimulator::RadarSimulator(const EmbreeScene& scene, const ConstructionLibrary& library,

@@ -50,6 +50,10 @@ struct RadarSimulatorOptions {
   bool IsValid(std::string* error) const;
 };
 
+// The keys of the radar YAML's simulation: section (configs/radar/awr1443.yaml), one flat map:
+// PathTracerFields() and the simulator's own, with their rules and comments.
+const FieldTable<RadarSimulatorOptions>& RadarSimulatorFields();
+
 // CPU seconds spent in each stage of the frames simulated so far (the benchmark's split).
 struct RadarTiming {
   double tracing_s = 0;    // path tracing, Embree queries included

@@ -8,13 +8,10 @@
 
 #include "sim/core/error.h"
 #include "sim/radar/config/antenna_pattern.h"
+#include "sim/radar/config/radar_config_fields.h"
 
 namespace millimap {
 namespace {
-
-// AWR1443 datasheet: complex ADC output up to 12.5 Msps (IF bandwidth 15 MHz); we reject rates
-// above it.
-constexpr double kMaxSampleRateKsps = 12500.0;
 
 int NextPowerOfTwo(int n) {
   int p = 1;
@@ -22,21 +19,16 @@ int NextPowerOfTwo(int n) {
   return p;
 }
 
-bool IsPowerOfTwo(int n) { return n > 0 && (n & (n - 1)) == 0; }
-
 bool Fail(std::string* error, const std::string& key, const std::string& what) {
   if (error != nullptr) *error = key + ": " + what;
   return false;
 }
 
+// The rules of each key are in CfarConfigFields(); the mode's range and os_rank against the
+// window remain.
 bool CheckCfar(const CfarConfig& c, const std::string& key, std::string* error) {
   const int mode = static_cast<int>(c.mode);
   if (mode < 0 || mode > 3) return Fail(error, key + ".mode", "unknown CFAR mode");
-  if (c.window < 1) return Fail(error, key + ".window", "must be at least 1 cell");
-  if (c.guard < 0) return Fail(error, key + ".guard", "must be >= 0");
-  if (c.noise_divide_shift < 0 || c.noise_divide_shift > 16) {
-    return Fail(error, key + ".noise_divide_shift", "must be in [0, 16]");
-  }
   if (c.mode == CfarMode::kOs && (c.os_rank < 1 || c.os_rank > 2 * c.window)) {
     return Fail(error, key + ".os_rank", "must be in [1, 2 * window]");
   }
@@ -135,29 +127,11 @@ double RadarConfig::ElementGain(const Eigen::Vector3d& u) const {
   return AntennaPattern(antenna).Gain(u);
 }
 
+// The rules of each key are in the field table (radar_config_fields.cpp); what follows checks
+// keys against each other.
 bool RadarConfig::IsValid(std::string* error) const {
+  if (!CheckFields(RadarConfigFields(), *this, error)) return false;
   const ChirpProfile& p = profile;
-  if (!(p.start_frequency_ghz >= 76.0 && p.start_frequency_ghz < 81.0)) {
-    return Fail(error, "profile.start_frequency_ghz", "must be in [76, 81) GHz");
-  }
-  if (!(p.slope_mhz_per_us > 0)) return Fail(error, "profile.slope_mhz_per_us", "must be > 0");
-  if (!(p.idle_time_us >= 0)) return Fail(error, "profile.idle_time_us", "must be >= 0");
-  if (!(p.adc_start_time_us >= 0)) return Fail(error, "profile.adc_start_time_us", "must be >= 0");
-  if (!(p.ramp_end_time_us > 0)) return Fail(error, "profile.ramp_end_time_us", "must be > 0");
-  if (!(p.sample_rate_ksps > 0 && p.sample_rate_ksps <= kMaxSampleRateKsps)) {
-    return Fail(error, "profile.sample_rate_ksps", "must be in (0, 12500] ksps (AWR1443 ADC)");
-  }
-  if (!(p.hpf1_corner_khz > 0)) return Fail(error, "profile.hpf1_corner_khz", "must be > 0 kHz");
-  if (!(p.hpf2_corner_khz > 0)) return Fail(error, "profile.hpf2_corner_khz", "must be > 0 kHz");
-  if (!(if_chain.passband_fraction > 0 && if_chain.passband_fraction <= 1)) {
-    return Fail(error, "if_chain.passband_fraction", "must be in (0, 1]");
-  }
-  if (!(if_chain.alias_rejection_db >= 0)) {
-    return Fail(error, "if_chain.alias_rejection_db", "must be >= 0 dB");
-  }
-  if (p.adc_samples < 16 || p.adc_samples > 1024) {
-    return Fail(error, "profile.adc_samples", "must be in [16, 1024]");
-  }
   const double adc_end_us = p.adc_start_time_us + p.adc_samples / (p.sample_rate_ksps * 1e-3);
   if (adc_end_us > p.ramp_end_time_us) {
     std::ostringstream s;
@@ -168,8 +142,6 @@ bool RadarConfig::IsValid(std::string* error) const {
   if (p.start_frequency_ghz * 1e9 + SlopeHzPerS() * p.ramp_end_time_us * 1e-6 > 81e9 + 1) {
     return Fail(error, "profile.slope_mhz_per_us", "the ramp leaves the 76-81 GHz band");
   }
-  if (frame.loops < 1 || frame.loops > 255)
-    return Fail(error, "frame.loops", "must be in [1, 255]");
   if (frame.tx_order.empty() || frame.tx_order.size() > 3) {
     return Fail(error, "frame.tx_order", "must list 1 to 3 TX indices");
   }
@@ -184,29 +156,22 @@ bool RadarConfig::IsValid(std::string* error) const {
   if (frame.period_ms * 1e-3 < frame.loops * NumTx() * ChirpTime()) {
     return Fail(error, "frame.period_ms", "shorter than the chirps of one frame");
   }
-  if (channels.rx_mask <= 0 || channels.rx_mask > 0xF) {
-    return Fail(error, "channels.rx_mask", "must enable 1 to 4 RX (bits 0..3)");
-  }
-  if (channels.tx_mask <= 0 || channels.tx_mask > 0x7) {
-    return Fail(error, "channels.tx_mask", "must enable 1 to 3 TX (bits 0..2)");
-  }
   if (!CheckCfar(cfar_range, "cfar_range", error)) return false;
   if (!CheckCfar(cfar_doppler, "cfar_doppler", error)) return false;
   const double half_board = 0.5 * antenna.board_size_m / (0.5 * Wavelength());
-  for (const auto* list :
-       {&antenna.tx_positions_half_wavelengths, &antenna.rx_positions_half_wavelengths}) {
-    const bool tx = list == &antenna.tx_positions_half_wavelengths;
+  for (const auto& [key, list] :
+       {std::pair<const char*, const std::vector<Eigen::Vector3d>*>{
+            "antenna.tx_positions_half_wavelengths", &antenna.tx_positions_half_wavelengths},
+        {"antenna.rx_positions_half_wavelengths", &antenna.rx_positions_half_wavelengths}}) {
     for (size_t i = 0; i < list->size(); ++i) {
       if ((*list)[i].cwiseAbs().maxCoeff() > half_board) {
-        return Fail(
-            error,
-            std::string("antenna.") + (tx ? "tx" : "rx") + "_positions[" + std::to_string(i) + "]",
-            "outside the board (antenna.board_size_m square around RX0)");
+        return Fail(error, key + ("[" + std::to_string(i) + "]"),
+                    "outside the board (antenna.board_size_m square around RX0)");
       }
     }
   }
   if (antenna.rx_positions_half_wavelengths.size() != 4) {
-    return Fail(error, "antenna.rx_positions", "must list 4 RX antennas");
+    return Fail(error, "antenna.rx_positions_half_wavelengths", "must list 4 RX antennas");
   }
   for (const auto& [key, list, count] :
        {std::tuple<const char*, const std::vector<double>*, size_t>{
@@ -217,25 +182,7 @@ bool RadarConfig::IsValid(std::string* error) const {
     if (!list->empty() && list->size() != count) {
       return Fail(error, key, "must list " + std::to_string(count) + " values, or none");
     }
-    for (double v : *list) {
-      if (!(std::abs(v) <= 360)) return Fail(error, key, "values must be within +-360");
-    }
   }
-  for (const auto& [key, angle] :
-       {std::pair<const char*, double>{"antenna.azimuth_half_power_deg",
-                                       antenna.azimuth_half_power_deg},
-        {"antenna.elevation_half_power_deg", antenna.elevation_half_power_deg}}) {
-    if (!(angle > 0 && angle < 90)) return Fail(error, key, "must be in (0, 90) deg");
-  }
-  if (!(link.temperature_k > 0)) return Fail(error, "link.temperature_k", "must be > 0");
-  if (!(link.noise_figure_db >= 0)) return Fail(error, "link.noise_figure_db", "must be >= 0");
-  if (!IsPowerOfTwo(processing.angle_fft_size) || processing.angle_fft_size < 8) {
-    return Fail(error, "processing.angle_fft_size", "must be a power of two >= 8");
-  }
-  if (!(processing.multi_peak_fraction > 0 && processing.multi_peak_fraction <= 1)) {
-    return Fail(error, "processing.multi_peak_fraction", "must be in (0, 1]");
-  }
-  if (!(sensing_radius_m > 0)) return Fail(error, "sensing_radius_m", "must be > 0");
   const RangeAzimuthImageConfig& image = range_azimuth_image;
   if (image.enabled) {
     if (image.azimuth_tx.empty()) {
@@ -249,9 +196,6 @@ bool RadarConfig::IsValid(std::string* error) const {
     }
     if (image.loop < 0 || image.loop >= frame.loops) {
       return Fail(error, "range_azimuth_image.loop", "must be in [0, frame.loops)");
-    }
-    if (!(image.magnitude_threshold > 0 && image.magnitude_threshold < 1)) {
-      return Fail(error, "range_azimuth_image.magnitude_threshold", "must be in (0, 1)");
     }
     if (image.skipped_bins < 0 || image.skipped_bins >= RangeFftSize()) {
       return Fail(error, "range_azimuth_image.skipped_bins", "must be in [0, range FFT size)");

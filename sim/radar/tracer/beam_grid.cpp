@@ -4,17 +4,21 @@
 
 namespace millimap {
 
-bool BeamGridOptions::IsValid(std::string* error) const {
-  auto fail = [error](const char* what) {
-    if (error != nullptr) *error = what;
-    return false;
+const FieldTable<BeamGridOptions>& BeamGridFields() {
+  using B = BeamGridOptions;
+  static const FieldTable<BeamGridOptions> table = {
+      Field("spacing_deg", &B::spacing_deg, Within("(]", 0, 10),
+            "launch-ray spacing in azimuth and elevation, deg; also the reception-sphere angle"),
+      Field("azimuth_span_deg", &B::azimuth_span_deg, Within("(]", 0, 360),
+            "launched sector, deg, wider than the +-60 deg 3 dB field of view (sidelobes)"),
+      Field("elevation_span_deg", &B::elevation_span_deg, Within("()", 0, 180),
+            "launched sector in elevation, deg (3 dB: about +-29 deg)"),
   };
-  if (!(spacing_deg > 0 && spacing_deg <= 10)) return fail("spacing_deg: expected in (0, 10]");
-  if (!(azimuth_span_deg > 0 && azimuth_span_deg <= 360))
-    return fail("azimuth_span_deg: expected in (0, 360]");
-  if (!(elevation_span_deg > 0 && elevation_span_deg < 180))
-    return fail("elevation_span_deg: expected in (0, 180)");
-  return true;
+  return table;
+}
+
+bool BeamGridOptions::IsValid(std::string* error) const {
+  return CheckFields(BeamGridFields(), *this, error);
 }
 
 std::vector<BeamRay> MakeBeamGrid(const BeamGridOptions& options) {

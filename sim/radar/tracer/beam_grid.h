@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/core/field_table.h"
+
 namespace millimap {
 
 struct BeamGridOptions {
@@ -15,8 +17,12 @@ struct BeamGridOptions {
   double azimuth_span_deg = 150.0;   // deg, total, centred on boresight (AWR1443 3 dB: ~ +-60)
   double elevation_span_deg = 80.0;  // deg, total, centred on boresight (3 dB: ~ +-29)
 
-  bool IsValid(std::string* error) const;
+  bool IsValid(std::string* error) const;  // the rules of BeamGridFields()
 };
+
+// Its keys, rules and comments (sim/core/field_table.h); the radar YAML's simulation: section
+// has them with a "beam_" prefix (PathTracerFields()).
+const FieldTable<BeamGridOptions>& BeamGridFields();
 
 struct BeamRay {
   Eigen::Vector3d direction;  // unit, sensor frame (x boresight, y left, z up)

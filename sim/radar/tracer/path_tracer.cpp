@@ -436,18 +436,36 @@ class FrameTrace {
 
 }  // namespace
 
+const FieldTable<PathTracerOptions>& PathTracerFields() {
+  using P = PathTracerOptions;
+  static const FieldTable<PathTracerOptions> table = Join<P>({
+      {Field("max_bounces", &P::max_bounces, Within("[]", 1, 8),
+             "reflections a path may have (issue default: 3)"),
+       Field("max_interactions", &P::max_interactions, AnyValue(),
+             "reflections plus transmissions through thin constructions per path")},
+      Inline("beam_", &P::beam, BeamGridFields()),
+      {Field("max_range_m", &P::max_range_m, Above(0),
+             "m per segment, beyond the 9 m unambiguous range"),
+       Field("min_relative_power", &P::min_relative_power, Within("()", 0, 1),
+             "a branch whose power fraction falls below this is dropped"),
+       Field("polarization_deg", &P::polarization_deg, AnyValue(),
+             "E-field angle from the sensor's y axis toward z (90: vertical)"),
+       Field("specular", &P::specular, AnyValue(), "coherent specular returns (reception sphere)"),
+       Field("diffuse", &P::diffuse, AnyValue(), "next-event diffuse returns (directive lobe)"),
+       Field("transmission", &P::transmission, AnyValue(), "rays through thin constructions"),
+       Field("diffuse_lobe_alpha", &P::diffuse_lobe_alpha, AtLeast(0),
+             "directive lobe exponent (Degli-Esposti et al. 2007 fit 3 to 4 for walls)")},
+  });
+  return table;
+}
+
 bool PathTracerOptions::IsValid(std::string* error) const {
   auto fail = [error](const char* what) {
     if (error != nullptr) *error = what;
     return false;
   };
-  if (!beam.IsValid(error)) return false;
-  if (max_bounces < 1 || max_bounces > 8) return fail("max_bounces: expected 1 to 8");
+  if (!CheckFields(PathTracerFields(), *this, error)) return false;
   if (max_interactions < max_bounces) return fail("max_interactions: expected >= max_bounces");
-  if (!(max_range_m > 0)) return fail("max_range_m: expected > 0");
-  if (!(min_relative_power > 0 && min_relative_power < 1))
-    return fail("min_relative_power: expected in (0, 1)");
-  if (!(diffuse_lobe_alpha >= 0)) return fail("diffuse_lobe_alpha: expected >= 0");
   if (!(min_return_gain2 >= 0)) return fail("min_return_gain2: expected >= 0");
   if (!(passband_length_m >= 0)) return fail("passband_length_m: expected >= 0");
   if (!(stopband_gain2 > 0 && stopband_gain2 <= 1))

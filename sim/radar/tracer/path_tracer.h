@@ -61,8 +61,15 @@ struct PathTracerOptions {
   double passband_length_m = 0;
   double stopband_gain2 = 1;
 
+  // The rules of PathTracerFields(), then max_interactions against max_bounces and the members
+  // RadarSimulator sets.
   bool IsValid(std::string* error) const;
 };
+
+// The keys of the radar YAML's simulation: section that fill PathTracerOptions, with their rules
+// and comments (sim/core/field_table.h), the beam's as "beam_spacing_deg", ...; the members that
+// RadarSimulator sets (min_return_gain2, passband_length_m, stopband_gain2) are not keys.
+const FieldTable<PathTracerOptions>& PathTracerFields();
 
 // The Embree queries of a trace, batch by batch as the tracer issued them: the benchmark replays
 // them through bare EmbreeScene batch calls to weigh the tracer's own logic.

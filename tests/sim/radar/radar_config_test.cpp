@@ -39,7 +39,7 @@ TEST(RadarConfig, InvalidSettingsNameTheKey) {
   EXPECT_EQ(ErrorOf(c), "cfar_range.mode: unknown CFAR mode");
   c = RadarConfig();
   c.antenna.tx_positions_half_wavelengths[1] = {0, -40, 1};  // 15.6 cm off RX0
-  EXPECT_EQ(ErrorOf(c).rfind("antenna.tx_positions[1]:", 0), 0u);
+  EXPECT_EQ(ErrorOf(c).rfind("antenna.tx_positions_half_wavelengths[1]:", 0), 0u);
   c = RadarConfig();
   c.frame.tx_order = {0, 1};  // TX1 is off in tx_mask 0b101
   EXPECT_EQ(ErrorOf(c).rfind("frame.tx_order:", 0), 0u);

@@ -94,9 +94,9 @@ TEST(RadarConfigLoader, SimulationSectionErrorsNameTheKey) {
                 .min_path_snr_db,
             -40);
   EXPECT_EQ(error_of("simulation:\n  max_bounces: 0\n"),
-            "radar.yaml:2: key 'simulation.max_bounces': expected 1 to 8");
+            "radar.yaml:2: key 'simulation.max_bounces': must be in [1, 8]");
   EXPECT_EQ(error_of("simulation:\n  min_path_snr_db: .nan\n"),
-            "radar.yaml:2: key 'simulation.min_path_snr_db': expected a finite number of dB");
+            "radar.yaml:2: key 'simulation.min_path_snr_db': must be a finite number");
   EXPECT_EQ(error_of("simulation:\n  beam_spacing_deg: 0\n")
                 .rfind("radar.yaml:2: key 'simulation.beam_spacing_deg'", 0),
             0u);
@@ -150,7 +150,8 @@ TEST(RadarConfigLoader, ErrorsNameFileLineAndKey) {
       << ErrorOf("frame:\n  loops: 16\nprofile:\n  adc_samples: 256\n");
   EXPECT_EQ(
       ErrorOf("antenna:\n  tx_positions_half_wavelengths: [[0, 0, 0], [0, -90, 1], [0, -4, 0]]\n")
-          .rfind("radar.yaml:2: key 'antenna.tx_positions[1]': outside the board", 0),
+          .rfind("radar.yaml:2: key 'antenna.tx_positions_half_wavelengths[1]': outside the board",
+                 0),
       0u);
 }
 
