@@ -5,29 +5,19 @@
 #include <vector>
 
 #include "sim/core/error.h"
+#include "tools/config/field_table_yaml.h"
 
 namespace millimap::config {
 namespace {
 
+// The values only: SmokeOptions::IsValid checks them (Validate below).
 SmokeDensity ParseDensity(const ConfigNode& node) {
   node.RequireMap();
   node.RejectUnknownKeys({"visibility_m", "soot_density_g_m3", "mass_extinction_m2_per_g"});
   SmokeDensity d;
-  if (node.Has("visibility_m")) {
-    d.visibility_m = node["visibility_m"].As<double>();
-    if (!(*d.visibility_m > 0)) node["visibility_m"].Fail("expected a visibility > 0 m");
-  }
-  if (node.Has("soot_density_g_m3")) {
-    d.soot_density_g_m3 = node["soot_density_g_m3"].As<double>();
-    if (!(*d.soot_density_g_m3 >= 0)) node["soot_density_g_m3"].Fail("expected a density >= 0");
-  }
+  if (node.Has("visibility_m")) d.visibility_m = node["visibility_m"].As<double>();
+  if (node.Has("soot_density_g_m3")) d.soot_density_g_m3 = node["soot_density_g_m3"].As<double>();
   d.mass_extinction_m2_per_g = node.Get("mass_extinction_m2_per_g", d.mass_extinction_m2_per_g);
-  if (!(d.mass_extinction_m2_per_g > 0)) {
-    node["mass_extinction_m2_per_g"].Fail("expected a value > 0 m^2/g");
-  }
-  if (d.visibility_m.has_value() == d.soot_density_g_m3.has_value()) {
-    node.Fail("give exactly one of visibility_m or soot_density_g_m3");
-  }
   return d;
 }
 
@@ -37,11 +27,10 @@ Eigen::Vector3d ParseVector3(const ConfigNode& node) {
   return {v[0], v[1], v[2]};
 }
 
-// Throws InputError naming the file when `options` are invalid (a catch-all behind the checks
-// made while parsing, which carry line numbers).
+// Throws InputError naming the file, line and key when `options` are invalid.
 void Validate(const SmokeOptions& options, const ConfigNode& root) {
   std::string error;
-  if (!options.IsValid(&error)) ThrowInputError(root.file(), error);
+  if (!options.IsValid(&error)) FailAtKey(root, error);
 }
 
 }  // namespace
@@ -62,7 +51,6 @@ SmokeOptions ParseSmokeConfig(const ConfigNode& root) {
     root.RequireKey("boxes");
     const ConfigNode boxes = root["boxes"];
     boxes.RequireSequence();
-    if (boxes.size() == 0) boxes.Fail("expected at least one box");
     for (size_t i = 0; i < boxes.size(); ++i) {
       const ConfigNode b = boxes.At(i);
       b.RequireMap();
@@ -70,7 +58,6 @@ SmokeOptions ParseSmokeConfig(const ConfigNode& root) {
       SmokeBoxOptions box;
       box.center = ParseVector3(b["center"]);
       box.size = ParseVector3(b["size"]);
-      if (!(box.size.array() > 0).all()) b["size"].Fail("expected three edge lengths > 0 m");
       b.RequireKey("density");
       box.density = ParseDensity(b["density"]);
       options.boxes.push_back(box);
@@ -89,11 +76,6 @@ SmokeOptions ParseSmokeConfig(const ConfigNode& root) {
     o.descent_rate_m_per_s = h.Get("descent_rate_m_per_s", o.descent_rate_m_per_s);
     o.min_height_m = h.Get("min_height_m", std::min(o.min_height_m, o.initial_height_m));
     o.transition_m = h.Get("transition_m", o.transition_m);
-    if (!(o.descent_rate_m_per_s >= 0)) h["descent_rate_m_per_s"].Fail("expected a rate >= 0 m/s");
-    if (!(o.min_height_m <= o.initial_height_m)) {
-      h["min_height_m"].Fail("expected <= initial_height_m");
-    }
-    if (!(o.transition_m > 0)) h["transition_m"].Fail("expected a thickness > 0 m");
   } else {
     root["kind"].Fail("expected clear, uniform, boxes or hot_layer, got '" + kind + "'");
   }

@@ -54,6 +54,25 @@ TEST(SmokeConfigTest, ErrorsNameFileLineAndKey) {
   EXPECT_THROW(LoadSmokeConfig(kConfigs + "missing.yaml"), InputError);
 }
 
+// SmokeOptions::IsValid's findings, at the line of the key they name.
+TEST(SmokeConfigTest, ValidationErrorsGetTheLineOfTheirKey) {
+  EXPECT_EQ(ErrorOf("kind: hot_layer\nhot_layer:\n  density: {visibility_m: 2}\n"
+                    "  initial_height_m: 2.6\n  transition_m: 0\n"),
+            "s.yaml:5: key 'hot_layer.transition_m': expected a thickness > 0 m");
+  EXPECT_EQ(ErrorOf("kind: hot_layer\nhot_layer:\n  density: {visibility_m: 2}\n"
+                    "  initial_height_m: 2.6\n  min_height_m: 3\n"),
+            "s.yaml:5: key 'hot_layer.min_height_m': expected <= initial_height_m");
+  EXPECT_EQ(ErrorOf("kind: uniform\ndensity:\n  soot_density_g_m3: -1\n"),
+            "s.yaml:3: key 'density.soot_density_g_m3': expected a density >= 0 g/m^3");
+  EXPECT_EQ(ErrorOf("kind: uniform\n\ndensity: {mass_extinction_m2_per_g: 8.7}\n"),
+            "s.yaml:3: key 'density': give exactly one of visibility_m or soot_density_g_m3");
+  EXPECT_EQ(ErrorOf("kind: boxes\nboxes: []\n"),
+            "s.yaml:2: key 'boxes': expected at least one box");
+  EXPECT_EQ(ErrorOf("kind: boxes\nboxes:\n  - center: [0, 0, 0]\n    size: [1, 1, 1]\n"
+                    "    density:\n      visibility_m: 0\n"),
+            "s.yaml:6: key 'boxes[0].density.visibility_m': expected a visibility > 0 m");
+}
+
 TEST(SmokeConfigTest, BareSpecForms) {
   EXPECT_EQ(ParseSmokeSpec("clear").kind, SmokeOptions::Kind::kClear);
   const SmokeOptions v = ParseSmokeSpec("visibility=2");
