@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 #include <string>
 
+#include "sim/core/field_table.h"
 #include "sim/core/physical_constants.h"
 
 namespace millimap {
@@ -36,6 +37,8 @@ struct LidarConfig {
   // the bundled configs/lidar/vlp16.yaml, so a partial config does not put the lidar on the floor.
   Eigen::Isometry3d mount = Eigen::Isometry3d(Eigen::Translation3d(0.0, 0.0, 0.4));
 
+  // The rules of LidarConfigFields(), then the keys against each other; `error` is
+  // "key '<key>': <what>".
   bool IsValid(std::string* error) const;
   std::string ToString() const;
 
@@ -50,5 +53,9 @@ struct LidarConfig {
   // Normalised threshold power q_th = rho_th / (pi R_th^2), 1/(m^2 sr) (see lidar_beam.h).
   double ReceiverThreshold() const;
 };
+
+// The keys of a lidar config (configs/lidar/vlp16.yaml), with their rules and comments
+// (sim/core/field_table.h); the mount is read by tools/config/mount_config.h.
+const FieldTable<LidarConfig>& LidarConfigFields();
 
 }  // namespace millimap

@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
+#include <vector>
 
 #include "sim/core/error.h"
 
@@ -44,6 +46,41 @@ TEST(LidarConfigTest, ErrorsNameFileLineAndKey) {
   EXPECT_NE(e.find("mount.xyz_m"), std::string::npos) << e;
   e = error_of("overlap_start_m: 2\n");
   EXPECT_NE(e.find("overlap_full_m"), std::string::npos) << e;
+}
+
+TEST(LidarConfigTest, RuleAndCrossKeyErrorsAreExact) {
+  auto error_of = [](const std::string& yaml) {
+    try {
+      ParseLidarConfig(ConfigNode::FromString(yaml, "l.yaml"));
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(error_of("ring_count: 16\nmax_range_m: -5\n"),
+            "l.yaml:2: key 'max_range_m': must be > 0 m");
+  EXPECT_EQ(error_of("ring_count: 16\nthreshold_reflectance: 1.5\n"),
+            "l.yaml:2: key 'threshold_reflectance': must be in (0, 1]");
+  EXPECT_EQ(error_of("sensor: x\noverlap_start_m: 2\n"),
+            "l.yaml:1: key 'overlap_full_m': expected a range > overlap_start_m");
+  EXPECT_EQ(error_of("overlap_full_m: 2\n\nelevation_max_deg: -20\n"),
+            "l.yaml:3: key 'elevation_max_deg': expected >= elevation_min_deg");
+}
+
+// configs/lidar/*.yaml give every key of the table, and no other (but the mount's section).
+TEST(LidarConfigTest, BundledFilesGiveEveryTableKey) {
+  std::vector<std::string> table;
+  for (const FieldEntry<LidarConfig>& e : LidarConfigFields()) table.push_back(e.key);
+  table.push_back("mount");
+  for (const char* name : {"vlp16.yaml", "radarhd.yaml"}) {
+    const ConfigNode root =
+        ConfigNode::LoadFile(std::string(MILLIMAP_SOURCE_DIR) + "/configs/lidar/" + name);
+    std::vector<std::string> keys = root.Keys();
+    std::sort(keys.begin(), keys.end());
+    std::vector<std::string> expected = table;
+    std::sort(expected.begin(), expected.end());
+    EXPECT_EQ(keys, expected) << name;
+  }
 }
 
 }  // namespace
