@@ -29,9 +29,7 @@ bool NearestPose(const std::vector<PoseStamped>& poses, double time, size_t* ind
 Eigen::Vector2d RadarPosition(const RecordingReader& run, size_t index) {
   const PoseStamped* it = &run.truth_poses()[index];
   const Eigen::Quaterniond q(it->qw, it->qx, it->qy, it->qz);
-  const std::vector<double>& e = run.header().radar.extrinsic;
-  const Eigen::Vector3d offset =
-      e.size() >= 3 ? Eigen::Vector3d(e[0], e[1], e[2]) : Eigen::Vector3d::Zero();
+  const Eigen::Vector3d& offset = run.header().radar.extrinsic.translation();
   const Eigen::Vector3d p = Eigen::Vector3d(it->x, it->y, it->z) + q.normalized() * offset;
   return p.head<2>();
 }

@@ -101,17 +101,6 @@ bool InterpolatePose(const std::vector<PoseStamped>& poses, double t, double tol
   return true;
 }
 
-Eigen::Isometry3d ExtrinsicTransform(const std::vector<double>& e, const std::string& where) {
-  RequireInput(e.size() == 7, where, "expected an extrinsic of 7 numbers: x y z qx qy qz qw");
-  for (const double v : e) RequireInput(std::isfinite(v), where, "expected finite numbers");
-  const Eigen::Quaterniond q(e[6], e[3], e[4], e[5]);
-  RequireInput(q.norm() > 1e-9, where, "expected a non-zero quaternion");
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.translation() = Eigen::Vector3d(e[0], e[1], e[2]);
-  t.linear() = q.normalized().toRotationMatrix();
-  return t;
-}
-
 RecordingMap MapRecording(const RecordingReader& reader, const RecordingMapOptions& options,
                           Progress* progress) {
   const std::string& run = reader.directory();
@@ -129,9 +118,7 @@ RecordingMap MapRecording(const RecordingReader& reader, const RecordingMapOptio
                std::string("run has no ") + (options.poses == PoseSource::kTruth
                                                  ? "ground-truth poses (poses_truth.txt)"
                                                  : "odometry poses (poses_odom.txt)"));
-  const Eigen::Isometry3d extrinsic =
-      ExtrinsicTransform(stream.extrinsic, run + "/" + kRecordingHeaderFile + ": streams." + name +
-                                               ".extrinsic");
+  const Eigen::Isometry3d extrinsic = stream.extrinsic.Isometry();
 
   OccupancyGridOptions grid_options;
   grid_options.resolution = options.resolution;

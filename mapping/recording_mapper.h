@@ -74,11 +74,6 @@ struct RecordingMap {
 bool InterpolatePose(const std::vector<PoseStamped>& poses, double t, double tolerance,
                      Eigen::Isometry3d* pose);
 
-// The stream's extrinsic (x y z qx qy qz qw) as a transform sensor -> body. InputError naming
-// `where` when it does not have 7 finite numbers or a zero quaternion.
-Eigen::Isometry3d ExtrinsicTransform(const std::vector<double>& extrinsic,
-                                     const std::string& where);
-
 // Maps the chosen stream of `reader`. Throws InputError naming the recording directory when the
 // stream is absent or has no frames, when the chosen poses are missing, or when no frame falls
 // inside the poses' time span. `progress`, when given, advances once per frame.

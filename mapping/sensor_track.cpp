@@ -31,8 +31,7 @@ std::vector<SensorTrackEntry> SensorTrack(const RecordingReader& run, MapSensor 
   const bool radar = sensor == MapSensor::kRadar;
   const StreamInfo& stream = radar ? run.header().radar : run.header().lidar;
   const std::string where = run.directory() + "/" + kRecordingHeaderFile;
-  const Eigen::Isometry3d extrinsic =
-      ExtrinsicTransform(stream.extrinsic, where + ": streams." + ToString(sensor) + ".extrinsic");
+  const Eigen::Isometry3d extrinsic = stream.extrinsic.Isometry();
   const std::vector<PoseStamped>& stamped =
       poses == PoseSource::kTruth ? run.truth_poses() : run.odom_poses();
   std::vector<SensorTrackEntry> track;

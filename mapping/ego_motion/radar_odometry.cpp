@@ -88,8 +88,7 @@ RadarOdometry EstimateRadarOdometry(const RecordingReader& run,
   RequireInput(HasField(radar, "velocity"), run.directory(),
                "radar ego-motion needs the radar's radial velocity; the radar stream has no "
                "'velocity' field");
-  const Eigen::Isometry3d body_from_sensor =
-      mapping::ExtrinsicTransform(radar.extrinsic, run.directory() + ": radar extrinsic");
+  const Eigen::Isometry3d body_from_sensor = radar.extrinsic.Isometry();
   const Eigen::Matrix2d r_bs = body_from_sensor.linear().topLeftCorner<2, 2>();
   const Eigen::Vector2d lever = body_from_sensor.translation().head<2>();
 
@@ -163,8 +162,7 @@ std::string OdometryError::ToString() const {
 OdometryError CompareWithTruth(const RecordingReader& run, const RadarOdometry& odometry) {
   const std::vector<PoseStamped>& truth = run.truth_poses();
   RequireInput(!truth.empty(), run.directory(), "has no ground-truth poses to compare with");
-  const Eigen::Isometry3d body_from_sensor =
-      mapping::ExtrinsicTransform(run.header().radar.extrinsic, run.directory());
+  const Eigen::Isometry3d body_from_sensor = run.header().radar.extrinsic.Isometry();
   const double inf = std::numeric_limits<double>::infinity();
   auto sensor_pose = [&](double t) {
     Eigen::Isometry3d body;

@@ -143,9 +143,7 @@ LocalizationReport RunLocalizationTrials(const LikelihoodField& field, const Rec
                    " radar frames with both poses; a trial needs " +
                    std::to_string(options.frames));
   AmclOptions amcl = options.amcl;
-  const Eigen::Isometry3d extrinsic = ExtrinsicTransform(
-      run.header().radar.extrinsic, run.directory() + "/recording.yaml: streams.radar.extrinsic");
-  amcl.sensor_in_body = ToPose2(extrinsic);
+  amcl.sensor_in_body = ToPose2(run.header().radar.extrinsic.Isometry());
 
   LocalizationReport report;
   report.radar_frames = frames.size();

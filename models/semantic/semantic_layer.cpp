@@ -56,8 +56,9 @@ std::vector<SemanticSurface> ClassifyStops(const SurfaceModel& model, const SoiD
   return out;
 }
 
-void PlaceSurfaces(const std::vector<PoseStamped>& poses, const Eigen::Isometry3d& body_T_sensor,
+void PlaceSurfaces(const std::vector<PoseStamped>& poses, const SensorExtrinsic& extrinsic,
                    std::vector<SemanticSurface>* surfaces) {
+  const Eigen::Isometry3d body_T_sensor = extrinsic.Isometry();
   for (SemanticSurface& s : *surfaces) {
     Eigen::Isometry3d world_T_body;
     s.placed = mapping::InterpolatePose(poses, 0.5 * (s.t_begin + s.t_end), 0.05, &world_T_body);

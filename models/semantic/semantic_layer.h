@@ -21,6 +21,7 @@
 #include "models/semantic/surface_model.h"
 #include "sim/core/ros_map.h"
 #include "sim/recording/recording.h"
+#include "sim/recording/sensor_extrinsic.h"
 
 namespace millimap::models {
 
@@ -42,7 +43,7 @@ struct SemanticSurface {
 std::vector<SemanticSurface> ClassifyStops(const SurfaceModel& model, const SoiDataset& data);
 
 // Places each surface from the body poses and the radar's extrinsic (sensor in body).
-void PlaceSurfaces(const std::vector<PoseStamped>& poses, const Eigen::Isometry3d& body_T_sensor,
+void PlaceSurfaces(const std::vector<PoseStamped>& poses, const SensorExtrinsic& extrinsic,
                    std::vector<SemanticSurface>* surfaces);
 
 // The map's picture (BGR, one pixel per cell times `scale`) with every placed surface as a

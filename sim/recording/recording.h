@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "sim/core/semantic_class.h"
+#include "sim/recording/sensor_extrinsic.h"
 
 namespace millimap {
 
@@ -131,11 +132,11 @@ const std::vector<FieldSpec>& RadarImageFields();  // intensity (uint8, PNG pixe
 
 // Description of one sensor stream in the header.
 struct StreamInfo {
-  bool present = false;                                // the stream is recorded
-  std::string sensor;                                  // e.g. "TI AWR1443", "Velodyne VLP-16"
-  std::string config;                                  // path of the sensor config used, or empty
-  double rate_hz = 0;                                  // nominal frame rate, Hz
-  std::vector<double> extrinsic{0, 0, 0, 0, 0, 0, 1};  // sensor pose in the body: x y z qx qy qz qw
+  bool present = false;           // the stream is recorded
+  std::string sensor;             // e.g. "TI AWR1443", "Velodyne VLP-16"
+  std::string config;             // path of the sensor config used, or empty
+  double rate_hz = 0;             // nominal frame rate, Hz
+  SensorExtrinsic extrinsic;      // the sensor's pose in the body (identity by default)
   std::string unit;               // profiles only: unit of a bin value, e.g. "dB"
   double bin_size_m = 0;          // profiles only: range per bin, m
   int rows = 0, columns = 0;      // radar_images only: the size of every image

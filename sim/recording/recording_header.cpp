@@ -38,8 +38,9 @@ void WriteStream(std::ostringstream& y, const char* name, const char* directory,
   y << "    sensor: " << Quote(s.sensor) << "\n";
   y << "    config: " << Quote(s.config) << "\n";
   y << "    extrinsic: [";
-  for (size_t i = 0; i < s.extrinsic.size(); ++i) {
-    y << (i ? ", " : "") << FormatNumber(s.extrinsic[i]);
+  const std::vector<double> extrinsic = s.extrinsic.Numbers();
+  for (size_t i = 0; i < extrinsic.size(); ++i) {
+    y << (i ? ", " : "") << FormatNumber(extrinsic[i]);
   }
   y << "]\n";
   y << "    unit: " << Quote(s.unit) << "\n";
@@ -72,8 +73,11 @@ StreamInfo ParseStream(const ConfigNode& node, const char* directory, bool image
   s.rate_hz = node.Get<double>("rate_hz", 0);
   s.sensor = node.Get<std::string>("sensor", "");
   s.config = node.Get<std::string>("config", "");
-  s.extrinsic = node.Get<std::vector<double>>("extrinsic", s.extrinsic);
-  if (s.extrinsic.size() != 7) node["extrinsic"].Fail("expected 7 numbers x y z qx qy qz qw");
+  if (node.Has("extrinsic")) {  // absent: the identity
+    const ConfigNode extrinsic = node["extrinsic"];
+    s.extrinsic =
+        SensorExtrinsic::FromNumbers(extrinsic.As<std::vector<double>>(), extrinsic.Where());
+  }
   s.unit = node.Get<std::string>("unit", "");
   s.bin_size_m = node.Get<double>("bin_size_m", 0);
   if (image) {

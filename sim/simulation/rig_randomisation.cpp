@@ -24,19 +24,6 @@ std::vector<double> Draws(Random& rng, const DrawRange& r, int n) {
   return v;
 }
 
-Eigen::Isometry3d PoseOf(const std::vector<double>& v) {
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.translation() = Eigen::Vector3d(v[0], v[1], v[2]);
-  pose.linear() = Eigen::Quaterniond(v[6], v[3], v[4], v[5]).normalized().toRotationMatrix();
-  return pose;
-}
-
-std::vector<double> VectorOf(const Eigen::Isometry3d& pose) {
-  const Eigen::Quaterniond q(pose.linear());
-  const Eigen::Vector3d t = pose.translation();
-  return {t.x(), t.y(), t.z(), q.x(), q.y(), q.z(), q.w()};
-}
-
 std::string List(const std::vector<double>& v) {
   std::string s = "[";
   for (size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + FormatNumber(v[i]);
@@ -95,9 +82,9 @@ RigDraw DrawRig(const RigRandomisationOptions& o, const SimulationOptions& simul
   Random rng(seed, kRigStream);
   RigDraw d;
   d.seed = seed;
-  d.radar_height_m =
-      o.radar_height_m.Fixed() && o.radar_height_m.lo == 0 ? simulation.radar_extrinsic[2]
-                                                           : Uniform(rng, o.radar_height_m);
+  d.radar_height_m = o.radar_height_m.Fixed() && o.radar_height_m.lo == 0
+                         ? simulation.radar_extrinsic.translation().z()
+                         : Uniform(rng, o.radar_height_m);
   d.radar_pitch_deg = Uniform(rng, o.radar_pitch_deg);
   const AntennaConfig& a = simulation.radar.antenna;
   d.tx_gain_error_db = Draws(rng, o.chain_gain_error_db, 3);
@@ -124,14 +111,14 @@ RigDraw DrawRig(const RigRandomisationOptions& o, const SimulationOptions& simul
 void ApplyRig(const RigDraw& d, SimulationOptions* s, ConstructionLibrary* library) {
   // The radar's new pose: its height, and pitched about its own y axis; the lidar keeps its
   // place relative to the radar.
-  const Eigen::Isometry3d radar_before = PoseOf(s->radar_extrinsic);
+  const Eigen::Isometry3d radar_before = s->radar_extrinsic.Isometry();
   Eigen::Isometry3d radar = radar_before;
   radar.translation().z() = d.radar_height_m;
   radar.linear() = radar_before.linear() *
                    Eigen::AngleAxisd(d.radar_pitch_deg * M_PI / 180.0, Eigen::Vector3d::UnitY())
                        .toRotationMatrix();
   s->lidar.mount = radar * radar_before.inverse() * s->lidar.mount;
-  s->radar_extrinsic = VectorOf(radar);
+  s->radar_extrinsic = SensorExtrinsic::FromIsometry(radar);
   AntennaConfig& a = s->radar.antenna;
   a.tx_gain_error_db = d.tx_gain_error_db;
   a.tx_phase_error_deg = d.tx_phase_error_deg;

@@ -28,12 +28,6 @@ using simulation_internal::kLidarStream;
 using simulation_internal::kOdometryStream;
 using simulation_internal::kRadarStream;
 
-std::vector<double> ExtrinsicOf(const Eigen::Isometry3d& mount) {
-  const Eigen::Quaterniond q(mount.linear());
-  const Eigen::Vector3d t = mount.translation();
-  return {t.x(), t.y(), t.z(), q.x(), q.y(), q.z(), q.w()};
-}
-
 struct Route {
   Trajectory truth;
   Trajectory odom;  // wheel odometry or pedestrian dead reckoning
@@ -64,13 +58,11 @@ Route PlanRoute(const TriangleMesh& mesh, const SimulationOptions& options) {
 }
 
 // Sensor pose and world velocity at t (central difference over 10 ms).
-Eigen::Isometry3d SensorAt(const Trajectory& truth, const std::vector<double>& extrinsic,
-                           double t) {
+Eigen::Isometry3d SensorAt(const Trajectory& truth, const SensorExtrinsic& extrinsic, double t) {
   return ToIsometry(SensorPose(truth.PoseAt(t), extrinsic));
 }
 
-Eigen::Vector3d VelocityAt(const Trajectory& truth, const std::vector<double>& extrinsic,
-                           double t) {
+Eigen::Vector3d VelocityAt(const Trajectory& truth, const SensorExtrinsic& extrinsic, double t) {
   const double dt = 0.01;
   return (SensorAt(truth, extrinsic, t + dt).translation() -
           SensorAt(truth, extrinsic, t - dt).translation()) /
@@ -97,7 +89,6 @@ bool SimulationOptions::IsValid(std::string* error) const {
   if (!with_radar && !with_lidar) return fail("no sensor: enable the radar or the lidar");
   if (with_radar && !radar.IsValid(error)) return false;
   if (with_radar && !radar_simulator.IsValid(error)) return false;
-  if (radar_extrinsic.size() != 7) return fail("radar_extrinsic: expected x y z qx qy qz qw");
   if (with_lidar && !lidar.IsValid(error)) return false;
   if (!smoke.IsValid(error)) return false;
   if (!(duration_s >= 0)) return fail("duration: expected >= 0 s");
@@ -189,7 +180,7 @@ SimulationSummary RunSimulation(const TriangleMesh& mesh, const EmbreeScene& sce
       images.columns = options.radar.range_azimuth_image.columns;
     }
   }
-  const std::vector<double> lidar_extrinsic = ExtrinsicOf(options.lidar.mount);
+  const SensorExtrinsic lidar_extrinsic = SensorExtrinsic::FromIsometry(options.lidar.mount);
   if (options.with_lidar) {
     header.lidar.present = true;
     header.lidar.sensor = options.lidar.sensor;

@@ -21,6 +21,7 @@
 #include "sim/radar/synthesis/range_profile_simulator.h"
 #include "sim/recording/recording.h"
 #include "sim/recording/recording_writer.h"
+#include "sim/recording/sensor_extrinsic.h"
 #include "sim/scene/embree/embree_scene.h"
 #include "sim/scene/model/construction.h"
 #include "sim/smoke/smoke_options.h"
@@ -38,9 +39,10 @@ struct SimulationOptions {
   RadarSimulatorOptions radar_simulator;
   RangeProfileOptions range_profiles; // survey mode: the profiles' tracer and spectra
   std::string radar_config_path;      // for the header
-  // Radar pose in the body frame, x y z qx qy qz qw: on the robot, just below the lidar,
+  // Radar pose in the body frame: on the robot, 0.1 m ahead and 0.35 m up, just below the lidar,
   // looking forward (milliMap's rig: radar and lidar co-located). Hand-held: at the rig.
-  std::vector<double> radar_extrinsic{0.1, 0, 0.35, 0, 0, 0, 1};
+  SensorExtrinsic radar_extrinsic =
+      SensorExtrinsic::FromNumbers({0.1, 0, 0.35, 0, 0, 0, 1}, "the default radar extrinsic");
   bool with_lidar = true;
   LidarConfig lidar;                  // its `mount` is the lidar's extrinsic
   std::string lidar_config_path;

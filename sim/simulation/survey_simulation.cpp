@@ -55,7 +55,8 @@ SimulationSummary RunSurveySimulation(const EmbreeScene& scene, const Constructi
   GroundTruthOptions raster;
   raster.resolution = options.ground_truth_resolution;
   const RosMap map = RasteriseGroundTruth(scene.mesh(), raster).occupancy;
-  const double sensor_height = config.survey.route.body_height_m + options.radar_extrinsic[2];
+  const double sensor_height =
+      config.survey.route.body_height_m + options.radar_extrinsic.translation().z();
   const SurveyTargetSet targets = SelectSurveyTargets(scene, map, config.survey,
                                                       config.survey_targets, sensor_height,
                                                       options.seed);

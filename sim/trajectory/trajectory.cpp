@@ -41,12 +41,8 @@ PoseStamped FromIsometry(double t, const Eigen::Isometry3d& transform) {
   return PoseStamped{t, x.x(), x.y(), x.z(), q.x(), q.y(), q.z(), q.w()};
 }
 
-PoseStamped SensorPose(const PoseStamped& body, const std::vector<double>& e) {
-  if (e.size() != 7) ThrowInputError("extrinsic", "expected 7 numbers: x, y, z, qx, qy, qz, qw");
-  const PoseStamped extrinsic{0, e[0], e[1], e[2], e[3], e[4], e[5], e[6]};
-  const double norm = std::sqrt(e[3] * e[3] + e[4] * e[4] + e[5] * e[5] + e[6] * e[6]);
-  if (std::abs(norm - 1) > 1e-6) ThrowInputError("extrinsic", "expected a unit quaternion");
-  return FromIsometry(body.t, ToIsometry(body) * ToIsometry(extrinsic));
+PoseStamped SensorPose(const PoseStamped& body, const SensorExtrinsic& extrinsic) {
+  return FromIsometry(body.t, ToIsometry(body) * extrinsic.Isometry());
 }
 
 Trajectory::Trajectory(std::vector<PoseStamped> keyframes) {

@@ -28,12 +28,11 @@ PoseStamped MakePose(double t, const Pose2D& pose, double z = 0);
 double YawOf(const PoseStamped& pose);
 
 // Poses as rigid transforms (world_T_body), and a sensor's pose from the body's and the
-// stream's extrinsic (x y z qx qy qz qw, the sensor in the body frame):
+// stream's extrinsic (the sensor in the body frame):
 // world_T_sensor = world_T_body * body_T_sensor.
 Eigen::Isometry3d ToIsometry(const PoseStamped& pose);
 PoseStamped FromIsometry(double t, const Eigen::Isometry3d& transform);
-// InputError unless `extrinsic` has 7 numbers with a unit quaternion.
-PoseStamped SensorPose(const PoseStamped& body, const std::vector<double>& extrinsic);
+PoseStamped SensorPose(const PoseStamped& body, const SensorExtrinsic& extrinsic);
 
 class Trajectory {
  public:

@@ -35,7 +35,7 @@ std::string WriteSurvey(const fs::path& dir, const std::string& name, double bin
   header.profiles.unit = "dB";
   header.profiles.bin_size_m = bin_m;
   header.profiles.rate_hz = 10;
-  header.profiles.extrinsic = {0.1, 0, 0.35, 0, 0, 0, 1};
+  header.profiles.extrinsic = SensorExtrinsic::FromNumbers({0.1, 0, 0.35, 0, 0, 0, 1}, "test");
   RecordingWriter writer(run, header);
   for (int s = 0; s < 16; ++s) {
     const int c = s % 4;

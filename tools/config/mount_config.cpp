@@ -22,10 +22,4 @@ Eigen::Isometry3d ParseMount(const ConfigNode& node) {
   return mount;
 }
 
-std::vector<double> PoseVector(const Eigen::Isometry3d& pose) {
-  const Eigen::Quaterniond q(pose.linear());
-  const Eigen::Vector3d t = pose.translation();
-  return {t.x(), t.y(), t.z(), q.x(), q.y(), q.z(), q.w()};
-}
-
 }  // namespace millimap::config

@@ -7,16 +7,11 @@
 
 #include <Eigen/Geometry>
 
-#include <vector>
-
 #include "sim/core/config_node.h"
 
 namespace millimap::config {
 
 // Errors name the file, line and key.
 Eigen::Isometry3d ParseMount(const ConfigNode& node);
-
-// x y z qx qy qz qw of a pose (the Recording's extrinsic).
-std::vector<double> PoseVector(const Eigen::Isometry3d& pose);
 
 }  // namespace millimap::config

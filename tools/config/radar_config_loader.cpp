@@ -26,12 +26,12 @@ RadarConfig LoadRadarConfig(const std::string& path) {
   return ParseRadarConfig(ConfigNode::LoadFile(path));
 }
 
-std::optional<std::vector<double>> ParseRadarExtrinsic(const ConfigNode& root) {
+std::optional<SensorExtrinsic> ParseRadarExtrinsic(const ConfigNode& root) {
   if (root.IsNull() || !root.Has("mount")) return std::nullopt;
-  return PoseVector(ParseMount(root["mount"]));
+  return SensorExtrinsic::FromIsometry(ParseMount(root["mount"]));
 }
 
-std::optional<std::vector<double>> LoadRadarExtrinsic(const std::string& path) {
+std::optional<SensorExtrinsic> LoadRadarExtrinsic(const std::string& path) {
   return ParseRadarExtrinsic(ConfigNode::LoadFile(path));
 }
 

@@ -10,6 +10,7 @@
 #include "sim/core/config_node.h"
 #include "sim/radar/config/radar_config.h"
 #include "sim/radar/radar_simulator.h"
+#include "sim/recording/sensor_extrinsic.h"
 
 namespace millimap::config {
 
@@ -19,9 +20,9 @@ RadarConfig ParseRadarConfig(const std::string& text, const std::string& name);
 RadarConfig ParseRadarConfig(const ConfigNode& root);
 
 // The radar's pose in the body frame from the optional `mount` section (tools/config/
-// mount_config.h), as x y z qx qy qz qw; nullopt without one.
-std::optional<std::vector<double>> LoadRadarExtrinsic(const std::string& path);
-std::optional<std::vector<double>> ParseRadarExtrinsic(const ConfigNode& root);
+// mount_config.h); nullopt without one.
+std::optional<SensorExtrinsic> LoadRadarExtrinsic(const std::string& path);
+std::optional<SensorExtrinsic> ParseRadarExtrinsic(const ConfigNode& root);
 
 // The simulator's own settings, from the optional `simulation` section of the same file (the
 // ray tracer's beam, bounces and scattering switches, and the ghost-label distance); defaults

@@ -56,9 +56,7 @@ void AddClassifyMapCommand(CLI::App& app, CommandContext& context) {
     const auto& poses = flags->poses == "truth" ? reader.truth_poses() : reader.odom_poses();
     RequireInput(!poses.empty(), flags->run, "no " + flags->poses + " poses to place the stops");
     std::vector<models::SemanticSurface> surfaces = models::ClassifyStops(model, data);
-    models::PlaceSurfaces(
-        poses, mapping::ExtrinsicTransform(reader.header().profiles.extrinsic, flags->run),
-        &surfaces);
+    models::PlaceSurfaces(poses, reader.header().profiles.extrinsic, &surfaces);
     WriteImage(flags->out, models::DrawSemanticLayer(map, surfaces, flags->scale));
     const std::string csv = std::filesystem::path(flags->out).replace_extension(".csv").string();
     WriteFileAtomic(csv, models::SemanticSurfacesCsv(surfaces));

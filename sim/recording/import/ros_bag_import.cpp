@@ -19,15 +19,10 @@ double MessageTime(const RosHeader& header, double record_time, bool* used_recor
   return unset ? record_time : header.stamp;
 }
 
-std::vector<double> PoseVector(const Eigen::Isometry3d& t) {
-  const Eigen::Quaterniond q(t.linear());
-  return {t.translation().x(), t.translation().y(), t.translation().z(), q.x(), q.y(), q.z(),
-          q.w()};
-}
-
 PoseStamped ToPose(double time, const Eigen::Isometry3d& t) {
-  const std::vector<double> v = PoseVector(t);
-  return PoseStamped{time, v[0], v[1], v[2], v[3], v[4], v[5], v[6]};
+  const Eigen::Quaterniond q(t.linear());
+  const Eigen::Vector3d x = t.translation();
+  return PoseStamped{time, x.x(), x.y(), x.z(), q.x(), q.y(), q.z(), q.w()};
 }
 
 double RateHz(const std::vector<RosTopic>& topics, const std::string& name) {
@@ -203,7 +198,8 @@ StreamInfo SensorStream(const std::string& topic, const char* what, const std::s
   s.present = true;
   s.sensor = std::string(what) + " on " + topic;
   s.rate_hz = RateHz(result.topics, topic);
-  s.extrinsic = PoseVector(Extrinsic(context, result.body_frame, frame, what, file));
+  s.extrinsic =
+      SensorExtrinsic::FromIsometry(Extrinsic(context, result.body_frame, frame, what, file));
   s.fields = std::move(fields);
   return s;
 }

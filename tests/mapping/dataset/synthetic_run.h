@@ -42,12 +42,6 @@ struct SyntheticRunOptions {
   uint64_t seed = 7;
 };
 
-inline std::vector<double> ExtrinsicOf(const Eigen::Isometry3d& t) {
-  const Eigen::Quaterniond q(t.linear());
-  return {
-      t.translation().x(), t.translation().y(), t.translation().z(), q.x(), q.y(), q.z(), q.w()};
-}
-
 inline double Yaw(const Eigen::Isometry3d& pose) {
   const Eigen::Vector3d heading = pose.linear() * Eigen::Vector3d::UnitX();
   return std::atan2(heading.y(), heading.x());
@@ -76,10 +70,10 @@ inline void WriteSyntheticRun(const std::string& dir, const SyntheticRunOptions&
   header.source = "dataset test";
   header.radar.present = true;
   header.radar.rate_hz = 10;
-  header.radar.extrinsic = ExtrinsicOf(radar_extrinsic);
+  header.radar.extrinsic = SensorExtrinsic::FromIsometry(radar_extrinsic);
   header.lidar.present = true;
   header.lidar.rate_hz = 10;
-  header.lidar.extrinsic = ExtrinsicOf(lidar_extrinsic);
+  header.lidar.extrinsic = SensorExtrinsic::FromIsometry(lidar_extrinsic);
   RecordingWriterOptions writer_options;
   writer_options.checkpoint_interval_s = 1e9;
   RecordingWriter writer(dir, header, writer_options);

@@ -65,7 +65,7 @@ TEST(SemanticLayer, ASurfacePlacedOnTheMapLandsWithinOneCellOfItsTruePosition) {
     std::vector<SemanticSurface> surfaces = ClassifyStops(model, data);
     ASSERT_EQ(surfaces.size(), 1u);
     EXPECT_EQ(surfaces[0].profiles, 5);
-    PlaceSurfaces(poses, body_T_sensor, &surfaces);
+    PlaceSurfaces(poses, SensorExtrinsic::FromIsometry(body_T_sensor), &surfaces);
     ASSERT_TRUE(surfaces[0].placed);
     const Eigen::Vector2d truth = turned ? Eigen::Vector2d(0.3, 2.0) : Eigen::Vector2d(2.0, 0.3);
     EXPECT_LE((surfaces[0].position - truth).norm(), 0.05)
@@ -80,8 +80,7 @@ TEST(SemanticLayer, StopsWithoutPosesAreNotPlacedAndTheCsvSaysSo) {
   s.label = 2;
   s.confidence = 0.97;
   std::vector<SemanticSurface> surfaces = {s};
-  PlaceSurfaces({{0, 0, 0, 0, 0, 0, 0, 1}, {1, 1, 0, 0, 0, 0, 0, 1}}, Eigen::Isometry3d::Identity(),
-                &surfaces);
+  PlaceSurfaces({{0, 0, 0, 0, 0, 0, 0, 1}, {1, 1, 0, 0, 0, 0, 0, 1}}, SensorExtrinsic(), &surfaces);
   EXPECT_FALSE(surfaces[0].placed);
   const std::string csv = SemanticSurfacesCsv(surfaces);
   EXPECT_NE(csv.find("0,5,6,0,,,glass,0.97"), std::string::npos) << csv;

@@ -12,6 +12,7 @@
 #include "sim/recording/recording_header.h"
 #include "sim/recording/recording_reader.h"
 #include "tests/sim/recording/recording_test_util.h"
+#include "tests/support/input_error.h"
 
 namespace millimap {
 namespace {
@@ -50,7 +51,8 @@ TEST(RecordingTest, RoundTripsBitExactly) {
   EXPECT_EQ(reader.header().scene, testing_util::MakeHeader().scene);
   EXPECT_EQ(reader.header().seed, 1234567890123ull);
   EXPECT_EQ(reader.header().smoke_extinction_per_m, 0.75);
-  EXPECT_EQ(reader.header().radar.extrinsic, (std::vector<double>{0.2, 0, 0.3, 0, 0, 0, 1}));
+  EXPECT_EQ(reader.header().radar.extrinsic.Numbers(),
+            (std::vector<double>{0.2, 0, 0.3, 0, 0, 0, 1}));
   EXPECT_EQ(reader.header().radar.fields, RadarFields());
   EXPECT_EQ(reader.header().profiles.fields[0].unit, "dB");
   ASSERT_EQ(reader.num_radar_frames(), 12u);
@@ -256,6 +258,23 @@ TEST(RecordingTest, HeaderErrorsNameTheKey) {
   std::string yaml = ReadWholeFile(dir + "/recording.yaml");
   yaml.replace(yaml.find("version: 1"), 10, "version: 9");
   ExpectInputErrorNaming([&] { ParseHeader(yaml, "h.yaml"); }, "key 'version'");
+}
+
+TEST(RecordingTest, AnExtrinsicWithoutAUnitQuaternionIsAnErrorNamingFileAndKey) {
+  const std::string dir = FreshDir("header_extrinsic");
+  WriteSmallRecording(dir, 1, 1);
+  std::string yaml = ReadWholeFile(dir + "/recording.yaml");
+  const std::string mount = "extrinsic: [0.2, 0, 0.3, 0, 0, 0, 1]";
+  ASSERT_NE(yaml.find(mount), std::string::npos) << yaml;
+  yaml.replace(yaml.find(mount), mount.size(), "extrinsic: [0.2, 0, 0.3, 0, 0, 0, 2]");
+  const std::string error = testing::InputErrorOf([&] { ParseHeader(yaml, "run/recording.yaml"); });
+  EXPECT_NE(error.find("run/recording.yaml:"), std::string::npos) << error;
+  EXPECT_NE(error.find("key 'streams.radar.extrinsic': expected a unit quaternion"),
+            std::string::npos)
+      << error;
+  // A header without the key reads as the identity mount, as before.
+  yaml.erase(yaml.find("extrinsic: [0.2, 0, 0.3, 0, 0, 0, 2]"), mount.size());
+  EXPECT_EQ(ParseHeader(yaml, "run/recording.yaml").radar.extrinsic, SensorExtrinsic());
 }
 
 }  // namespace

@@ -82,7 +82,7 @@ inline RecordingHeader MakeHeader() {
   h.radar.present = h.lidar.present = h.profiles.present = true;
   h.radar.sensor = "TI AWR1443";
   h.radar.rate_hz = 10;
-  h.radar.extrinsic = {0.2, 0, 0.3, 0, 0, 0, 1};
+  h.radar.extrinsic = SensorExtrinsic::FromNumbers({0.2, 0, 0.3, 0, 0, 0, 1}, "test header");
   h.lidar.sensor = "Velodyne VLP-16";
   h.lidar.rate_hz = 10;
   h.profiles.rate_hz = 10;

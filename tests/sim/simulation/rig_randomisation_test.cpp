@@ -49,7 +49,7 @@ TEST(RigRandomisation, NothingToDrawKeepsTheConfiguredRig) {
   SimulationOptions base;
   base.radar.link.noise_figure_db = 15;
   const RigDraw d = DrawRig(RigRandomisationOptions{}, base, 3);
-  EXPECT_DOUBLE_EQ(d.radar_height_m, base.radar_extrinsic[2]);
+  EXPECT_DOUBLE_EQ(d.radar_height_m, base.radar_extrinsic.translation().z());
   EXPECT_DOUBLE_EQ(d.noise_figure_db, 15);
   EXPECT_DOUBLE_EQ(d.roughness_scale, 1);
   EXPECT_TRUE(d.rx_gain_error_db.empty());
@@ -59,7 +59,7 @@ TEST(RigRandomisation, NothingToDrawKeepsTheConfiguredRig) {
 // is there, and the lidar rides with it (0.1 m along the radar's pitched z axis above it).
 TEST(RigRandomisation, TheLidarRidesWithTheRadarAndTheSurfacesRoughen) {
   SimulationOptions s;
-  s.radar_extrinsic = {0.1, 0, 0.35, 0, 0, 0, 1};
+  s.radar_extrinsic = SensorExtrinsic::FromNumbers({0.1, 0, 0.35, 0, 0, 0, 1}, "test");
   s.lidar.mount = Eigen::Isometry3d(Eigen::Translation3d(0.1, 0, 0.45));
   RigDraw d;
   d.radar_height_m = 0.6;
@@ -74,9 +74,9 @@ TEST(RigRandomisation, TheLidarRidesWithTheRadarAndTheSurfacesRoughen) {
   wall.roughness_rms_m = 0.0002;
   library.Add(wall);
   ApplyRig(d, &s, &library);
-  EXPECT_NEAR(s.radar_extrinsic[2], 0.6, 1e-12);
+  EXPECT_NEAR(s.radar_extrinsic.translation().z(), 0.6, 1e-12);
   const double half = 1.0 * M_PI / 180.0;  // half the pitch, for the quaternion
-  EXPECT_NEAR(s.radar_extrinsic[4], std::sin(half), 1e-12);  // qy
+  EXPECT_NEAR(s.radar_extrinsic.rotation().y(), std::sin(half), 1e-12);  // qy
   const Eigen::Vector3d lidar = s.lidar.mount.translation();
   const double pitch = 2 * M_PI / 180.0;
   EXPECT_NEAR(lidar.x(), 0.1 + 0.1 * std::sin(pitch), 1e-12);

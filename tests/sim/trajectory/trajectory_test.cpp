@@ -32,13 +32,15 @@ TEST(TrajectoryTest, SensorPoseComposesTheExtrinsic) {
   // Body at (1, 2, 0) facing +y (yaw pi/2); sensor 0.2 m ahead and 0.3 m up in the body:
   // in the world it is at (1, 2.2, 0.3), facing +y too.
   const PoseStamped body = MakePose(3, {1, 2, M_PI / 2});
-  const PoseStamped s = SensorPose(body, {0.2, 0, 0.3, 0, 0, 0, 1});
+  const PoseStamped s =
+      SensorPose(body, SensorExtrinsic::FromNumbers({0.2, 0, 0.3, 0, 0, 0, 1}, "test"));
   EXPECT_NEAR(s.x, 1, 1e-12);
   EXPECT_NEAR(s.y, 2.2, 1e-12);
   EXPECT_NEAR(s.z, 0.3, 1e-12);
   EXPECT_NEAR(YawOf(s), M_PI / 2, 1e-12);
   EXPECT_EQ(s.t, 3);
-  EXPECT_THROW(SensorPose(body, {0, 0, 0, 0, 0, 0, 2}), InputError);
+  EXPECT_THROW(SensorPose(body, SensorExtrinsic::FromNumbers({0, 0, 0, 0, 0, 0, 2}, "test")),
+               InputError);
 }
 
 TEST(TrajectoryTest, WrapAngle) {

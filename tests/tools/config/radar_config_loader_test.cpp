@@ -51,7 +51,7 @@ TEST(RadarConfigLoader, BundledRadarhdFileHoldsRadarhdsProfile) {
   EXPECT_NEAR(c.RangeBinSize() * 511, 21.54, 0.01);  // RadarHD's MAX_RANGE: 21.59
   const auto mount = LoadRadarExtrinsic(path);
   ASSERT_TRUE(mount);
-  EXPECT_EQ(*mount, (std::vector<double>{0.1, 0, 0.35, 0, 0, 0, 1}));
+  EXPECT_EQ(mount->Numbers(), (std::vector<double>{0.1, 0, 0.35, 0, 0, 0, 1}));
   EXPECT_FALSE(ParseRadarExtrinsic(ConfigNode::FromString("profile: {}", "r.yaml")));
   EXPECT_NE(ErrorOf("range_azimuth_image: {enabled: true, azimuth_tx: [1]}").find(
                 "key 'range_azimuth_image.azimuth_tx'"),

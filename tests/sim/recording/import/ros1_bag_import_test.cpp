@@ -64,7 +64,7 @@ TEST_F(Ros1BagImport, EveryChunkCompressionGivesTheSameRecording) {
     EXPECT_NEAR(run.radar_time(4), 0.4, 1e-6);
     EXPECT_NEAR(run.header().radar.rate_hz, 10.0, 1e-3);
     const std::vector<double> radar_extrinsic{0.2, 0, 0.3, 0, 0, 0, 1};
-    EXPECT_EQ(run.header().radar.extrinsic, radar_extrinsic);
+    EXPECT_EQ(run.header().radar.extrinsic.Numbers(), radar_extrinsic);
     std::vector<RadarFrame> frames;
     for (size_t i = 0; i < run.num_radar_frames(); ++i) frames.push_back(run.ReadRadar(i));
     ASSERT_EQ(frames[1].points.size(), 3u);
@@ -80,7 +80,7 @@ TEST_F(Ros1BagImport, EveryChunkCompressionGivesTheSameRecording) {
     EXPECT_FLOAT_EQ(scan.points[0].intensity, 1.0f);  // 255 of Velodyne's 0..255
     EXPECT_FLOAT_EQ(scan.points[1].intensity, 0.2f);
     EXPECT_EQ(scan.points[1].ring, 15);
-    EXPECT_NEAR(run.header().lidar.extrinsic[2], 0.5, 1e-12);
+    EXPECT_NEAR(run.header().lidar.extrinsic.translation().z(), 0.5, 1e-12);
 
     ASSERT_EQ(run.odom_poses().size(), 10u);
     EXPECT_NEAR(run.odom_poses()[9].x, 0.45, 1e-12);
@@ -121,7 +121,7 @@ TEST_F(Ros1BagImport, AnImuInBaseLinkMakesItTheBodyWithoutTfOrOdometry) {
   EXPECT_EQ(result.body_frame, "base_link");
   const RecordingReader run = RecordingReader::Open(Out("imu_base_link"));
   ASSERT_EQ(run.num_radar_frames(), 5u);
-  EXPECT_EQ(run.header().radar.extrinsic, (std::vector<double>{0, 0, 0, 0, 0, 0, 1}));
+  EXPECT_EQ(run.header().radar.extrinsic.Numbers(), (std::vector<double>{0, 0, 0, 0, 0, 0, 1}));
   ASSERT_EQ(run.imu_samples().size(), 10u);
   EXPECT_DOUBLE_EQ(run.imu_samples()[3].wz, 0.2);  // not rotated: the IMU is the body
 }

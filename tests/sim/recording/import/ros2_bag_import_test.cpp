@@ -71,7 +71,7 @@ void ExpectTheFourFrames(const std::string& out) {
   EXPECT_FLOAT_EQ(f.points[0].velocity, -0.3f);
   EXPECT_FLOAT_EQ(f.points[1].z, 0.1f);
   const std::vector<double> extrinsic{0.1, 0, 0.2, 0, 0, 0, 1};
-  EXPECT_EQ(run.header().radar.extrinsic, extrinsic);
+  EXPECT_EQ(run.header().radar.extrinsic.Numbers(), extrinsic);
   ASSERT_EQ(run.odom_poses().size(), 4u);
   EXPECT_NEAR(run.odom_poses()[3].x, 0.3, 1e-12);
 }
