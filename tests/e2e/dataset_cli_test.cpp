@@ -25,7 +25,7 @@ class DatasetCli : public ::testing::Test {
     run_ = (root_ / "run_a").string();
     mapping::testing::WriteSyntheticRun(run_);
     SaveRosMap((root_ / "truth.yaml").string(),
-               mapping::BoxRoomRaster(mapping::testing::SyntheticRunOptions().room, 0.1), "png");
+               fixtures::BoxRoomRaster(mapping::testing::SyntheticRunOptions().room, 0.1), "png");
   }
   std::string Path(const std::string& name) const { return (root_ / name).string(); }
   fs::path root_;

@@ -63,7 +63,7 @@ TEST(FaultCli, SlowDatasetKilledAtRandomPointsResumesIntoTheUninterruptedTree) {
   const std::string run = root + "/run";
   mapping::testing::WriteSyntheticRun(run);
   SaveRosMap(root + "/truth.yaml",
-             mapping::BoxRoomRaster(mapping::testing::SyntheticRunOptions().room, 0.1), "png");
+             fixtures::BoxRoomRaster(mapping::testing::SyntheticRunOptions().room, 0.1), "png");
   auto dataset = [&](const std::string& out) {
     return "-q dataset --runs " + run + " --truth " + root + "/truth.yaml --augment 400 --out " +
            out;
@@ -220,7 +220,7 @@ TEST(FaultCli, AFullDiskIsExit74AndLeavesNothingThatReadsAsWhole) {
   // The inputs, on the real disk.
   mapping::testing::WriteSyntheticRun(root + "/run");
   SaveRosMap(root + "/truth.yaml",
-             mapping::BoxRoomRaster(mapping::testing::SyntheticRunOptions().room, 0.1), "png");
+             fixtures::BoxRoomRaster(mapping::testing::SyntheticRunOptions().room, 0.1), "png");
   ASSERT_EQ(RunMillimap("-q dataset --runs " + root + "/run --truth " + root +
                         "/truth.yaml --out " + root + "/ds").exit_code, 0);
   const std::string bags = root + "/bags";

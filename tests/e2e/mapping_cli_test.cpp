@@ -21,17 +21,17 @@ class EvaluateCli : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = testing::TestFolder();
-    const mapping::BoxRoom room;
+    const fixtures::BoxRoom room;
     mapping::OccupancyGridOptions options;
     options.max_range = 30;
     mapping::OccupancyGrid dense(options), sparse(options);
-    for (const auto& pose : mapping::BoxRoomLoop(room, 40, 3.0, 0.25)) {
-      dense.InsertScan(mapping::SimulateBoxRoomScan(room, pose, 1800, 30));
+    for (const auto& pose : fixtures::BoxRoomLoop(room, 40, 3.0, 0.25)) {
+      dense.InsertScan(fixtures::SimulateBoxRoomScan(room, pose, 1800, 30));
     }
-    for (const auto& pose : mapping::BoxRoomLoop(room, 10, 3.0, 0.25)) {
-      sparse.InsertScan(mapping::SimulateBoxRoomScan(room, pose, 60, 30));
+    for (const auto& pose : fixtures::BoxRoomLoop(room, 10, 3.0, 0.25)) {
+      sparse.InsertScan(fixtures::SimulateBoxRoomScan(room, pose, 60, 30));
     }
-    SaveRosMap(Path("truth.yaml"), mapping::BoxRoomRaster(room, 0.1), "png");
+    SaveRosMap(Path("truth.yaml"), fixtures::BoxRoomRaster(room, 0.1), "png");
     SaveRosMap(Path("dense.yaml"), dense.ToRosMap());
     SaveRosMap(Path("sparse.yaml"), sparse.ToRosMap());
   }

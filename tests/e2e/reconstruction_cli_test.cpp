@@ -38,7 +38,7 @@ class ReconstructionCli : public ::testing::Test {
     run_ = Path("run_a");
     mapping::testing::WriteSyntheticRun(run_);
     SaveRosMap(Path("truth.yaml"),
-               mapping::BoxRoomRaster(mapping::testing::SyntheticRunOptions().room, 0.1), "png");
+               fixtures::BoxRoomRaster(mapping::testing::SyntheticRunOptions().room, 0.1), "png");
     ASSERT_EQ(testing::RunMillimap("-q dataset --runs " + run_ + " --truth " + Path("truth.yaml") +
                                    " --augment 3 --out " + Path("ds"))
                   .exit_code,

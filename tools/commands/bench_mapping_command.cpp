@@ -69,11 +69,11 @@ void RunBench(const BenchOptions& options) {
                "expected positive metres");
   // The sensor sits mid-voxel (z = 0.25 m at 0.1 m) so both maps put the scan in one layer.
   const double z = 2.5 * options.resolution;
-  const mapping::BoxRoom room;  // 19.9 m x 19.9 m
+  const fixtures::BoxRoom room;  // 19.9 m x 19.9 m
   std::vector<mapping::Scan> scans;
-  for (const Eigen::Isometry3d& pose : mapping::BoxRoomLoop(room, options.scans, 3.0, z)) {
+  for (const Eigen::Isometry3d& pose : fixtures::BoxRoomLoop(room, options.scans, 3.0, z)) {
     // True ranges: each library cuts at max_range itself.
-    scans.push_back(mapping::SimulateBoxRoomScan(room, pose, options.rays, 1e9));
+    scans.push_back(fixtures::SimulateBoxRoomScan(room, pose, options.rays, 1e9));
   }
   const double rays = static_cast<double>(options.scans) * options.rays;
 

@@ -77,7 +77,7 @@ const std::vector<DatasetRun>& Runs() {
       run.seed = reader.header().seed;
       run.smoke_extinction_per_m = reader.header().smoke_extinction_per_m;
       run.floor = r;
-      SetTruth(BoxRoomRaster(o.room, 0.1), "box room", &run);
+      SetTruth(fixtures::BoxRoomRaster(o.room, 0.1), "box room", &run);
       result.push_back(std::move(run));
     }
     return result;

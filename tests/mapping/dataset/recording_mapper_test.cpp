@@ -34,8 +34,8 @@ TEST(RecordingMapper, LidarRunWithTruePosesMatchesTheRoom) {
   EXPECT_LE(box.max_x, 49);
   EXPECT_GE(box.min_y, -50);
   EXPECT_LE(box.max_y, 49);
-  const MapMetrics m =
-      CompareMaps(map.grid.ToRosMap(), BoxRoomRaster(testing::SyntheticRunOptions().room, 0.1));
+  const MapMetrics m = CompareMaps(
+      map.grid.ToRosMap(), fixtures::BoxRoomRaster(testing::SyntheticRunOptions().room, 0.1));
   EXPECT_GE(m.iou_occupied, 0.9) << m.ToString();
   EXPECT_GE(m.miou, 0.9) << m.ToString();
 }
@@ -78,7 +78,7 @@ TEST(RecordingMapper, TrajectoryAppliesExtrinsicAndInterpolatesPoses) {
   const RecordingMap odom = MapRecording(RecordingReader::Open(dir), options);
   // Frame 0 lies half-way between poses 0 and 2 of the loop's first side (heading +x, 0.34 m
   // apart): body at the loop's pose 1, radar 0.2 m ahead of it.
-  const Eigen::Isometry3d body = BoxRoomLoop(o.room, o.poses, 1.5)[1];
+  const Eigen::Isometry3d body = fixtures::BoxRoomLoop(o.room, o.poses, 1.5)[1];
   const Eigen::Vector2d expected = body.translation().head<2>() + Eigen::Vector2d(0.2, 0.0);
   ASSERT_FALSE(truth.trajectory.empty());
   EXPECT_NEAR(truth.trajectory[0].x(), expected.x(), 1e-9);

@@ -49,7 +49,7 @@ TEST(RunAgreementTest, LidarMapAgreesWithTheTruthWithTruePosesNotWithDriftedOnes
   const fs::path dir = millimap::testing::TestFolder();
   const testing::SyntheticRunOptions o;  // odometry 0.5 m off in x
   testing::WriteSyntheticRun((dir / "run").string(), o);
-  SaveRosMap((dir / "truth.yaml").string(), BoxRoomRaster(o.room, 0.1), "png");
+  SaveRosMap((dir / "truth.yaml").string(), fixtures::BoxRoomRaster(o.room, 0.1), "png");
   DatasetRunOptions options;
   options.truth = {(dir / "truth.yaml").string()};
   options.poses = PoseSource::kTruth;

@@ -32,7 +32,7 @@ inline PoseStamped Stamped(double t, const Eigen::Isometry3d& pose, double dx = 
 }
 
 struct SyntheticRunOptions {
-  BoxRoom room{-4.95, -4.95, 4.95, 4.95};  // a 9.9 m square room
+  fixtures::BoxRoom room{-4.95, -4.95, 4.95, 4.95};  // a 9.9 m square room
   int poses = 81;         // along the loop; frames at every other pose
   int rays = 720;         // lidar beams per scan
   double odom_dx = 0.5;   // m; the odometry is the truth shifted by this in x
@@ -78,7 +78,7 @@ inline void WriteSyntheticRun(const std::string& dir, const SyntheticRunOptions&
   writer_options.checkpoint_interval_s = 1e9;
   RecordingWriter writer(dir, header, writer_options);
 
-  const std::vector<Eigen::Isometry3d> loop = BoxRoomLoop(o.room, o.poses, 1.5);
+  const std::vector<Eigen::Isometry3d> loop = fixtures::BoxRoomLoop(o.room, o.poses, 1.5);
   for (int i = 0; i < o.poses; ++i) {
     const double t = 0.05 * i;
     if (i % 2 == 0) {  // recorded poses: the even ones
@@ -89,7 +89,7 @@ inline void WriteSyntheticRun(const std::string& dir, const SyntheticRunOptions&
     if (i + 1 >= o.poses) break;
     const Eigen::Isometry3d body = MidPose(loop[i - 1], loop[i + 1]);
     if (o.lidar) {
-      const Scan scan = SimulateBoxRoomScan(o.room, body * lidar_extrinsic, o.rays, 40.0);
+      const Scan scan = fixtures::SimulateBoxRoomScan(o.room, body * lidar_extrinsic, o.rays, 40.0);
       LidarScan lidar;
       lidar.time = t;
       for (size_t k = 0; k < scan.points.size(); ++k) {
@@ -103,7 +103,8 @@ inline void WriteSyntheticRun(const std::string& dir, const SyntheticRunOptions&
       writer.WriteLidar(lidar);
     }
     if (o.radar) {
-      const Scan scan = SimulateBoxRoomScan(o.room, body * radar_extrinsic, o.rays / 8, 40.0);
+      const Scan scan =
+          fixtures::SimulateBoxRoomScan(o.room, body * radar_extrinsic, o.rays / 8, 40.0);
       RadarFrame radar;
       radar.time = t;
       for (const Eigen::Vector3f& q : scan.points) {
