@@ -7,9 +7,15 @@
 #include <vector>
 
 #include "sim/core/error.h"
+#include "tests/support/input_error.h"
 
 namespace millimap::config {
 namespace {
+
+// The one-line error of parsing `yaml` as l.yaml ("" when it parses).
+std::string ErrorOf(const std::string& yaml) {
+  return testing::InputErrorOf([&] { ParseLidarConfig(ConfigNode::FromString(yaml, "l.yaml")); });
+}
 
 TEST(LidarConfigTest, Vlp16ConfigIsTheVlp16) {
   const LidarConfig c =
@@ -29,41 +35,25 @@ TEST(LidarConfigTest, Vlp16ConfigIsTheVlp16) {
 }
 
 TEST(LidarConfigTest, ErrorsNameFileLineAndKey) {
-  auto error_of = [](const std::string& yaml) {
-    try {
-      ParseLidarConfig(ConfigNode::FromString(yaml, "l.yaml"));
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  };
-  std::string e = error_of("ring_count: 16\nmax_range_m: -5\n");
+  std::string e = ErrorOf("ring_count: 16\nmax_range_m: -5\n");
   EXPECT_NE(e.find("l.yaml:2"), std::string::npos) << e;
   EXPECT_NE(e.find("max_range_m"), std::string::npos) << e;
-  e = error_of("azimuth_step: 0.2\n");
+  e = ErrorOf("azimuth_step: 0.2\n");
   EXPECT_NE(e.find("azimuth_step"), std::string::npos) << e;
-  e = error_of("mount: {xyz_m: [1, 2]}\n");
+  e = ErrorOf("mount: {xyz_m: [1, 2]}\n");
   EXPECT_NE(e.find("mount.xyz_m"), std::string::npos) << e;
-  e = error_of("overlap_start_m: 2\n");
+  e = ErrorOf("overlap_start_m: 2\n");
   EXPECT_NE(e.find("overlap_full_m"), std::string::npos) << e;
 }
 
 TEST(LidarConfigTest, RuleAndCrossKeyErrorsAreExact) {
-  auto error_of = [](const std::string& yaml) {
-    try {
-      ParseLidarConfig(ConfigNode::FromString(yaml, "l.yaml"));
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  };
-  EXPECT_EQ(error_of("ring_count: 16\nmax_range_m: -5\n"),
+  EXPECT_EQ(ErrorOf("ring_count: 16\nmax_range_m: -5\n"),
             "l.yaml:2: key 'max_range_m': must be > 0 m");
-  EXPECT_EQ(error_of("ring_count: 16\nthreshold_reflectance: 1.5\n"),
+  EXPECT_EQ(ErrorOf("ring_count: 16\nthreshold_reflectance: 1.5\n"),
             "l.yaml:2: key 'threshold_reflectance': must be in (0, 1]");
-  EXPECT_EQ(error_of("sensor: x\noverlap_start_m: 2\n"),
+  EXPECT_EQ(ErrorOf("sensor: x\noverlap_start_m: 2\n"),
             "l.yaml:1: key 'overlap_full_m': expected a range > overlap_start_m");
-  EXPECT_EQ(error_of("overlap_full_m: 2\n\nelevation_max_deg: -20\n"),
+  EXPECT_EQ(ErrorOf("overlap_full_m: 2\n\nelevation_max_deg: -20\n"),
             "l.yaml:3: key 'elevation_max_deg': expected >= elevation_min_deg");
 }
 

@@ -1,7 +1,6 @@
 // The radar's field tables against the documented files: every key of configs/radar/*.yaml is in
 // a table and every table key is in the files, so the files document all the keys there are.
 
-#include "sim/core/error.h"
 #include "sim/radar/config/radar_config_fields.h"
 
 #include <gtest/gtest.h>
@@ -9,11 +8,18 @@
 #include <set>
 #include <string>
 
+#include "sim/core/error.h"
+#include "tests/support/input_error.h"
 #include "tools/config/field_table_yaml.h"
 #include "tools/config/radar_config_loader.h"
 
 namespace millimap::config {
 namespace {
+
+// The one-line error of parsing `text` as radar.yaml ("" when it parses).
+std::string ErrorOf(const std::string& text) {
+  return testing::InputErrorOf([&] { ParseRadarConfig(text, "radar.yaml"); });
+}
 
 const std::string kRadarConfigs = std::string(MILLIMAP_SOURCE_DIR) + "/configs/radar/";
 
@@ -113,28 +119,20 @@ TEST(RadarConfigFields, CfarSectionsShareOneTable) {
 }
 
 TEST(RadarConfigFields, RuleErrorsNameTheKeyItsLineAndTheRule) {
-  auto error_of = [](const std::string& text) {
-    try {
-      ParseRadarConfig(text, "radar.yaml");
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  };
-  EXPECT_EQ(error_of("sensor: x\nprofile:\n  start_frequency_ghz: 60\n"),
+  EXPECT_EQ(ErrorOf("sensor: x\nprofile:\n  start_frequency_ghz: 60\n"),
             "radar.yaml:3: key 'profile.start_frequency_ghz': must be in [76, 81) GHz");
-  EXPECT_EQ(error_of("cfar_doppler:\n  enabled: true\n  window: 0\n"),
+  EXPECT_EQ(ErrorOf("cfar_doppler:\n  enabled: true\n  window: 0\n"),
             "radar.yaml:3: key 'cfar_doppler.window': must be >= 1 cell");
-  EXPECT_EQ(error_of("processing:\n  angle_fft_size: 48\n"),
+  EXPECT_EQ(ErrorOf("processing:\n  angle_fft_size: 48\n"),
             "radar.yaml:2: key 'processing.angle_fft_size': must be a power of two >= 8");
-  EXPECT_EQ(error_of("antenna:\n  rx_phase_error_deg: [0, 0, 400, 0]\n"),
+  EXPECT_EQ(ErrorOf("antenna:\n  rx_phase_error_deg: [0, 0, 400, 0]\n"),
             "radar.yaml:2: key 'antenna.rx_phase_error_deg': values must be in [-360, 360]");
-  EXPECT_EQ(error_of("channels:\n  rx_mask: 16\n"),
+  EXPECT_EQ(ErrorOf("channels:\n  rx_mask: 16\n"),
             "radar.yaml:2: key 'channels.rx_mask': must be in [1, 15] (enables 1 to 4 RX, bits "
             "0..3)");
   // The image's rules hold only when it is on.
-  EXPECT_EQ(error_of("range_azimuth_image:\n  magnitude_threshold: 2\n"), "");
-  EXPECT_EQ(error_of("range_azimuth_image:\n  enabled: true\n  magnitude_threshold: 2\n"),
+  EXPECT_EQ(ErrorOf("range_azimuth_image:\n  magnitude_threshold: 2\n"), "");
+  EXPECT_EQ(ErrorOf("range_azimuth_image:\n  enabled: true\n  magnitude_threshold: 2\n"),
             "radar.yaml:3: key 'range_azimuth_image.magnitude_threshold': must be in (0, 1)");
 }
 

@@ -4,9 +4,16 @@
 
 #include "sim/core/error.h"
 #include "sim/radar/config/ti_cfg_import.h"
+#include "tests/support/input_error.h"
 
 namespace millimap::config {
 namespace {
+
+// The one-line error of parsing `text`'s simulation section as radar.yaml ("" when it parses).
+std::string SimulationErrorOf(const std::string& text) {
+  return testing::InputErrorOf(
+      [&] { ParseRadarSimulatorOptions(ConfigNode::FromString(text, "radar.yaml")); });
+}
 
 std::string ErrorOf(const std::string& text) {
   try {
@@ -53,8 +60,8 @@ TEST(RadarConfigLoader, BundledRadarhdFileHoldsRadarhdsProfile) {
   ASSERT_TRUE(mount);
   EXPECT_EQ(mount->Numbers(), (std::vector<double>{0.1, 0, 0.35, 0, 0, 0, 1}));
   EXPECT_FALSE(ParseRadarExtrinsic(ConfigNode::FromString("profile: {}", "r.yaml")));
-  EXPECT_NE(ErrorOf("range_azimuth_image: {enabled: true, azimuth_tx: [1]}").find(
-                "key 'range_azimuth_image.azimuth_tx'"),
+  EXPECT_NE(ErrorOf("range_azimuth_image: {enabled: true, azimuth_tx: [1]}")
+                .find("key 'range_azimuth_image.azimuth_tx'"),
             std::string::npos);
 }
 
@@ -81,23 +88,15 @@ TEST(RadarConfigLoader, BundledSimulationSectionHoldsTheSimulatorDefaults) {
 }
 
 TEST(RadarConfigLoader, SimulationSectionErrorsNameTheKey) {
-  auto error_of = [](const std::string& text) {
-    try {
-      ParseRadarSimulatorOptions(ConfigNode::FromString(text, "radar.yaml"));
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  };
   EXPECT_EQ(ParseRadarSimulatorOptions(
                 ConfigNode::FromString("simulation:\n  min_path_snr_db: -40\n", "radar.yaml"))
                 .min_path_snr_db,
             -40);
-  EXPECT_EQ(error_of("simulation:\n  max_bounces: 0\n"),
+  EXPECT_EQ(SimulationErrorOf("simulation:\n  max_bounces: 0\n"),
             "radar.yaml:2: key 'simulation.max_bounces': must be in [1, 8]");
-  EXPECT_EQ(error_of("simulation:\n  min_path_snr_db: .nan\n"),
+  EXPECT_EQ(SimulationErrorOf("simulation:\n  min_path_snr_db: .nan\n"),
             "radar.yaml:2: key 'simulation.min_path_snr_db': must be a finite number");
-  EXPECT_EQ(error_of("simulation:\n  beam_spacing_deg: 0\n")
+  EXPECT_EQ(SimulationErrorOf("simulation:\n  beam_spacing_deg: 0\n")
                 .rfind("radar.yaml:2: key 'simulation.beam_spacing_deg'", 0),
             0u);
 }
