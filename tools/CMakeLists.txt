@@ -27,6 +27,12 @@ add_dependencies(millimap_pipeline millimap_version)
 millimap_library(millimap_experiments ${CMAKE_CURRENT_SOURCE_DIR}/experiments
   PUBLIC_DEPS millimap_pipeline millimap_models millimap_config millimap_mapping millimap_sim)
 
+# A training run of the reconstruction cGAN or the upsampler, data-parallel and resumable
+# (tools/training), for `millimap train`; libtorch through millimap_models.
+millimap_library(millimap_training ${CMAKE_CURRENT_SOURCE_DIR}/training
+  PUBLIC_DEPS millimap_models millimap_config)
+add_dependencies(millimap_training millimap_version)
+
 # The command-line frame both programs share: global flags, error handling, exit status.
 millimap_library(millimap_cli ${CMAKE_CURRENT_SOURCE_DIR}/cli
   PUBLIC_DEPS millimap_core CLI11::CLI11)
@@ -49,8 +55,8 @@ millimap_configure_target(millimap)
 file(GLOB model_command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/model_commands/*.cpp)
 add_executable(millimap-models ${model_command_sources})
 target_include_directories(millimap-models PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(millimap-models PRIVATE millimap_cli millimap_experiments millimap_models
-  millimap_config millimap_mapping millimap_sim)
+target_link_libraries(millimap-models PRIVATE millimap_cli millimap_experiments millimap_training
+  millimap_models millimap_config millimap_mapping millimap_sim)
 millimap_configure_target(millimap-models)
 add_dependencies(millimap millimap-models)
 

@@ -1,6 +1,5 @@
-// `millimap train`: the reconstruction cGAN on a pix2pixHD-layout training set
-// (models/reconstruction/training.h), or the upsampler on a RadarHD-layout one
-// (models/upsampler/upsampling.h; default config configs/train/upsampler.yaml).
+// `millimap train`: the reconstruction cGAN on a pix2pixHD-layout training set, or the upsampler
+// on a RadarHD-layout one (tools/training/training_job.h).
 //
 //   millimap train --data DS --config configs/train/default.yaml --out MODEL_DIR
 //                  [--resume] [--threads N] [--seed S] [--target lidar|truth]
@@ -9,167 +8,20 @@
 //
 // Data-parallel: start the same command once per process; --world-size, --rank and --master
 // default to torchrun's WORLD_SIZE, RANK, MASTER_ADDR and MASTER_PORT. --resume continues
-// MODEL_DIR from its checkpoint with the config in its sidecar (--max-steps and --max-minutes
-// may be given anew). A run killed and resumed ends with the weights of an uninterrupted one,
-// byte for byte, when its schedule is by steps (no --max-minutes: time is no seed).
+// MODEL_DIR from its checkpoint with the config in its sidecar.
 
-#include <cstdlib>
-#include <filesystem>
 #include <memory>
 #include <string>
 
-#include "millimap_version.h"
-#include "models/reconstruction/training.h"
-#include "models/upsampler/upsampling.h"
-#include "sim/core/error.h"
-#include "sim/core/log.h"
 #include "tools/cli/number_checks.h"
 #include "tools/cli/threads_flag.h"
-#include "tools/config/config_paths.h"
-#include "tools/config/train_config.h"
 #include "tools/model_commands/model_commands.h"
+#include "tools/training/training_job.h"
 
 namespace millimap::tools {
-namespace {
-
-struct TrainFlags {
-  std::string data, config, out, target, feature_network, master;
-  bool resume = false;
-  int threads = 0;  // 0: the config's
-  int64_t seed = -1;
-  int max_steps = -1;
-  double max_minutes = -1;
-  int world_size = 0, rank = -1;
-};
-
-// An environment variable as an integer, or `fallback` when unset.
-int EnvironmentInt(const char* name, int fallback) {
-  const char* value = std::getenv(name);
-  if (value == nullptr || *value == '\0') return fallback;
-  char* end = nullptr;
-  const long parsed = std::strtol(value, &end, 10);
-  RequireInput(*end == '\0', std::string("$") + name,
-               "expected an integer, got '" + std::string(value) + "'");
-  return static_cast<int>(parsed);
-}
-
-models::DistributedOptions Distributed(const TrainFlags& flags) {
-  models::DistributedOptions d;
-  d.world_size = flags.world_size > 0 ? flags.world_size : EnvironmentInt("WORLD_SIZE", 1);
-  d.rank = flags.rank >= 0 ? flags.rank : EnvironmentInt("RANK", 0);
-  std::string master = flags.master;
-  if (master.empty()) {
-    const char* addr = std::getenv("MASTER_ADDR");
-    const char* port = std::getenv("MASTER_PORT");
-    master = std::string(addr ? addr : "127.0.0.1") + ":" + (port ? port : "29500");
-  }
-  const size_t colon = master.rfind(':');
-  RequireInput(colon != std::string::npos && colon > 0, "--master",
-               "expected ADDR:PORT, got '" + master + "'");
-  d.master_addr = master.substr(0, colon);
-  char* end = nullptr;
-  d.master_port = static_cast<int>(std::strtol(master.c_str() + colon + 1, &end, 10));
-  RequireInput(*end == '\0', "--master", "expected a port number after ':', got '" + master + "'");
-  std::string error;
-  RequireInput(d.IsValid(&error), "--world-size/--rank/--master", error);
-  return d;
-}
-
-// The sidecar of the run --resume continues; a run killed before its first epoch's checkpoint
-// has none, and a clear line says so.
-models::ModelSidecar SidecarToResume(const std::string& out, models::ModelKind kind) {
-  RequireInput(std::filesystem::is_regular_file(models::SidecarPath(out)), out,
-               std::string("nothing to resume: no ") + models::kModelSidecarFile +
-                   ", the run stopped before its first epoch's checkpoint; train it again "
-                   "without --resume");
-  return config::LoadModelSidecar(out, kind);
-}
-
-void RunTrainUpsampler(const TrainFlags& flags, models::TrainRun run) {
-  RequireInput(flags.target.empty() && flags.feature_network.empty(), "--target",
-               "not for the upsampler (a RadarHD-layout dataset): its target is the lidar label");
-  models::ModelSidecar resume;
-  models::UpsamplerTrainOptions options;
-  if (flags.resume) {
-    RequireInput(flags.config.empty(), "--config",
-                 "not with --resume: the run goes on with the config of its sidecar");
-    resume = SidecarToResume(flags.out, models::ModelKind::kUpsampler);
-    run.resume = &resume;
-    options = resume.upsampler_options;
-  } else {
-    options = config::LoadUpsamplerTrainConfig(
-        flags.config.empty() ? config::BundledConfig("train/upsampler.yaml") : flags.config);
-    if (flags.seed >= 0) options.seed = static_cast<uint64_t>(flags.seed);
-  }
-  if (flags.threads > 0) options.threads = flags.threads;
-  if (flags.max_steps >= 0) options.max_steps = flags.max_steps;
-  if (flags.max_minutes >= 0) options.max_minutes = flags.max_minutes;
-  std::string error;
-  RequireInput(options.IsValid(&error), flags.config.empty() ? "training options" : flags.config,
-               error);
-  const models::ModelSidecar done = models::TrainUpsampler(options, run);
-  if (run.distributed.rank == 0) {
-    const models::EpochMetrics last =
-        done.metrics.empty() ? models::EpochMetrics{} : done.metrics.back();
-    MM_LOG_INFO(
-        "{}: {} steps in {:.0f} s, validation median Chamfer {:.3f} m, modified "
-        "Hausdorff {:.3f} m at threshold {:.2f}{}",
-        flags.out, done.progress.step, done.progress.elapsed_s, last.val_chamfer_m,
-        last.val_modified_hausdorff_m, done.threshold,
-        done.progress.finished ? "" : " (stopped early; --resume continues)");
-  }
-}
-
-void RunTrain(const TrainFlags& flags) {
-  RequireInput(!flags.data.empty(), "--data", "expected the training set (millimap dataset)");
-  RequireInput(!flags.out.empty(), "--out", "expected the model directory");
-  models::TrainRun run;
-  run.dataset_dir = flags.data;
-  run.out_dir = flags.out;
-  run.distributed = Distributed(flags);
-  run.code_version = std::string(MILLIMAP_VERSION) + " " + MILLIMAP_GIT_HASH;
-  if (models::IsRadarhdDataset(flags.data)) {
-    RunTrainUpsampler(flags, run);
-    return;
-  }
-  models::ModelSidecar resume;
-  models::TrainOptions options;
-  if (flags.resume) {
-    RequireInput(flags.config.empty(), "--config",
-                 "not with --resume: the run goes on with the config of its sidecar");
-    resume = SidecarToResume(flags.out, models::ModelKind::kReconstruction);
-    run.resume = &resume;
-    options = resume.options;
-  } else {
-    options = config::LoadTrainConfig(
-        flags.config.empty() ? config::BundledConfig("train/default.yaml") : flags.config);
-    if (!flags.target.empty()) options.target = models::ParseTrainTarget(flags.target, "--target");
-    if (flags.seed >= 0) options.seed = static_cast<uint64_t>(flags.seed);
-    if (!flags.feature_network.empty()) options.loss.feature_network = flags.feature_network;
-  }
-  if (flags.threads > 0) options.threads = flags.threads;
-  if (flags.max_steps >= 0) options.max_steps = flags.max_steps;
-  if (flags.max_minutes >= 0) options.max_minutes = flags.max_minutes;
-  if (options.loss.perceptual > 0) {
-    // Fails with one line when the feature network's directory or sidecar is missing.
-    config::LoadModelSidecar(options.loss.feature_network, models::ModelKind::kFeatures);
-  }
-  std::string error;
-  RequireInput(options.IsValid(&error), flags.config.empty() ? "training options" : flags.config,
-               error);
-  const models::ModelSidecar done = models::TrainReconstruction(options, run);
-  if (run.distributed.rank == 0) {
-    const double iou = done.metrics.empty() ? 0.0 : done.metrics.back().val_iou_occupied;
-    MM_LOG_INFO("{}: {} steps in {:.0f} s, validation occupied IoU {:.4f}{}", flags.out,
-                done.progress.step, done.progress.elapsed_s, iou,
-                done.progress.finished ? "" : " (stopped early; --resume continues)");
-  }
-}
-
-}  // namespace
 
 void AddTrainCommand(CLI::App& app, CommandContext& /*context*/) {
-  auto flags = std::make_shared<TrainFlags>();
+  auto flags = std::make_shared<training::TrainingJobOptions>();
   CLI::App* cmd = app.add_subcommand(
       "train",
       "Train the reconstruction cGAN (radar + trajectory -> map), or on RadarHD-layout pairs the "
@@ -195,7 +47,7 @@ void AddTrainCommand(CLI::App& app, CommandContext& /*context*/) {
       ->check(AtLeast(0));
   cmd->add_option("--master", flags->master,
                   "Rank 0's ADDR:PORT (default $MASTER_ADDR:$MASTER_PORT or 127.0.0.1:29500)");
-  cmd->callback([flags] { RunTrain(*flags); });
+  cmd->callback([flags] { training::RunTrainingJob(*flags); });
 }
 
 }  // namespace millimap::tools
