@@ -61,28 +61,46 @@ models::ModelSidecar SidecarToResume(const std::string& out, models::ModelKind k
   return config::LoadModelSidecar(out, kind);
 }
 
-void RunTrainUpsampler(const TrainingJobOptions& flags, models::TrainRun run) {
-  RequireInput(flags.target.empty() && flags.feature_network.empty(), "--target",
-               "not for the upsampler (a RadarHD-layout dataset): its target is the lidar label");
-  models::ModelSidecar resume;
-  models::UpsamplerTrainOptions options;
+// The options a job trains with: on --resume those of the run's sidecar (kept in `resumed`, which
+// `run` then points at); else the config's (the flag's file or the bundled `bundled`, read by
+// `load`) with the flag's seed over them. The flags' threads and limits go over either.
+template <typename Options>
+Options JobOptions(const TrainingJobOptions& flags, models::ModelKind kind,
+                   Options models::ModelSidecar::*sidecar_options, const char* bundled,
+                   Options (*load)(const std::string&), models::ModelSidecar* resumed,
+                   models::TrainRun* run) {
+  Options options;
   if (flags.resume) {
     RequireInput(flags.config.empty(), "--config",
                  "not with --resume: the run goes on with the config of its sidecar");
-    resume = SidecarToResume(flags.out, models::ModelKind::kUpsampler);
-    run.resume = &resume;
-    options = resume.upsampler_options;
+    *resumed = SidecarToResume(flags.out, kind);
+    run->resume = resumed;
+    options = resumed->*sidecar_options;
   } else {
-    options = config::LoadUpsamplerTrainConfig(
-        flags.config.empty() ? config::BundledConfig("train/upsampler.yaml") : flags.config);
+    options = load(flags.config.empty() ? config::BundledConfig(bundled) : flags.config);
     if (flags.seed >= 0) options.seed = static_cast<uint64_t>(flags.seed);
   }
   if (flags.threads > 0) options.threads = flags.threads;
   if (flags.max_steps >= 0) options.max_steps = flags.max_steps;
   if (flags.max_minutes >= 0) options.max_minutes = flags.max_minutes;
+  return options;
+}
+
+template <typename Options>
+void RequireValid(const Options& options, const TrainingJobOptions& flags) {
   std::string error;
   RequireInput(options.IsValid(&error), flags.config.empty() ? "training options" : flags.config,
                error);
+}
+
+void RunTrainUpsampler(const TrainingJobOptions& flags, models::TrainRun run) {
+  RequireInput(flags.target.empty() && flags.feature_network.empty(), "--target",
+               "not for the upsampler (a RadarHD-layout dataset): its target is the lidar label");
+  models::ModelSidecar resumed;
+  const models::UpsamplerTrainOptions options =
+      JobOptions(flags, models::ModelKind::kUpsampler, &models::ModelSidecar::upsampler_options,
+                 "train/upsampler.yaml", &config::LoadUpsamplerTrainConfig, &resumed, &run);
+  RequireValid(options, flags);
   const models::ModelSidecar done = models::TrainUpsampler(options, run);
   if (run.distributed.rank == 0) {
     const models::EpochMetrics last =
@@ -110,31 +128,19 @@ void RunTrainingJob(const TrainingJobOptions& flags) {
     RunTrainUpsampler(flags, run);
     return;
   }
-  models::ModelSidecar resume;
-  models::TrainOptions options;
-  if (flags.resume) {
-    RequireInput(flags.config.empty(), "--config",
-                 "not with --resume: the run goes on with the config of its sidecar");
-    resume = SidecarToResume(flags.out, models::ModelKind::kReconstruction);
-    run.resume = &resume;
-    options = resume.options;
-  } else {
-    options = config::LoadTrainConfig(
-        flags.config.empty() ? config::BundledConfig("train/default.yaml") : flags.config);
+  models::ModelSidecar resumed;
+  models::TrainOptions options =
+      JobOptions(flags, models::ModelKind::kReconstruction, &models::ModelSidecar::options,
+                 "train/default.yaml", &config::LoadTrainConfig, &resumed, &run);
+  if (!flags.resume) {
     if (!flags.target.empty()) options.target = models::ParseTrainTarget(flags.target, "--target");
-    if (flags.seed >= 0) options.seed = static_cast<uint64_t>(flags.seed);
     if (!flags.feature_network.empty()) options.loss.feature_network = flags.feature_network;
   }
-  if (flags.threads > 0) options.threads = flags.threads;
-  if (flags.max_steps >= 0) options.max_steps = flags.max_steps;
-  if (flags.max_minutes >= 0) options.max_minutes = flags.max_minutes;
   if (options.loss.perceptual > 0) {
     // Fails with one line when the feature network's directory or sidecar is missing.
     config::LoadModelSidecar(options.loss.feature_network, models::ModelKind::kFeatures);
   }
-  std::string error;
-  RequireInput(options.IsValid(&error), flags.config.empty() ? "training options" : flags.config,
-               error);
+  RequireValid(options, flags);
   const models::ModelSidecar done = models::TrainReconstruction(options, run);
   if (run.distributed.rank == 0) {
     const double iou = done.metrics.empty() ? 0.0 : done.metrics.back().val_iou_occupied;
