@@ -1,6 +1,7 @@
 #pragma once
 // The subcommands of `millimap`. Each file in tools/commands adds one subcommand to the app; its
-// callback is a thin shell over library calls. Callbacks report failure by throwing
+// file holds its flags, one library call (the pipeline is in tools/pipeline, tools/experiments,
+// tools/training) and its printed output. Callbacks report failure by throwing
 // millimap::InputError (bad input: exit 2) or IoError (exit 74), or by setting
 // CommandContext::exit_code (1: a check or threshold failed).
 // The commands that need libtorch live in the program millimap-models (tools/model_commands);

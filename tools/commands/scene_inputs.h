@@ -1,6 +1,6 @@
 #pragma once
 // What the `scene` subcommands share: the construction library they check scenes against, and
-// the generator's options from the flags (also for `bench dataset`).
+// the generator's options from the flags.
 // Scene files of every kind (floor plan, mesh scene, ROS map) load with LoadSceneMesh from
 // sim/scene/io/scene_loader.h.
 
