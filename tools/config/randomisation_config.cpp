@@ -1,5 +1,6 @@
 #include "tools/config/randomisation_config.h"
 
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -18,9 +19,9 @@ RigRandomisationOptions ParseRigRandomisation(const ConfigNode& root) {
       {"noise_figure_db", &o.noise_figure_db},
       {"roughness_scale", &o.roughness_scale},
       {"diffuse_lobe_alpha", &o.diffuse_lobe_alpha}};
-  root.RejectUnknownKeys({"radar_height_m", "radar_pitch_deg", "chain_gain_error_db",
-                          "chain_phase_error_deg", "noise_figure_db", "roughness_scale",
-                          "diffuse_lobe_alpha"});
+  std::vector<std::string> known;
+  for (const auto& entry : keys) known.push_back(entry.first);
+  root.RejectUnknownKeys(known);
   for (const auto& [key, range] : keys) {
     if (!root.Has(key)) continue;
     const std::vector<double> v = root[key].As<std::vector<double>>();
