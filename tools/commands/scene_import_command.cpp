@@ -6,7 +6,7 @@
 
 #include "sim/core/error.h"
 #include "tools/commands/commands.h"
-#include "tools/commands/scene_inputs.h"
+#include "tools/config/construction_config.h"
 #include "tools/pipeline/scene_import.h"
 
 namespace millimap::tools {
@@ -61,7 +61,8 @@ void AddSceneImportCommand(CLI::App& app, CommandContext& /*context*/) {
     if (o.map.empty() == o.mesh.empty()) {
       throw InputError("scene import: give either --map X.yaml or --mesh F --materials T.yaml");
     }
-    const ConstructionLibrary library = SceneConstructionLibrary(flags->constructions);
+    const ConstructionLibrary library =
+        config::LoadConstructionLibraryOrBundled(flags->constructions);
     if (!o.map.empty()) {
       pipeline::ImportMapScene(o, library);
     } else {

@@ -3,14 +3,8 @@
 #include <filesystem>
 
 #include "sim/core/error.h"
-#include "tools/config/construction_config.h"
 
 namespace millimap::tools {
-
-ConstructionLibrary SceneConstructionLibrary(const std::string& path) {
-  return path.empty() ? config::LoadBundledConstructionLibrary()
-                      : config::LoadConstructionLibrary(path);
-}
 
 std::string LabelImagePath(const std::string& map_yaml_path) {
   const std::filesystem::path p(map_yaml_path);

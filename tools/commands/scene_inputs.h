@@ -1,6 +1,6 @@
 #pragma once
-// What the `scene` subcommands share: the construction library they check scenes against, and
-// the generator's options from the flags.
+// What the `scene` subcommands share: the path of a ground-truth map's label image, and the
+// generator's options from the flags.
 // Scene files of every kind (floor plan, mesh scene, ROS map) load with LoadSceneMesh from
 // sim/scene/io/scene_loader.h.
 
@@ -8,12 +8,8 @@
 #include <string>
 
 #include "sim/scene/generator/generator_options.h"
-#include "sim/scene/model/construction.h"
 
 namespace millimap::tools {
-
-// The construction library: `path` if given, else the bundled configs/constructions.yaml.
-ConstructionLibrary SceneConstructionLibrary(const std::string& path);
 
 // The path of the label image written beside a ground-truth map: "dir/gt.yaml" ->
 // "dir/gt_labels.png".

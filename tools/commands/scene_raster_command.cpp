@@ -14,6 +14,7 @@
 #include "sim/scene/truth/ground_truth.h"
 #include "tools/commands/commands.h"
 #include "tools/commands/scene_inputs.h"
+#include "tools/config/construction_config.h"
 
 namespace millimap::tools {
 
@@ -44,7 +45,7 @@ void AddSceneRasterCommand(CLI::App& app, CommandContext& /*context*/) {
     if (!flags->options.IsValid(&error))
       ThrowInputError("--" + error.substr(0, error.find(':')), error);
     const TriangleMesh mesh =
-        LoadSceneMesh(flags->scene, SceneConstructionLibrary(flags->constructions));
+        LoadSceneMesh(flags->scene, config::LoadConstructionLibraryOrBundled(flags->constructions));
     const GroundTruth truth = RasteriseGroundTruth(mesh, flags->options);
     SaveRosMap(flags->out, truth.occupancy);
     const std::string labels = LabelImagePath(flags->out);

@@ -12,7 +12,7 @@
 #include "sim/scene/truth/ground_truth.h"
 #include "tools/cli/number_checks.h"
 #include "tools/commands/commands.h"
-#include "tools/commands/scene_inputs.h"
+#include "tools/config/construction_config.h"
 
 namespace millimap::tools {
 
@@ -39,7 +39,7 @@ void AddSceneShowCommand(CLI::App& app, CommandContext& /*context*/) {
                   "Construction library YAML (default: the bundled configs/constructions.yaml)");
   cmd->callback([flags] {
     const TriangleMesh mesh =
-        LoadSceneMesh(flags->scene, SceneConstructionLibrary(flags->constructions));
+        LoadSceneMesh(flags->scene, config::LoadConstructionLibraryOrBundled(flags->constructions));
     const cv::Mat picture = RenderTopView(RasteriseGroundTruth(mesh, flags->options), flags->scale);
     WriteImage(flags->out, picture);
     MM_LOG_INFO("{}: top view {} x {} px -> {}", flags->scene, picture.cols, picture.rows,

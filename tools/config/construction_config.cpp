@@ -133,4 +133,8 @@ ConstructionLibrary LoadBundledConstructionLibrary() {
   return LoadConstructionLibrary(BundledConfig("constructions.yaml"));
 }
 
+ConstructionLibrary LoadConstructionLibraryOrBundled(const std::string& path) {
+  return path.empty() ? LoadBundledConstructionLibrary() : LoadConstructionLibrary(path);
+}
+
 }  // namespace millimap::config

@@ -23,4 +23,7 @@ ConstructionLibrary ParseConstructionLibrary(const ConfigNode& root);
 // The bundled library, BundledConfig("constructions.yaml").
 ConstructionLibrary LoadBundledConstructionLibrary();
 
+// The library at `path`, or the bundled one when `path` is empty (a command's --constructions).
+ConstructionLibrary LoadConstructionLibraryOrBundled(const std::string& path);
+
 }  // namespace millimap::config

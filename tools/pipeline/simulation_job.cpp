@@ -90,9 +90,7 @@ SimulationSummary RunSimulationJob(const SimulationJobOptions& flags) {
   options.threads = flags.threads;
   options.seed = flags.seed;
 
-  ConstructionLibrary library = flags.constructions.empty()
-                                    ? config::LoadBundledConstructionLibrary()
-                                    : config::LoadConstructionLibrary(flags.constructions);
+  ConstructionLibrary library = config::LoadConstructionLibraryOrBundled(flags.constructions);
   const Json provenance = SimulateProvenance(
       flags, flags.constructions.empty() ? config::BundledConfig("constructions.yaml")
                                          : flags.constructions);
