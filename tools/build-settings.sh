@@ -3,13 +3,16 @@
 #   millimap_cmake_args  the cmake arguments every build of the project takes: ccache as the
 #                        compiler launcher when it is installed (tools/install-deps.sh installs
 #                        it), its cache in the user's home (~/.cache/ccache), so builds on the
-#                        same machine reuse each other's objects
+#                        same machine reuse each other's objects, paths taken relative to the
+#                        checkout (CCACHE_BASEDIR), so that clones in other folders share them
 #   millimap_stage NAME COMMAND...  runs COMMAND and prints "stage NAME: S s, D free"
 
 millimap_cmake_args=()
 if command -v ccache >/dev/null 2>&1; then
   export CCACHE_DIR="${CCACHE_DIR:-$HOME/.cache/ccache}"
   export CCACHE_MAXSIZE="${CCACHE_MAXSIZE:-20G}"
+  # Sourced from the checkout's root (tools/test.sh, tools/sanitize.sh cd there first).
+  export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$(pwd)}"
   # The torch units include a precompiled header (models/), which ccache caches only with this
   # sloppiness (ccache manual, "Precompiled headers"); without it each build compiles them all.
   sloppiness=pch_defines,time_macros,include_file_mtime,include_file_ctime
