@@ -2,7 +2,9 @@
 
 #include <sstream>
 
+#include "models/options/train_option_fields.h"
 #include "sim/core/error.h"
+#include "sim/core/field_table_text.h"
 #include "sim/core/json.h"
 #include "sim/core/number_text.h"
 
@@ -13,33 +15,6 @@ namespace {
 std::string Quote(const std::string& text) { return Json(text).dump(); }
 
 std::string N(double value) { return FormatNumber(value); }
-
-std::string GeneratorYaml(const GeneratorOptions& g) {
-  std::ostringstream y;
-  y << "{kind: " << ToString(g.kind) << ", input_channels: " << g.input_channels
-    << ", output_channels: " << g.output_channels << ", ngf: " << g.ngf
-    << ", downsamplings: " << g.downsamplings << ", blocks: " << g.blocks
-    << ", patch_size: " << g.patch_size << "}";
-  return y.str();
-}
-
-std::string DiscriminatorYaml(const DiscriminatorOptions& d) {
-  std::ostringstream y;
-  y << "{scales: " << d.scales << ", layers: " << d.layers << ", ndf: " << d.ndf << "}";
-  return y.str();
-}
-
-std::string FeatureConfigYaml(const FeatureTrainOptions& f, const std::string& pad) {
-  std::ostringstream y;
-  y << pad << "batch: " << f.batch << "\n"
-    << pad << "learning_rate: " << N(f.learning_rate) << "\n"
-    << pad << "epochs: " << f.epochs << "\n"
-    << pad << "max_steps: " << f.max_steps << "\n"
-    << pad << "drop_fraction: " << N(f.drop_fraction) << "\n"
-    << pad << "seed: " << f.seed << "\n"
-    << pad << "threads: " << f.threads << "\n";
-  return y.str();
-}
 
 }  // namespace
 
@@ -74,42 +49,14 @@ uint64_t ModelSidecar::seed() const {
 }
 
 std::string UpsamplerConfigYaml(const UpsamplerTrainOptions& u, int indent) {
-  const std::string pad(indent, ' ');
   std::ostringstream y;
-  y << pad << "batch: " << u.batch << "\n"
-    << pad << "learning_rate: " << N(u.learning_rate) << "\n"
-    << pad << "weight_decay: " << N(u.weight_decay) << "\n"
-    << pad << "epochs: " << u.epochs << "\n"
-    << pad << "mirror: " << (u.mirror ? "true" : "false") << "\n"
-    << pad << "max_minutes: " << N(u.max_minutes) << "\n"
-    << pad << "max_steps: " << u.max_steps << "\n"
-    << pad << "seed: " << u.seed << "\n"
-    << pad << "threads: " << u.threads << "\n"
-    << pad << "validation_frames: " << u.validation_frames << "\n"
-    << pad << "loss: {bce: " << N(u.bce) << ", dice: " << N(u.dice) << "}\n";
+  WriteFields(y, UpsamplerSettingsFields(), u, indent);
   return y.str();
 }
 
 std::string TrainConfigYaml(const TrainOptions& o, int indent) {
-  const std::string pad(indent, ' ');
-  const LossOptions& l = o.loss;
   std::ostringstream y;
-  y << pad << "target: " << ToString(o.target) << "\n"
-    << pad << "batch: " << o.batch << "\n"
-    << pad << "learning_rate: " << N(o.learning_rate) << "\n"
-    << pad << "beta1: " << N(o.beta1) << "\n"
-    << pad << "beta2: " << N(o.beta2) << "\n"
-    << pad << "epochs: " << o.epochs << "\n"
-    << pad << "decay_epochs: " << o.decay_epochs << "\n"
-    << pad << "max_minutes: " << N(o.max_minutes) << "\n"
-    << pad << "max_steps: " << o.max_steps << "\n"
-    << pad << "seed: " << o.seed << "\n"
-    << pad << "threads: " << o.threads << "\n"
-    << pad << "validation_patches: " << o.validation_patches << "\n"
-    << pad << "loss: {gan: " << N(l.gan) << ", feature_matching: " << N(l.feature_matching)
-    << ", perceptual: " << N(l.perceptual) << ", prior: " << N(l.prior)
-    << ", prior_kernels: " << ToString(l.prior_kernels) << ", l1: " << N(l.l1)
-    << ", feature_network: " << Quote(l.feature_network) << "}\n";
+  WriteFields(y, TrainSettingsFields(), o, indent);
   return y.str();
 }
 
@@ -126,22 +73,19 @@ std::string SidecarYaml(const ModelSidecar& s) {
     << ", test_pairs: " << s.dataset.test_pairs
     << ", manifest_fnv1a: " << Quote(s.dataset.manifest_fnv1a) << "}\n";
   if (s.kind == ModelKind::kReconstruction) {
-    y << "architecture:\n"
-      << "  generator: " << GeneratorYaml(s.options.generator) << "\n"
-      << "  discriminator: " << DiscriminatorYaml(s.options.discriminator) << "\n"
-      << "config:\n"
-      << TrainConfigYaml(s.options, 2);
+    y << "architecture:\n";
+    WriteFields(y, TrainArchitectureFields(), s.options, 2);
+    y << "config:\n" << TrainConfigYaml(s.options, 2);
   } else if (s.kind == ModelKind::kUpsampler) {
-    const UpsamplerNetworkOptions& n = s.upsampler_options.network;
-    y << "architecture: {network: unet, history: " << n.history << ", width: " << n.width
-      << ", levels: " << n.levels << "}\n"
-      << "config:\n"
-      << UpsamplerConfigYaml(s.upsampler_options, 2)
-      << "threshold: " << N(s.threshold) << "  # pixel probability at or above which a point\n";
+    y << "architecture:\n";
+    WriteFields(y, UpsamplerNetworkFields(), s.upsampler_options.network, 2);
+    y << "config:\n"
+      << UpsamplerConfigYaml(s.upsampler_options, 2) << "threshold: " << N(s.threshold)
+      << "  # pixel probability at or above which a point\n";
   } else {
     y << "architecture: {network: denoising_autoencoder}\n"
-      << "config:\n"
-      << FeatureConfigYaml(s.feature_options, "  ");
+      << "config:\n";
+    WriteFields(y, FeatureTrainOptionsFields(), s.feature_options, 2);
   }
   const ModelProgress& p = s.progress;
   y << "progress: {epoch: " << p.epoch << ", step: " << p.step << ", total_steps: " << p.total_steps

@@ -12,10 +12,15 @@
 //   seed: 1
 //   world_size: 1                 # processes that trained it (data-parallel)
 //   dataset: {path: "ds", train_pairs: 11000, test_pairs: 1000, manifest_fnv1a: "9f..."}
-//   architecture:
-//     generator: {kind: global, input_channels: 2, output_channels: 1, ngf: 16, ...}
-//     discriminator: {scales: 2, layers: 3, ndf: 16}
-//   config: {target: lidar, batch: 16, ..., loss: {gan: 1, ...}}   # configs/train/*.yaml keys
+//   architecture:                 # the networks' keys (train_option_fields.h)
+//     generator:
+//       kind: global  # global (pix2pixHD) or unet (pix2pix)
+//       ...
+//     discriminator:
+//       ...
+//   config:                       # the configs/train/*.yaml keys but the networks'
+//     target: lidar  # lidar (the paper's) or truth (the floor plan; simulator only)
+//     ...
 //   progress: {epoch: 3, step: 2061, total_steps: 13740, elapsed_s: 812.4, finished: false}
 //   metrics:
 //     - {epoch: 1, step: 687, loss_g: 3.1, loss_d: 0.42, val_iou_occupied: 0.41, ...}

@@ -1,6 +1,7 @@
 #pragma once
 // The options of the map-reconstruction network and of its training, free of torch and of
-// YAML: configs/train/*.yaml and a model's sidecar are parsed into these by tools/config.
+// YAML: configs/train/*.yaml and a model's sidecar are parsed into these by tools/config,
+// through the field tables of train_option_fields.h, which spell each key and enum word once.
 //
 // The network is milliMap's (Lu et al., MobiSys 2020, section 4): a pix2pixHD conditional GAN
 // (Wang et al., CVPR 2018) whose input is the radar patch with the trajectory channel and whose
@@ -16,9 +17,6 @@ namespace millimap::models {
 
 // Which generator: pix2pixHD's global generator (down, residual blocks, up) or pix2pix's U-Net.
 enum class GeneratorKind { kGlobal, kUNet };
-const char* ToString(GeneratorKind kind);  // "global", "unet"
-// InputError naming `where` unless "global" or "unet".
-GeneratorKind ParseGeneratorKind(const std::string& text, const std::string& where);
 
 struct GeneratorOptions {
   GeneratorKind kind = GeneratorKind::kGlobal;
@@ -27,8 +25,8 @@ struct GeneratorOptions {
   int ngf = 16;             // filters of the first layer (pix2pixHD: 64)
   // Global: stride-2 downsamplings, each doubling the filters (pix2pixHD: 4). U-Net: levels.
   int downsamplings = 3;
-  int blocks = 4;           // global: residual blocks at the bottleneck (pix2pixHD: 9)
-  int patch_size = 64;      // px per side (milliMap: 64 px = 6.4 m); a multiple of 2^downsamplings
+  int blocks = 4;       // global: residual blocks at the bottleneck (pix2pixHD: 9)
+  int patch_size = 64;  // px per side (milliMap: 64 px = 6.4 m); a multiple of 2^downsamplings
   bool IsValid(std::string* error) const;  // error names the key
 };
 
@@ -42,8 +40,6 @@ struct DiscriminatorOptions {
 // The prior's fixed kernels: milliMap's four line detectors, or the edge detectors of its
 // ablation (Sobel x, Sobel y, Laplacian).
 enum class PriorKernels { kLine, kEdge };
-const char* ToString(PriorKernels kernels);  // "line", "edge"
-PriorKernels ParsePriorKernels(const std::string& text, const std::string& where);
 
 struct LossOptions {
   double gan = 1.0;                // least-squares GAN loss, summed over the K scales
@@ -51,7 +47,7 @@ struct LossOptions {
   double perceptual = 10.0;        // lambda2 (milliMap, pix2pixHD: 10)
   double prior = 5.0;              // lambda3 (milliMap paper: 5)
   PriorKernels prior_kernels = PriorKernels::kLine;
-  double l1 = 0.0;                 // L1 to the target (pix2pix: 100; milliMap: none)
+  double l1 = 0.0;  // L1 to the target (pix2pix: 100; milliMap: none)
   // Model directory of the perceptual feature network (`millimap train-features`); required
   // when perceptual > 0.
   std::string feature_network;
@@ -61,17 +57,15 @@ struct LossOptions {
 // What the generator learns to produce: the lidar map (milliMap) or the floor-plan truth,
 // which only a simulator gives.
 enum class TrainTarget { kLidar, kTruth };
-const char* ToString(TrainTarget target);  // "lidar", "truth"
-TrainTarget ParseTrainTarget(const std::string& text, const std::string& where);
 
 struct TrainOptions {
   GeneratorOptions generator;
   DiscriminatorOptions discriminator;
   LossOptions loss;
   TrainTarget target = TrainTarget::kLidar;
-  int batch = 16;                // global batch (milliMap: 16), split over the processes
-  double learning_rate = 2e-4;   // Adam (pix2pixHD: 2e-4)
-  double beta1 = 0.5;            // Adam betas (pix2pixHD: 0.5, 0.999)
+  int batch = 16;               // global batch (milliMap: 16), split over the processes
+  double learning_rate = 2e-4;  // Adam (pix2pixHD: 2e-4)
+  double beta1 = 0.5;           // Adam betas (pix2pixHD: 0.5, 0.999)
   double beta2 = 0.999;
   // pix2pixHD's schedule: `epochs` at the full rate, then `decay_epochs` decaying linearly to 0.
   int epochs = 10;
@@ -92,8 +86,8 @@ struct FeatureTrainOptions {
   int batch = 32;
   double learning_rate = 1e-3;  // Adam (Kingma & Ba 2015 default)
   int epochs = 4;
-  int max_steps = 0;            // 0: none
-  double drop_fraction = 0.5;   // occupied cells removed from the input (denoising)
+  int max_steps = 0;           // 0: none
+  double drop_fraction = 0.5;  // occupied cells removed from the input (denoising)
   uint64_t seed = 1;
   int threads = 2;
   bool IsValid(std::string* error) const;

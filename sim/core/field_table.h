@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <limits>
 #include <memory>
@@ -125,10 +126,11 @@ template <typename S, typename T>
 using FieldAccess = std::function<T&(S&)>;
 
 template <typename S>
-using FieldRef = std::variant<FieldAccess<S, bool>, FieldAccess<S, int>, FieldAccess<S, double>,
-                              FieldAccess<S, std::string>, FieldAccess<S, std::vector<int>>,
-                              FieldAccess<S, std::vector<double>>,
-                              FieldAccess<S, std::vector<Eigen::Vector3d>>, FieldWord<S>>;
+using FieldRef =
+    std::variant<FieldAccess<S, bool>, FieldAccess<S, int>, FieldAccess<S, int64_t>,
+                 FieldAccess<S, uint64_t>, FieldAccess<S, double>, FieldAccess<S, std::string>,
+                 FieldAccess<S, std::vector<int>>, FieldAccess<S, std::vector<double>>,
+                 FieldAccess<S, std::vector<Eigen::Vector3d>>, FieldWord<S>>;
 
 // T of a FieldAccess<S, T>.
 template <typename Access>
@@ -190,6 +192,37 @@ FieldEntry<S> WordField(std::string key, FieldWord<S> word, std::string comment)
   return e;
 }
 
+// A member of enum type E written as one of `words`: EnumField("target", &T::target,
+// {{"lidar", kLidar}, {"truth", kTruth}}, "target", "..."). An unknown word's error lists them.
+template <typename S, typename E>
+FieldEntry<S> EnumField(std::string key, E S::*member, std::vector<std::pair<std::string, E>> words,
+                        std::string what, std::string comment) {
+  std::string choices;
+  for (size_t i = 0; i < words.size(); ++i) {
+    if (i > 0) choices += i + 1 == words.size() ? " or " : ", ";
+    choices += words[i].first;
+  }
+  FieldWord<S> word;
+  word.write = [member, words](const S& s) {
+    for (const auto& [text, value] : words) {
+      if (s.*member == value) return text;
+    }
+    return std::string("?");
+  };
+  word.read = [member, words](const std::string& text, S* s) {
+    for (const auto& [w, value] : words) {
+      if (w == text) {
+        s->*member = value;
+        return true;
+      }
+    }
+    return false;
+  };
+  word.what = std::move(what);
+  word.choices = std::move(choices);
+  return WordField<S>(std::move(key), std::move(word), std::move(comment));
+}
+
 // `table` of the struct at `member` of P, as entries of P.
 template <typename P, typename S>
 FieldTable<P> Lift(const FieldTable<S>& table, S P::*member) {
@@ -234,6 +267,17 @@ FieldEntry<P> Section(std::string key, S P::*member, const FieldTable<S>& table,
   return e;
 }
 
+// A nested map `key:` whose entries are members of S itself (loss: {bce, dice} of a struct
+// that holds bce and dice).
+template <typename S>
+FieldEntry<S> Group(std::string key, FieldTable<S> entries, std::string comment) {
+  FieldEntry<S> e;
+  e.key = std::move(key);
+  e.comment = std::move(comment);
+  e.section = std::make_shared<const FieldTable<S>>(std::move(entries));
+  return e;
+}
+
 // The entries of `table` at the same level as P's own, each key with `prefix` before it (the
 // flat `simulation:` map: "beam_" + "spacing_deg").
 template <typename P, typename S>
@@ -255,6 +299,12 @@ namespace field_table_detail {
 inline bool ValuesHold(const FieldRule& rule, bool) { return rule.kind == FieldRule::Kind::kAny; }
 inline bool ValuesHold(const FieldRule& rule, double v) { return rule.Holds(v); }
 inline bool ValuesHold(const FieldRule& rule, int v) { return rule.Holds(v); }
+inline bool ValuesHold(const FieldRule& rule, int64_t v) {
+  return rule.Holds(static_cast<double>(v));
+}
+inline bool ValuesHold(const FieldRule& rule, uint64_t v) {
+  return rule.Holds(static_cast<double>(v));
+}
 inline bool ValuesHold(const FieldRule& rule, const std::string&) {
   return rule.kind == FieldRule::Kind::kAny;
 }

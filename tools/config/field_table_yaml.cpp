@@ -1,26 +1,13 @@
 #include "tools/config/field_table_yaml.h"
 
-#include <sstream>
-
 #include "sim/core/error.h"
 
 namespace millimap::config {
-namespace {
-
-template <typename T>
-void WriteList(std::ostream& out, const std::vector<T>& list) {
-  out << "[";
-  for (size_t i = 0; i < list.size(); ++i) {
-    if (i > 0) out << ", ";
-    WriteValue(out, list[i]);
-  }
-  out << "]";
-}
-
-}  // namespace
 
 void ReadValue(const ConfigNode& node, bool* value) { *value = node.As<bool>(); }
 void ReadValue(const ConfigNode& node, int* value) { *value = node.As<int>(); }
+void ReadValue(const ConfigNode& node, int64_t* value) { *value = node.As<int64_t>(); }
+void ReadValue(const ConfigNode& node, uint64_t* value) { *value = node.As<uint64_t>(); }
 void ReadValue(const ConfigNode& node, double* value) { *value = node.As<double>(); }
 void ReadValue(const ConfigNode& node, std::string* value) { *value = node.As<std::string>(); }
 void ReadValue(const ConfigNode& node, std::vector<int>* value) {
@@ -37,31 +24,6 @@ void ReadValue(const ConfigNode& node, std::vector<Eigen::Vector3d>* value) {
     if (v.size() != 3) node.At(i).Fail("expected [x, y, z]");
     value->emplace_back(v[0], v[1], v[2]);
   }
-}
-
-void WriteValue(std::ostream& out, bool value) { out << (value ? "true" : "false"); }
-void WriteValue(std::ostream& out, int value) { out << value; }
-void WriteValue(std::ostream& out, double value) {
-  std::ostringstream s;
-  s.precision(10);
-  s << value;
-  out << s.str();
-}
-void WriteValue(std::ostream& out, const std::string& value) {
-  out << '"';
-  for (const char c : value) {
-    if (c == '"' || c == '\\') out << '\\';
-    out << c;
-  }
-  out << '"';
-}
-void WriteValue(std::ostream& out, const Eigen::Vector3d& value) {
-  WriteList(out, std::vector<double>{value.x(), value.y(), value.z()});
-}
-void WriteValue(std::ostream& out, const std::vector<int>& value) { WriteList(out, value); }
-void WriteValue(std::ostream& out, const std::vector<double>& value) { WriteList(out, value); }
-void WriteValue(std::ostream& out, const std::vector<Eigen::Vector3d>& value) {
-  WriteList(out, value);
 }
 
 // Recursive, not a loop: assigning a ConfigNode would assign its YAML node's content.

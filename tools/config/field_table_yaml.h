@@ -1,7 +1,7 @@
 #pragma once
 // The YAML side of a field table (sim/core/field_table.h): reading a map into a struct with
-// its unknown-key check, writing a struct as commented YAML ("key: value  # comment"), and the
-// file:line of a key that a validation error names.
+// its unknown-key check, and the file:line of a key that a validation error names. Writing is
+// sim/core/field_table_text.h's (WriteFields), which this includes.
 
 #include <ostream>
 #include <string>
@@ -11,26 +11,21 @@
 
 #include "sim/core/config_node.h"
 #include "sim/core/field_table.h"
+#include "sim/core/field_table_text.h"
 
 namespace millimap::config {
 
 // One value of the supported member types, read from `node` (an error naming its file, line
-// and key when it does not convert) or written as YAML flow text.
+// and key when it does not convert).
 void ReadValue(const ConfigNode& node, bool* value);
 void ReadValue(const ConfigNode& node, int* value);
+void ReadValue(const ConfigNode& node, int64_t* value);
+void ReadValue(const ConfigNode& node, uint64_t* value);
 void ReadValue(const ConfigNode& node, double* value);
 void ReadValue(const ConfigNode& node, std::string* value);
 void ReadValue(const ConfigNode& node, std::vector<int>* value);
 void ReadValue(const ConfigNode& node, std::vector<double>* value);
 void ReadValue(const ConfigNode& node, std::vector<Eigen::Vector3d>* value);  // [[x, y, z], ...]
-void WriteValue(std::ostream& out, bool value);
-void WriteValue(std::ostream& out, int value);
-void WriteValue(std::ostream& out, double value);                  // 10 significant digits
-void WriteValue(std::ostream& out, const std::string& value);      // double-quoted
-void WriteValue(std::ostream& out, const Eigen::Vector3d& value);  // [x, y, z]
-void WriteValue(std::ostream& out, const std::vector<int>& value);
-void WriteValue(std::ostream& out, const std::vector<double>& value);
-void WriteValue(std::ostream& out, const std::vector<Eigen::Vector3d>& value);
 
 // The keys of a table, in order (for the unknown-key check).
 template <typename S>
@@ -71,34 +66,6 @@ void ReadFields(const ConfigNode& node, const FieldTable<S>& table, S* s,
           }
         },
         e.ref);
-  }
-}
-
-// Writes `s` as YAML, one line per key ("key: value  # comment") and per section
-// ("key:  # comment", its keys two spaces deeper), `indent` spaces deep. Entries not in use
-// are left out; reading the text back gives the same struct.
-template <typename S>
-void WriteFields(std::ostream& out, const FieldTable<S>& table, const S& s, int indent = 0) {
-  const std::string pad(static_cast<size_t>(indent), ' ');
-  for (const FieldEntry<S>& e : table) {
-    if (e.in_use && !e.in_use(s)) continue;
-    out << pad << e.key << ":";
-    if (!e.section) {
-      out << " ";
-      std::visit(
-          [&](const auto& ref) {
-            using Ref = std::decay_t<decltype(ref)>;
-            if constexpr (std::is_same_v<Ref, FieldWord<S>>) {
-              out << ref.write(s);
-            } else {
-              WriteValue(out, FieldEntry<S>::Get(ref, s));
-            }
-          },
-          e.ref);
-    }
-    if (!e.comment.empty()) out << "  # " << e.comment;
-    out << "\n";
-    if (e.section) WriteFields(out, *e.section, s, indent + 2);
   }
 }
 

@@ -1,97 +1,15 @@
 #include "tools/config/train_config.h"
 
 #include <filesystem>
-#include <sstream>
 
+#include "models/options/train_option_fields.h"
 #include "sim/core/error.h"
+#include "tools/config/field_table_yaml.h"
 
 namespace millimap::config {
 namespace {
 namespace fs = std::filesystem;
 using models::TrainOptions;
-
-// IsValid's "key 'a.b': what" at the line of a.b when the file has that key, else at the file.
-[[noreturn]] void FailValidation(const ConfigNode& root, const std::string& error) {
-  const size_t open = error.find('\''), close = error.find('\'', open + 1);
-  const size_t colon = error.find("': ");
-  if (open != std::string::npos && close != std::string::npos && colon != std::string::npos) {
-    std::stringstream path(error.substr(open + 1, close - open - 1));
-    ConfigNode node = root;
-    std::string part;
-    bool found = true;
-    while (std::getline(path, part, '.')) {
-      if (!node.IsMap() || !node.Has(part)) {
-        found = false;
-        break;
-      }
-      node = node[part];
-    }
-    if (found) node.Fail(error.substr(colon + 3));
-  }
-  ThrowInputError(root.file(), error);
-}
-
-void ParseGenerator(const ConfigNode& node, models::GeneratorOptions* g) {
-  node.RequireMap();
-  node.RejectUnknownKeys({"kind", "input_channels", "output_channels", "ngf", "downsamplings",
-                          "blocks", "patch_size"});
-  if (node.Has("kind")) {
-    g->kind = models::ParseGeneratorKind(node["kind"].As<std::string>(), node["kind"].Where());
-  }
-  g->input_channels = node.Get("input_channels", g->input_channels);
-  g->output_channels = node.Get("output_channels", g->output_channels);
-  g->ngf = node.Get("ngf", g->ngf);
-  g->downsamplings = node.Get("downsamplings", g->downsamplings);
-  g->blocks = node.Get("blocks", g->blocks);
-  g->patch_size = node.Get("patch_size", g->patch_size);
-}
-
-void ParseDiscriminator(const ConfigNode& node, models::DiscriminatorOptions* d) {
-  node.RequireMap();
-  node.RejectUnknownKeys({"scales", "layers", "ndf"});
-  d->scales = node.Get("scales", d->scales);
-  d->layers = node.Get("layers", d->layers);
-  d->ndf = node.Get("ndf", d->ndf);
-}
-
-void ParseLoss(const ConfigNode& node, models::LossOptions* l) {
-  node.RequireMap();
-  node.RejectUnknownKeys({"gan", "feature_matching", "perceptual", "prior", "prior_kernels", "l1",
-                          "feature_network"});
-  l->gan = node.Get("gan", l->gan);
-  l->feature_matching = node.Get("feature_matching", l->feature_matching);
-  l->perceptual = node.Get("perceptual", l->perceptual);
-  l->prior = node.Get("prior", l->prior);
-  if (node.Has("prior_kernels")) {
-    l->prior_kernels = models::ParsePriorKernels(node["prior_kernels"].As<std::string>(),
-                                                 node["prior_kernels"].Where());
-  }
-  l->l1 = node.Get("l1", l->l1);
-  l->feature_network = node.Get("feature_network", l->feature_network);
-}
-
-// The schedule, loss and target keys (a sidecar's `config`, or a config file's top level).
-void ParseSettings(const ConfigNode& node, TrainOptions* o) {
-  if (node.Has("target")) {
-    o->target = models::ParseTrainTarget(node["target"].As<std::string>(), node["target"].Where());
-  }
-  o->batch = node.Get("batch", o->batch);
-  o->learning_rate = node.Get("learning_rate", o->learning_rate);
-  o->beta1 = node.Get("beta1", o->beta1);
-  o->beta2 = node.Get("beta2", o->beta2);
-  o->epochs = node.Get("epochs", o->epochs);
-  o->decay_epochs = node.Get("decay_epochs", o->decay_epochs);
-  o->max_minutes = node.Get("max_minutes", o->max_minutes);
-  o->max_steps = node.Get("max_steps", o->max_steps);
-  o->seed = node.Get("seed", o->seed);
-  o->threads = node.Get("threads", o->threads);
-  o->validation_patches = node.Get("validation_patches", o->validation_patches);
-  if (node.Has("loss")) ParseLoss(node["loss"], &o->loss);
-}
-
-#define MM_SETTINGS_KEYS                                                                   \
-  "target", "batch", "learning_rate", "beta1", "beta2", "epochs", "decay_epochs",          \
-      "max_minutes", "max_steps", "seed", "threads", "validation_patches", "loss"
 
 models::DatasetInfo ParseDatasetInfo(const ConfigNode& node) {
   node.RequireMap();
@@ -141,54 +59,19 @@ std::vector<models::EpochMetrics> ParseMetrics(const ConfigNode& node) {
   return metrics;
 }
 
-void ParseUpsamplerNetwork(const ConfigNode& node, models::UpsamplerNetworkOptions* n) {
-  node.RequireMap();
-  node.RejectUnknownKeys({"network", "history", "width", "levels"});
-  if (node.Has("network") && node["network"].As<std::string>() != "unet") {
-    node["network"].Fail("expected unet");
-  }
-  n->history = node.Get("history", n->history);
-  n->width = node.Get("width", n->width);
-  n->levels = node.Get("levels", n->levels);
+// `options` read through `table` from `node`, then checked: errors at the file, line and key.
+template <typename S>
+S ParseChecked(const ConfigNode& root, const FieldTable<S>& table, S options) {
+  ReadFields(root, table, &options);
+  std::string error;
+  if (!options.IsValid(&error)) FailAtKey(root, error);
+  return options;
 }
-
-// The schedule and loss keys of an upsampler training (a sidecar's `config`, or a config
-// file's top level).
-void ParseUpsamplerSettings(const ConfigNode& node, models::UpsamplerTrainOptions* u) {
-  u->batch = node.Get("batch", u->batch);
-  u->learning_rate = node.Get("learning_rate", u->learning_rate);
-  u->weight_decay = node.Get("weight_decay", u->weight_decay);
-  u->epochs = node.Get("epochs", u->epochs);
-  u->mirror = node.Get("mirror", u->mirror);
-  u->max_minutes = node.Get("max_minutes", u->max_minutes);
-  u->max_steps = node.Get("max_steps", u->max_steps);
-  u->seed = node.Get("seed", u->seed);
-  u->threads = node.Get("threads", u->threads);
-  u->validation_frames = node.Get("validation_frames", u->validation_frames);
-  if (node.Has("loss")) {
-    const ConfigNode loss = node["loss"];
-    loss.RequireMap();
-    loss.RejectUnknownKeys({"bce", "dice"});
-    u->bce = loss.Get("bce", u->bce);
-    u->dice = loss.Get("dice", u->dice);
-  }
-}
-
-#define MM_UPSAMPLER_SETTINGS_KEYS                                                        \
-  "batch", "learning_rate", "weight_decay", "epochs", "mirror", "max_minutes", "max_steps", \
-      "seed", "threads", "validation_frames", "loss"
 
 }  // namespace
 
 models::UpsamplerTrainOptions ParseUpsamplerTrainOptions(const ConfigNode& root) {
-  root.RequireMap();
-  root.RejectUnknownKeys({MM_UPSAMPLER_SETTINGS_KEYS, "network"});
-  models::UpsamplerTrainOptions u;
-  ParseUpsamplerSettings(root, &u);
-  if (root.Has("network")) ParseUpsamplerNetwork(root["network"], &u.network);
-  std::string error;
-  if (!u.IsValid(&error)) FailValidation(root, error);
-  return u;
+  return ParseChecked(root, models::UpsamplerTrainOptionsFields(), {});
 }
 
 models::UpsamplerTrainOptions LoadUpsamplerTrainConfig(const std::string& path) {
@@ -197,11 +80,8 @@ models::UpsamplerTrainOptions LoadUpsamplerTrainConfig(const std::string& path) 
 
 TrainOptions ParseTrainOptions(const ConfigNode& root) {
   root.RequireMap();
-  root.RejectUnknownKeys({MM_SETTINGS_KEYS, "generator", "discriminator"});
   TrainOptions o;
-  ParseSettings(root, &o);
-  if (root.Has("generator")) ParseGenerator(root["generator"], &o.generator);
-  if (root.Has("discriminator")) ParseDiscriminator(root["discriminator"], &o.discriminator);
+  ReadFields(root, models::TrainOptionsFields(), &o);
   // A feature network named relative to the config (the bundled configs name the shipped one).
   const std::string& net = o.loss.feature_network;
   if (!net.empty() && fs::path(net).is_relative()) {
@@ -209,7 +89,7 @@ TrainOptions ParseTrainOptions(const ConfigNode& root) {
         (fs::path(root.file()).parent_path() / net).lexically_normal().string();
   }
   std::string error;
-  if (!o.IsValid(&error)) FailValidation(root, error);
+  if (!o.IsValid(&error)) FailAtKey(root, error);
   return o;
 }
 
@@ -218,20 +98,7 @@ TrainOptions LoadTrainConfig(const std::string& path) {
 }
 
 models::FeatureTrainOptions ParseFeatureTrainOptions(const ConfigNode& root) {
-  root.RequireMap();
-  root.RejectUnknownKeys(
-      {"batch", "learning_rate", "epochs", "max_steps", "drop_fraction", "seed", "threads"});
-  models::FeatureTrainOptions f;
-  f.batch = root.Get("batch", f.batch);
-  f.learning_rate = root.Get("learning_rate", f.learning_rate);
-  f.epochs = root.Get("epochs", f.epochs);
-  f.max_steps = root.Get("max_steps", f.max_steps);
-  f.drop_fraction = root.Get("drop_fraction", f.drop_fraction);
-  f.seed = root.Get("seed", f.seed);
-  f.threads = root.Get("threads", f.threads);
-  std::string error;
-  if (!f.IsValid(&error)) FailValidation(root, error);
-  return f;
+  return ParseChecked(root, models::FeatureTrainOptionsFields(), {});
 }
 
 models::FeatureTrainOptions LoadFeatureTrainConfig(const std::string& path) {
@@ -268,36 +135,28 @@ models::ModelSidecar LoadModelSidecar(const std::string& model_dir, models::Mode
   if (root.Has("progress")) s.progress = ParseProgress(root["progress"]);
   s.metrics = ParseMetrics(root["metrics"]);
   const ConfigNode config = root["config"];
+  const ConfigNode architecture = root["architecture"];
   if (s.kind == models::ModelKind::kFeatures) {
-    s.feature_options = ParseFeatureTrainOptions(config);
+    s.feature_options = ParseChecked(config, models::FeatureTrainOptionsFields(), {});
     return s;
   }
   if (s.kind == models::ModelKind::kUpsampler) {
-    config.RequireMap();
-    config.RejectUnknownKeys({MM_UPSAMPLER_SETTINGS_KEYS});
-    ParseUpsamplerSettings(config, &s.upsampler_options);
-    ParseUpsamplerNetwork(root["architecture"], &s.upsampler_options.network);
+    ReadFields(architecture, models::UpsamplerNetworkFields(), &s.upsampler_options.network);
+    s.upsampler_options =
+        ParseChecked(config, models::UpsamplerSettingsFields(), s.upsampler_options);
     s.threshold = root.Require<double>("threshold");
     if (!(s.threshold > 0 && s.threshold < 1)) root["threshold"].Fail("expected in (0, 1)");
-    std::string error;
-    if (!s.upsampler_options.IsValid(&error)) FailValidation(root, error);
     return s;
   }
-  config.RequireMap();
-  config.RejectUnknownKeys({MM_SETTINGS_KEYS});
-  ParseSettings(config, &s.options);
-  const ConfigNode architecture = root["architecture"];
-  architecture.RequireMap();
-  architecture.RejectUnknownKeys({"generator", "discriminator"});
-  ParseGenerator(architecture["generator"], &s.options.generator);
-  ParseDiscriminator(architecture["discriminator"], &s.options.discriminator);
+  ReadFields(architecture, models::TrainArchitectureFields(), &s.options);
+  ReadFields(config, models::TrainSettingsFields(), &s.options);
   // The weights were trained already: the perceptual network need not be at hand any more.
   models::TrainOptions checked = s.options;
   if (checked.loss.perceptual > 0 && checked.loss.feature_network.empty()) {
     checked.loss.feature_network = "(trained)";
   }
   std::string error;
-  if (!checked.IsValid(&error)) FailValidation(root, error);
+  if (!checked.IsValid(&error)) FailAtKey(config, error);
   return s;
 }
 

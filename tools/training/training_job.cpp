@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "millimap_version.h"
+#include "models/options/train_option_fields.h"
 #include "models/reconstruction/training.h"
 #include "models/upsampler/upsampling.h"
 #include "sim/core/error.h"
@@ -133,7 +134,9 @@ void RunTrainingJob(const TrainingJobOptions& flags) {
       JobOptions(flags, models::ModelKind::kReconstruction, &models::ModelSidecar::options,
                  "train/default.yaml", &config::LoadTrainConfig, &resumed, &run);
   if (!flags.resume) {
-    if (!flags.target.empty()) options.target = models::ParseTrainTarget(flags.target, "--target");
+    if (!flags.target.empty()) {
+      options.target = models::ParseWord(models::TrainTargetWords(), flags.target, "--target");
+    }
     if (!flags.feature_network.empty()) options.loss.feature_network = flags.feature_network;
   }
   if (options.loss.perceptual > 0) {

@@ -26,6 +26,8 @@ struct Thing {
   std::vector<Eigen::Vector3d> points = {{0, 0, 0}, {1, -2, 0.5}};
   Part part;
   Part spare;
+  uint64_t seed = 18446744073709551615u;
+  double low = 0, high = 1;
 };
 
 FieldTable<Part> PartFields() {
@@ -40,21 +42,17 @@ FieldTable<Thing> ThingFields() {
       Field("name", &T::name, AnyValue(), "what it is called"),
       Field("rate", &T::rate, Above(0, "Hz"), "rate, Hz (datasheet 1.5 Hz)"),
       Field("on", &T::on, AnyValue(), ""),
-      WordField<T>(
-          "shape",
-          {[](const T& t) { return std::string(t.shape == Shape::kRound ? "round" : "square"); },
-           [](const std::string& w, T* t) {
-             if (w != "round" && w != "square") return false;
-             t->shape = w == "round" ? Shape::kRound : Shape::kSquare;
-             return true;
-           },
-           "shape", "round or square"},
-          "round or square"),
+      EnumField("shape", &T::shape, {{"round", Shape::kRound}, {"square", Shape::kSquare}}, "shape",
+                "round or square"),
       Field("order", &T::order, AnyValue(), "indices"),
       Field("points", &T::points, AnyValue(), "[x, y, z] each"),
       Section("part", &T::part, PartFields(), "the part"),
       Section("spare", &T::spare, PartFields(), "written only when on",
               [](const T& t) { return t.on; }),
+      Field("seed", &T::seed, AnyValue(), ""),
+      Group<T>("range",
+               {Field("low", &T::low, AnyValue(), ""), Field("high", &T::high, AnyValue(), "")},
+               "T's own members"),
   };
 }
 
@@ -97,7 +95,11 @@ TEST(FieldTableYaml, WritesEveryKeyWithItsComment) {
             "  count: 2  # how many\n"
             "  gains: [0.5, -1]  # dB, when given\n"
             "spare:  # written only when on\n"
-            "  count: 2  # how many\n");
+            "  count: 2  # how many\n"
+            "seed: 18446744073709551615\n"
+            "range:  # T's own members\n"
+            "  low: 0\n"
+            "  high: 1\n");
   t.on = false;
   EXPECT_EQ(Write(t).find("spare"), std::string::npos);
 }
@@ -105,7 +107,9 @@ TEST(FieldTableYaml, WritesEveryKeyWithItsComment) {
 TEST(FieldTableYaml, ReadsWhatItWrites) {
   Thing t;
   t.name = "say \"hi\"";
-  t.rate = 0.1234567891;
+  t.rate = 1.0 / 3.0;
+  t.seed = 12345678901234567890u;
+  t.high = 2.5e-300;
   t.on = false;
   t.shape = Shape::kSquare;
   t.order = {2, 1, 0};
@@ -114,7 +118,9 @@ TEST(FieldTableYaml, ReadsWhatItWrites) {
   t.part.gains = {1, 2, 3};
   const Thing back = Parse(Write(t));
   EXPECT_EQ(back.name, t.name);
-  EXPECT_DOUBLE_EQ(back.rate, t.rate);
+  EXPECT_EQ(back.rate, t.rate);  // the shortest decimal that reads back bit for bit
+  EXPECT_EQ(back.seed, t.seed);
+  EXPECT_EQ(back.high, t.high);
   EXPECT_EQ(back.on, false);
   EXPECT_EQ(back.shape, Shape::kSquare);
   EXPECT_EQ(back.order, t.order);
@@ -138,7 +144,7 @@ TEST(FieldTableYaml, UnknownKeyNamesFileLineAndKey) {
             "t.yaml:3: key 'part.cuont': unknown key; expected one of: count, gains");
   EXPECT_EQ(ErrorOf("rat: 2\n"),
             "t.yaml:1: key 'rat': unknown key; expected one of: name, rate, on, shape, order, "
-            "points, part, spare, other");
+            "points, part, spare, seed, range, other");
 }
 
 TEST(FieldTableYaml, ValueErrorsNameFileLineAndKey) {

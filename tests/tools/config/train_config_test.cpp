@@ -3,10 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <sstream>
 #include <string>
 
+#include "models/options/train_option_fields.h"
 #include "sim/core/atomic_file.h"
 #include "sim/core/error.h"
+#include "sim/core/field_table_text.h"
 #include "tests/support/test_folder.h"
 
 namespace millimap::config {
@@ -27,10 +30,9 @@ std::string ErrorOf(const std::string& yaml) {
 TEST(TrainConfig, ShippedConfigIsTheShippedModelsTraining) {
   const std::string source = MILLIMAP_SOURCE_DIR;
   models::TrainOptions config = LoadTrainConfig(source + "/configs/train/shipped.yaml");
-  models::TrainOptions trained =
-      LoadModelSidecar(source + "/models/pretrained/reconstruction",
-                       models::ModelKind::kReconstruction)
-          .options;
+  models::TrainOptions trained = LoadModelSidecar(source + "/models/pretrained/reconstruction",
+                                                  models::ModelKind::kReconstruction)
+                                     .options;
   EXPECT_DOUBLE_EQ(config.loss.l1, 100);
   config.loss.feature_network = trained.loss.feature_network = "";
   EXPECT_EQ(models::TrainConfigYaml(config, 0), models::TrainConfigYaml(trained, 0));
@@ -66,13 +68,72 @@ TEST(TrainConfig, ErrorsNameFileLineAndKey) {
   EXPECT_NE(e.find("t.yaml:4"), std::string::npos) << e;
   EXPECT_NE(e.find("loss.prior"), std::string::npos) << e;
   e = ErrorOf("generator: {kind: vgg}\n");
-  EXPECT_NE(e.find("expected 'global' or 'unet'"), std::string::npos) << e;
+  EXPECT_NE(e.find("t.yaml:1"), std::string::npos) << e;
+  EXPECT_NE(e.find("unknown generator kind 'vgg'; expected global or unet"), std::string::npos)
+      << e;
   e = ErrorOf("generator: {downsamplings: 4, patch_size: 40}\nloss: {perceptual: 0}\n");
   EXPECT_NE(e.find("generator.patch_size"), std::string::npos) << e;
   e = ErrorOf("epoch: 3\n");  // a typo
   EXPECT_NE(e.find("epoch"), std::string::npos) << e;
   e = ErrorOf("loss: {perceptual: 10, feature_network: ''}\n");
   EXPECT_NE(e.find("loss.feature_network"), std::string::npos) << e;
+  // A rule of the table: the key's line and the rule's text.
+  e = ErrorOf("batch: 4\ndiscriminator:\n  scales: 9\n");
+  EXPECT_NE(e.find("t.yaml:3: key 'discriminator.scales': must be in [1, 4]"), std::string::npos)
+      << e;
+  e = ErrorOf("beta2: 1\n");
+  EXPECT_NE(e.find("t.yaml:1: key 'beta2': must be in [0, 1)"), std::string::npos) << e;
+}
+
+// Every key a config file has is read, and written back as it was read: the table's writer and
+// reader agree on every key, the upsampler's loss group and network word included.
+TEST(TrainConfig, EachTableWritesWhatItReads) {
+  models::TrainOptions o;
+  o.generator.kind = models::GeneratorKind::kUNet;
+  o.generator.blocks = 0;
+  o.discriminator.ndf = 8;
+  o.loss.prior_kernels = models::PriorKernels::kEdge;
+  o.loss.feature_network = "/abs/features";
+  o.learning_rate = 1.0 / 3.0;
+  o.seed = 18446744073709551615u;  // the largest seed
+  o.target = models::TrainTarget::kTruth;
+  std::ostringstream text;
+  WriteFields(text, models::TrainOptionsFields(), o);
+  const models::TrainOptions r = ParseTrainOptions(ConfigNode::FromString(text.str(), "o.yaml"));
+  std::ostringstream again;
+  WriteFields(again, models::TrainOptionsFields(), r);
+  EXPECT_EQ(again.str(), text.str());
+  EXPECT_EQ(r.learning_rate, 1.0 / 3.0);  // bit for bit
+  EXPECT_EQ(r.seed, o.seed);
+  EXPECT_EQ(r.generator.kind, models::GeneratorKind::kUNet);
+  EXPECT_NE(text.str().find("  prior_kernels: edge  # "), std::string::npos) << text.str();
+
+  models::UpsamplerTrainOptions u;
+  u.network.history = 3;
+  u.bce = 0.25;
+  u.mirror = false;
+  std::ostringstream utext;
+  WriteFields(utext, models::UpsamplerTrainOptionsFields(), u);
+  EXPECT_NE(utext.str().find("network:\n  network: unet"), std::string::npos) << utext.str();
+  const models::UpsamplerTrainOptions ur =
+      ParseUpsamplerTrainOptions(ConfigNode::FromString(utext.str(), "u.yaml"));
+  EXPECT_EQ(ur.network.history, 3);
+  EXPECT_EQ(ur.bce, 0.25);
+  EXPECT_FALSE(ur.mirror);
+  EXPECT_THROW(ParseUpsamplerTrainOptions(ConfigNode::FromString("network: {network: vgg}\n", "u")),
+               InputError);
+  EXPECT_THROW(ParseUpsamplerTrainOptions(ConfigNode::FromString("loss: {bce: 0, dice: 0}\n", "u")),
+               InputError);
+}
+
+// The --target flag takes the words the config files take.
+TEST(TrainConfig, FlagWordsAreTheFilesWords) {
+  EXPECT_EQ(models::ParseWord(models::TrainTargetWords(), "truth", "--target"),
+            models::TrainTarget::kTruth);
+  EXPECT_EQ(ParseTrainOptions(ConfigNode::FromString("target: truth\nloss: {perceptual: 0}\n", "t"))
+                .target,
+            models::TrainTarget::kTruth);
+  EXPECT_THROW(models::ParseWord(models::TrainTargetWords(), "plan", "--target"), InputError);
 }
 
 TEST(ModelSidecar, RoundTripsThroughItsYaml) {
