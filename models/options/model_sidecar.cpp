@@ -2,6 +2,7 @@
 
 #include <sstream>
 
+#include "models/options/sidecar_fields.h"
 #include "models/options/train_option_fields.h"
 #include "sim/core/error.h"
 #include "sim/core/field_table_text.h"
@@ -69,9 +70,9 @@ std::string SidecarYaml(const ModelSidecar& s) {
     << "torch_version: " << Quote(s.torch_version) << "\n"
     << "seed: " << s.seed() << "\n"
     << "world_size: " << s.world_size << "\n"
-    << "dataset: {path: " << Quote(s.dataset.path) << ", train_pairs: " << s.dataset.train_pairs
-    << ", test_pairs: " << s.dataset.test_pairs
-    << ", manifest_fnv1a: " << Quote(s.dataset.manifest_fnv1a) << "}\n";
+    << "dataset: ";
+  WriteFlowFields(y, DatasetInfoFields(), s.dataset);
+  y << "\n";
   if (s.kind == ModelKind::kReconstruction) {
     y << "architecture:\n";
     WriteFields(y, TrainArchitectureFields(), s.options, 2);
@@ -87,22 +88,13 @@ std::string SidecarYaml(const ModelSidecar& s) {
       << "config:\n";
     WriteFields(y, FeatureTrainOptionsFields(), s.feature_options, 2);
   }
-  const ModelProgress& p = s.progress;
-  y << "progress: {epoch: " << p.epoch << ", step: " << p.step << ", total_steps: " << p.total_steps
-    << ", elapsed_s: " << N(p.elapsed_s) << ", finished: " << (p.finished ? "true" : "false")
-    << "}\n";
-  y << "metrics:" << (s.metrics.empty() ? " []\n" : "\n");
+  y << "progress: ";
+  WriteFlowFields(y, ModelProgressFields(), s.progress);
+  y << "\nmetrics:" << (s.metrics.empty() ? " []\n" : "\n");
   for (const EpochMetrics& m : s.metrics) {
-    y << "  - {epoch: " << m.epoch << ", step: " << m.step << ", loss_g: " << N(m.loss_g);
-    if (s.kind == ModelKind::kUpsampler) {
-      y << ", val_chamfer_m: " << N(m.val_chamfer_m)
-        << ", val_modified_hausdorff_m: " << N(m.val_modified_hausdorff_m)
-        << ", threshold: " << N(m.threshold);
-    } else {
-      y << ", loss_d: " << N(m.loss_d) << ", val_iou_occupied: " << N(m.val_iou_occupied)
-        << ", val_patch_iou: " << N(m.val_patch_iou);
-    }
-    y << ", elapsed_s: " << N(m.elapsed_s) << "}\n";
+    y << "  - ";
+    WriteFlowFields(y, EpochMetricsFields(s.kind), m);
+    y << "\n";
   }
   return y.str();
 }

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "models/options/sidecar_fields.h"
 #include "models/options/train_option_fields.h"
 #include "sim/core/error.h"
 #include "tools/config/field_table_yaml.h"
@@ -11,49 +12,13 @@ namespace {
 namespace fs = std::filesystem;
 using models::TrainOptions;
 
-models::DatasetInfo ParseDatasetInfo(const ConfigNode& node) {
-  node.RequireMap();
-  node.RejectUnknownKeys({"path", "train_pairs", "test_pairs", "manifest_fnv1a"});
-  models::DatasetInfo d;
-  d.path = node.Get("path", d.path);
-  d.train_pairs = node.Get("train_pairs", d.train_pairs);
-  d.test_pairs = node.Get("test_pairs", d.test_pairs);
-  d.manifest_fnv1a = node.Get("manifest_fnv1a", d.manifest_fnv1a);
-  return d;
-}
-
-models::ModelProgress ParseProgress(const ConfigNode& node) {
-  node.RequireMap();
-  node.RejectUnknownKeys({"epoch", "step", "total_steps", "elapsed_s", "finished"});
-  models::ModelProgress p;
-  p.epoch = node.Get("epoch", p.epoch);
-  p.step = node.Get("step", p.step);
-  p.total_steps = node.Get("total_steps", p.total_steps);
-  p.elapsed_s = node.Get("elapsed_s", p.elapsed_s);
-  p.finished = node.Get("finished", p.finished);
-  return p;
-}
-
 std::vector<models::EpochMetrics> ParseMetrics(const ConfigNode& node) {
   std::vector<models::EpochMetrics> metrics;
   if (node.IsNull()) return metrics;
   node.RequireSequence();
   for (size_t i = 0; i < node.size(); ++i) {
-    const ConfigNode m = node.At(i);
-    m.RequireMap();
-    m.RejectUnknownKeys({"epoch", "step", "loss_g", "loss_d", "val_iou_occupied", "val_patch_iou",
-                         "val_chamfer_m", "val_modified_hausdorff_m", "threshold", "elapsed_s"});
     models::EpochMetrics e;
-    e.epoch = m.Require<int>("epoch");
-    e.step = m.Require<int64_t>("step");
-    e.loss_g = m.Get("loss_g", e.loss_g);
-    e.loss_d = m.Get("loss_d", e.loss_d);
-    e.val_iou_occupied = m.Get("val_iou_occupied", e.val_iou_occupied);
-    e.val_patch_iou = m.Get("val_patch_iou", e.val_patch_iou);
-    e.val_chamfer_m = m.Get("val_chamfer_m", e.val_chamfer_m);
-    e.val_modified_hausdorff_m = m.Get("val_modified_hausdorff_m", e.val_modified_hausdorff_m);
-    e.threshold = m.Get("threshold", e.threshold);
-    e.elapsed_s = m.Get("elapsed_s", e.elapsed_s);
+    ReadFields(node.At(i), models::AnyEpochMetricsFields(), &e);
     metrics.push_back(e);
   }
   return metrics;
@@ -131,8 +96,8 @@ models::ModelSidecar LoadModelSidecar(const std::string& model_dir, models::Mode
   s.code_version = root.Get("code_version", s.code_version);
   s.torch_version = root.Get("torch_version", s.torch_version);
   s.world_size = root.Get("world_size", s.world_size);
-  if (root.Has("dataset")) s.dataset = ParseDatasetInfo(root["dataset"]);
-  if (root.Has("progress")) s.progress = ParseProgress(root["progress"]);
+  ReadFields(root["dataset"], models::DatasetInfoFields(), &s.dataset);
+  ReadFields(root["progress"], models::ModelProgressFields(), &s.progress);
   s.metrics = ParseMetrics(root["metrics"]);
   const ConfigNode config = root["config"];
   const ConfigNode architecture = root["architecture"];
