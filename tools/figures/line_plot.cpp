@@ -33,7 +33,33 @@ void Range(const LinePlot& plot, bool x_axis, double* lo, double* hi) {
     }
   }
   if (*lo > *hi) *lo = 0, *hi = 1;
+  if (!x_axis && plot.y_from_zero) *lo = std::min(*lo, 0.0), *hi = std::max(*hi, 0.0);
   if (*hi - *lo < 1e-12) *lo -= 0.5, *hi += 0.5;
+}
+
+// The legend's box in `area`'s corner `corner` (0 top right, 1 top left, 2 bottom right,
+// 3 bottom left).
+cv::Rect LegendBox(const cv::Rect& area, cv::Size size, int corner) {
+  const int margin = 6;
+  const int x = corner % 2 == 0 ? area.x + area.width - margin - size.width : area.x + margin;
+  const int y = corner < 2 ? area.y + margin : area.y + area.height - margin - size.height;
+  return {x, y, size.width, size.height};
+}
+
+// Points of the series' polylines (pixel, image frame) densified along each segment, so that
+// a line through a box counts as well as a marker in it.
+std::vector<cv::Point> TracePoints(const std::vector<std::vector<cv::Point>>& lines) {
+  std::vector<cv::Point> out;
+  for (const std::vector<cv::Point>& line : lines) {
+    for (size_t i = 0; i < line.size(); ++i) {
+      out.push_back(line[i]);
+      if (i + 1 == line.size()) break;
+      const cv::Point d = line[i + 1] - line[i];
+      const int steps = std::max(std::abs(d.x), std::abs(d.y)) / 4;
+      for (int k = 1; k < steps; ++k) out.push_back(line[i] + d * (double(k) / steps));
+    }
+  }
+  return out;
 }
 
 }  // namespace
@@ -76,8 +102,9 @@ cv::Mat DrawLinePlot(const LinePlot& plot, int width, int height) {
   cv::putText(image, plot.x_label, cv::Point(area.x + area.width / 2 - 60, height - 15), kFont, 0.5,
               black, 1, cv::LINE_AA);
   cv::putText(image, plot.y_label, cv::Point(8, top - 12), kFont, 0.45, black, 1, cv::LINE_AA);
-  // Series, clipped to the plot area, and the legend.
+  // Series, clipped to the plot area.
   cv::Mat canvas = image(area);
+  std::vector<std::vector<cv::Point>> lines;
   for (size_t k = 0; k < plot.series.size(); ++k) {
     const PlotSeries& s = plot.series[k];
     const cv::Scalar colour = kColours[k % (sizeof(kColours) / sizeof(kColours[0]))];
@@ -90,9 +117,34 @@ cv::Mat DrawLinePlot(const LinePlot& plot, int width, int height) {
     if (s.markers) {
       for (const cv::Point& p : points) cv::circle(canvas, p, 4, colour, cv::FILLED, cv::LINE_AA);
     }
-    const cv::Point key(area.x + area.width - 170, area.y + 18 + 20 * static_cast<int>(k));
+    for (cv::Point& p : points) p += area.tl();
+    lines.push_back(points);
+  }
+  // The legend: a key line and the label per series, in the corner over the fewest points.
+  if (plot.series.empty()) return image;
+  int label_width = 0;
+  for (const PlotSeries& s : plot.series) {
+    int baseline = 0;
+    label_width = std::max(label_width, cv::getTextSize(s.label, kFont, 0.45, 1, &baseline).width);
+  }
+  const cv::Size size(label_width + 44, 20 * static_cast<int>(plot.series.size()) + 8);
+  const std::vector<cv::Point> drawn = TracePoints(lines);
+  int best = 0, best_hidden = -1;
+  for (int corner = 0; corner < 4; ++corner) {
+    const cv::Rect box = LegendBox(area, size, corner);
+    const int hidden = static_cast<int>(std::count_if(
+        drawn.begin(), drawn.end(), [&box](const cv::Point& p) { return box.contains(p); }));
+    if (best_hidden < 0 || hidden < best_hidden) best = corner, best_hidden = hidden;
+  }
+  const cv::Rect box = LegendBox(area, size, best);
+  cv::rectangle(image, box, cv::Scalar(255, 255, 255), cv::FILLED);
+  cv::rectangle(image, box, grey, 1);
+  for (size_t k = 0; k < plot.series.size(); ++k) {
+    const cv::Scalar colour = kColours[k % (sizeof(kColours) / sizeof(kColours[0]))];
+    const cv::Point key(box.x + 8, box.y + 14 + 20 * static_cast<int>(k));
     cv::line(image, key, key + cv::Point(24, 0), colour, 3);
-    cv::putText(image, s.label, key + cv::Point(30, 5), kFont, 0.45, black, 1, cv::LINE_AA);
+    cv::putText(image, plot.series[k].label, key + cv::Point(30, 5), kFont, 0.45, black, 1,
+                cv::LINE_AA);
   }
   return image;
 }

@@ -81,9 +81,10 @@ cv::Mat StressPlot(const std::vector<double>& visibilities_m, const std::vector<
       panel("occupied IoU (observed region)", "IoU",
             [](const mapping::MapEvaluation& e) { return e.region.iou_occupied; });
   iou.y_lo = 0, iou.y_hi = 1;
-  const figures::LinePlot chamfer =
-      panel("Chamfer distance", "m",
-            [](const mapping::MapEvaluation& e) { return e.surfaces.chamfer_m; });
+  figures::LinePlot chamfer = panel("Chamfer distance", "m", [](const mapping::MapEvaluation& e) {
+    return e.surfaces.chamfer_m;
+  });
+  chamfer.y_from_zero = true;
   cv::Mat image;
   cv::hconcat(std::vector<cv::Mat>{figures::DrawLinePlot(fscore, 520, 380),
                                    figures::DrawLinePlot(iou, 520, 380),

@@ -49,5 +49,27 @@ TEST(DrawLinePlot, DrawsEachSeriesInItsOwnColour) {
   EXPECT_EQ(count({115, 158, 0}), 0) << "the third colour is for a third series";
 }
 
+// The legend goes to the corner that hides the fewest points: a line rising to the top right
+// leaves the top left free, and the legend's key (a 24 x 3 px line in the series' colour) is
+// drawn there. The plot area of a 600 x 300 image spans x 70 to 580, y 56 to 240.
+TEST(DrawLinePlot, LegendAvoidsTheData) {
+  LinePlot plot;
+  plot.series = {PlotSeries{"rising", {0, 1, 2}, {0, 1, 2}, false}};
+  const cv::Mat image = DrawLinePlot(plot, 600, 300);
+  const auto count_in = [&image](const cv::Rect& r) {
+    int n = 0;
+    for (int y = r.y; y < r.y + r.height; ++y) {
+      for (int x = r.x; x < r.x + r.width; ++x) {
+        n += image.at<cv::Vec3b>(y, x) == cv::Vec3b(178, 114, 0);
+      }
+    }
+    return n;
+  };
+  // The top left third of the plot area, which the line does not reach.
+  EXPECT_GE(count_in(cv::Rect(70, 56, 170, 61)), 60);
+  // Nothing of the series' colour in the bottom right third: no legend there, no line.
+  EXPECT_EQ(count_in(cv::Rect(410, 178, 170, 62)), 0);
+}
+
 }  // namespace
 }  // namespace millimap::figures
