@@ -1,9 +1,9 @@
 #include "mapping/patches.h"
 
 #include <gtest/gtest.h>
-#include <opencv2/core.hpp>
 
 #include <cmath>
+#include <opencv2/core.hpp>
 
 #include "mapping/patch_stitching.h"
 #include "mapping/trajectory_patches.h"
@@ -20,6 +20,24 @@ cv::Mat RandomTrinaryMap(int rows, int cols, uint64_t seed) {
   for (int r = 0; r < rows; ++r)
     for (int c = 0; c < cols; ++c) map.at<uint8_t>(r, c) = values[random.UniformInt(0, 2)];
   return map;
+}
+
+cv::Mat AsValues(const cv::Mat& pixels) {
+  cv::Mat values;
+  pixels.convertTo(values, CV_32FC1);
+  return values;
+}
+
+// Pixels of `a` and `b` that differ (NaN equal to NaN).
+int Differing(const cv::Mat& a, const cv::Mat& b) {
+  int n = 0;
+  for (int r = 0; r < a.rows; ++r) {
+    for (int c = 0; c < a.cols; ++c) {
+      const float x = a.at<float>(r, c), y = b.at<float>(r, c);
+      n += !(x == y || (std::isnan(x) && std::isnan(y)));
+    }
+  }
+  return n;
 }
 
 TEST(Patches, TilesCoverTheMapWithHalfOverlap) {
@@ -43,6 +61,83 @@ TEST(Patches, CutThenStitchIsExact) {
   for (const PatchWindow& w : windows) patches.push_back(CutPatch(map, w, kUnknownPixel));
   const cv::Mat stitched = StitchPatches(map.size(), windows, patches);
   EXPECT_EQ(cv::countNonZero(stitched != map), 0);
+}
+
+TEST(Patches, BlendOfCutPatchesIsExact) {
+  const cv::Mat map = AsValues(RandomTrinaryMap(150, 200, 3));
+  PatchOptions options;
+  options.augmentations = 0;
+  const std::vector<PatchWindow> windows = TrainingWindows(map.size(), options);
+  std::vector<cv::Mat> patches;
+  for (const PatchWindow& w : windows) patches.push_back(map(cv::Rect(w.col, w.row, 64, 64)));
+  EXPECT_EQ(Differing(BlendPatches(map.size(), windows, patches), map), 0);
+  // Off every patch: NaN.
+  const cv::Mat wider = BlendPatches({220, 150}, windows, patches);
+  EXPECT_TRUE(std::isnan(wider.at<float>(10, 210)));
+}
+
+// Two windows half a side apart sum to 1 (the Hann window's overlap-add): at the training tiles'
+// 50 % overlap the blend is a partition of unity.
+TEST(Patches, BlendWeightsSumToOneAtHalfOverlap) {
+  for (int i = 0; i < 32; ++i) {
+    EXPECT_NEAR(BlendWeight(i, 64) + BlendWeight(i + 32, 64), 1.0, 1e-12) << i;
+    EXPECT_NEAR(BlendWeight(i, 64), BlendWeight(63 - i, 64), 1e-12);  // symmetric
+  }
+  EXPECT_LT(BlendWeight(0, 64), 1e-3);  // near 0 at the border
+}
+
+// Patches that disagree (each off the known map by its own constant, up to +-0.2) meet without
+// a step: where a hard stitch would jump by up to 0.4 at a patch border, neighbouring pixels of
+// the blend differ by at most the offsets' spread times the window's steepest slope, pi / 64 per
+// pixel (0.02), on top of the map's own steps.
+TEST(Patches, BlendedPatchesMeetWithoutAStep) {
+  const cv::Size size(200, 150);
+  cv::Mat map(size, CV_32FC1);
+  for (int r = 0; r < size.height; ++r) {
+    for (int c = 0; c < size.width; ++c) map.at<float>(r, c) = std::sin(0.05 * c) * 0.5f;
+  }
+  PatchOptions options;
+  options.augmentations = 0;
+  const std::vector<PatchWindow> windows = TrainingWindows(size, options);
+  Random random(4);
+  std::vector<cv::Mat> patches;
+  for (const PatchWindow& w : windows) {
+    patches.push_back(map(cv::Rect(w.col, w.row, w.size, w.size)) + random.Uniform(-0.2, 0.2));
+  }
+  const cv::Mat blended = BlendPatches(size, windows, patches);
+  double largest_step = 0, largest_map_step = 0;
+  for (int r = 0; r < size.height; ++r) {
+    for (int c = 1; c < size.width; ++c) {
+      largest_step = std::max(
+          largest_step, double(std::abs(blended.at<float>(r, c) - blended.at<float>(r, c - 1))));
+      largest_map_step = std::max(largest_map_step,
+                                  double(std::abs(map.at<float>(r, c) - map.at<float>(r, c - 1))));
+    }
+  }
+  for (int r = 1; r < size.height; ++r) {
+    for (int c = 0; c < size.width; ++c) {
+      largest_step = std::max(
+          largest_step, double(std::abs(blended.at<float>(r, c) - blended.at<float>(r - 1, c))));
+    }
+  }
+  EXPECT_LT(largest_step, largest_map_step + 0.4 * M_PI / 64 + 1e-3);
+  EXPECT_LT(largest_step, 0.1);  // against a hard stitch's jumps of up to 0.4
+}
+
+// Two patches that disagree: the left one says wall everywhere, the right one, half a side on,
+// free. Each cell of their overlap goes to the patch whose centre is nearer, so the map turns
+// from wall to free half way through the overlap (column 48), not at the left patch's border
+// (column 64), where a plain vote, which keeps the wall on a tie, would put the seam.
+TEST(Patches, StitchSwitchesHalfWayThroughTheOverlap) {
+  const std::vector<PatchWindow> windows = {{0, 0, 64, 0.0}, {32, 0, 64, 0.0}};
+  const std::vector<cv::Mat> patches = {cv::Mat(64, 64, CV_8UC1, cv::Scalar(kOccupiedPixel)),
+                                        cv::Mat(64, 64, CV_8UC1, cv::Scalar(kFreePixel))};
+  const cv::Mat stitched = StitchPatches({96, 64}, windows, patches);
+  for (int r = 0; r < 64; ++r) {
+    for (int c = 0; c < 96; ++c) {
+      ASSERT_EQ(stitched.at<uint8_t>(r, c), c < 48 ? kOccupiedPixel : kFreePixel) << c << ", " << r;
+    }
+  }
 }
 
 TEST(Patches, AugmentationIsSeededAndBounded) {
