@@ -1,6 +1,6 @@
 // `millimap reconstruct`: a run's dense map from its radar (models/reconstruction/
 // map_reconstruction.h): the radar grid, overlapping patches over what it saw (or along the
-// trajectory), the network, the patches' outputs blended and thresholded once.
+// trajectory), the network, the patches' votes weighted towards their centres.
 // Works on any Recording, simulated or imported. Writes a ROS map (map.yaml + map.png).
 //
 //   millimap reconstruct --run RUN [--model MODEL_DIR] --out map.yaml [--poses odom|truth]
@@ -48,7 +48,7 @@ void AddReconstructCommand(CLI::App& app, CommandContext& /*context*/) {
       "the paper's, no overlap)");
   cmd->add_option("--overlap", flags->overlap,
                   "Observed cover: fraction of a side neighbouring patches share, each cell "
-                  "blended from every patch over it (default 0.5, the training tiles')")
+                  "voted on by every patch over it (default 0.5, the training tiles')")
       ->check(Between(0, 0.95));
   cmd->add_option("--resolution", flags->resolution, "Cell size, m (default 0.1)")->check(Above(0));
   cmd->add_option("--radius", flags->radius, "Radar sensing radius, m (default 6)")
