@@ -11,6 +11,13 @@ millimap_configure_target(millimap_config)
 millimap_library(millimap_fixtures ${CMAKE_CURRENT_SOURCE_DIR}/fixtures
   PUBLIC_DEPS millimap_mapping)
 
+# Benchmarks against a peer library (tools/benchmarks): our occupancy grid against OctoMap's
+# OcTree (`millimap bench mapping`). Apart from millimap_pipeline so that only this library,
+# the program and its test link OctoMap.
+millimap_library(millimap_benchmarks ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks
+  PUBLIC_DEPS millimap_mapping PRIVATE_DEPS millimap_fixtures octomap)
+target_include_directories(millimap_benchmarks SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
+
 # Drawing for pages and reports: line plots and one self-contained HTML page (tools/figures).
 millimap_library(millimap_figures ${CMAKE_CURRENT_SOURCE_DIR}/figures
   PUBLIC_DEPS millimap_core opencv_core opencv_imgproc)
@@ -44,10 +51,8 @@ add_dependencies(millimap_cli millimap_version)
 file(GLOB command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
 add_executable(millimap ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp ${command_sources})
 target_include_directories(millimap PRIVATE ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
-# octomap: only for `millimap bench mapping` (the reference our occupancy grid is timed against).
-target_include_directories(millimap SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
-target_link_libraries(millimap PRIVATE millimap_cli millimap_pipeline millimap_figures
-  millimap_config millimap_features millimap_mapping millimap_sim millimap_fixtures octomap)
+target_link_libraries(millimap PRIVATE millimap_cli millimap_pipeline millimap_benchmarks
+  millimap_figures millimap_config millimap_features millimap_mapping millimap_sim)
 millimap_configure_target(millimap)
 
 # millimap-models: the subcommands that need libtorch (tools/model_commands), started by
