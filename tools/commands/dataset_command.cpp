@@ -12,10 +12,9 @@
 //                    [--first-trajectory N] [--threads 2] [--max-pairs N]
 //   millimap dataset --stats DS [--stats-split train] [--every 1] [--json]
 //
-// --format radarhd writes RadarHD's per-frame layout (mapping/radarhd/radarhd_dataset.h) from
-// runs simulated with configs/radar/radarhd.yaml; --stats measures a RadarHD-layout set's
-// statistics against those of RadarHD's real training split (mapping/radarhd/
-// radarhd_statistics.h).
+// --format radarhd writes RadarHD's per-frame layout from runs simulated with
+// configs/radar/radarhd.yaml; --stats measures a RadarHD-layout set's statistics against those
+// of RadarHD's real training split (tools/pipeline/radarhd_set_job.h, both).
 //
 // The pix2pixHD set is written by tools/pipeline/training_set_job.h: per run the radar map and
 // trajectory (input A), the lidar map (target B), both with the chosen poses, and the true map;
@@ -30,15 +29,13 @@
 #include "mapping/dataset/dataset_runs.h"
 #include "mapping/dataset/dataset_writer.h"
 #include "mapping/dataset/manifest.h"
-#include "mapping/radarhd/radarhd_dataset.h"
-#include "mapping/radarhd/radarhd_statistics.h"
 #include "mapping/recording_mapper.h"
 #include "sim/core/error.h"
 #include "sim/core/json.h"
 #include "sim/core/log.h"
-#include "sim/core/progress.h"
 #include "tools/commands/commands.h"
 #include "tools/commands/shared_flags.h"
+#include "tools/pipeline/radarhd_set_job.h"
 #include "tools/pipeline/training_set_job.h"
 
 namespace millimap::tools {
@@ -64,89 +61,46 @@ struct DatasetFlags {
   bool allow_incomplete = false;
 };
 
-// What is left to do after a job: run it again (stopped by --max-pairs) or merge the shards.
-void ReportCompletion(const std::string& out, bool complete, const mapping::ShardSpec& shard) {
-  if (!complete) {
-    MM_LOG_WARN(
-        "{}: incomplete (stopped after --max-pairs); run the same command again to "
-        "continue",
-        out);
-  } else if (!shard.Whole()) {
-    MM_LOG_INFO("{}: shard {} done; after all {} shards run `millimap dataset --merge {}`", out,
-                shard.ToString(), shard.count, out);
-  }
-}
-
-void RunRadarhdStats(const DatasetFlags& flags) {
-  const mapping::RadarhdStatistics sim =
-      mapping::MeasureRadarhdStatistics(flags.stats, flags.stats_split, flags.every);
-  const mapping::RadarhdStatistics& real = mapping::RealRadarhdStatistics();
+void PrintRadarhdStats(const DatasetFlags& flags, const pipeline::RadarhdSetStatistics& s) {
   if (flags.json) {
     std::printf("%s\n", JsonLine(Json{{"dataset", flags.stats},
                                       {"split", flags.stats_split},
-                                      {"simulated", sim.ToJson()},
-                                      {"real", real.ToJson()}})
+                                      {"simulated", s.simulated.ToJson()},
+                                      {"real", s.real.ToJson()}})
                             .c_str());
     return;
   }
   std::printf("%s/%s: %zu pairs against RadarHD's real training split (%zu pairs)\n\n%s",
-              flags.stats.c_str(), flags.stats_split.c_str(), sim.pairs, real.pairs,
-              mapping::CompareRadarhdStatistics(sim, real).c_str());
+              flags.stats.c_str(), flags.stats_split.c_str(), s.simulated.pairs, s.real.pairs,
+              s.table.c_str());
 }
 
-void RunRadarhdDataset(const DatasetFlags& flags) {
-  RequireInput(!flags.runs.empty(), "--runs", "expected one or more run directories");
-  RequireInput(!flags.out.empty(), "--out", "expected the dataset directory");
-  const mapping::ShardSpec shard =
-      flags.shard.empty() ? mapping::ShardSpec{} : mapping::ParseShardSpec(flags.shard, "--shard");
-  mapping::RadarhdDatasetOptions options;
-  options.split = flags.split;
-  options.test_runs = flags.test_runs;
-  options.incomplete = AllowIncomplete(flags.allow_incomplete);
-  options.test_fraction = flags.test_fraction;
-  options.seed = flags.seed;
-  options.first_trajectory = flags.first_trajectory;
-  options.threads = flags.threads;
-  options.stop_after_pairs = flags.max_pairs;
-  std::string error;
-  RequireInput(options.IsValid(&error), "dataset options", error);
-  std::vector<std::string> all = flags.runs;
-  all.insert(all.end(), flags.test_runs.begin(), flags.test_runs.end());
-  Progress progress("dataset " + shard.ToString() + ": RadarHD pairs",
-                    mapping::RadarhdPairsInShard(all, shard));
-  const mapping::RadarhdDatasetResult result =
-      mapping::WriteRadarhdDataset(flags.runs, flags.out, options, shard, &progress);
-  progress.Finish();
-  MM_LOG_INFO("{}: {}", flags.out, result.ToString());
-  ReportCompletion(flags.out, result.complete, shard);
+mapping::ShardSpec ShardOf(const DatasetFlags& flags) {
+  return flags.shard.empty() ? mapping::ShardSpec{}
+                             : mapping::ParseShardSpec(flags.shard, "--shard");
 }
 
-void RunDataset(const DatasetFlags& flags) {
-  if (!flags.stats.empty()) {
-    RequireInput(flags.runs.empty() && flags.out.empty(), "--stats",
-                 "expected --stats DS alone, without --runs or --out");
-    RunRadarhdStats(flags);
-    return;
-  }
-  RequireInput(flags.format == "pix2pixhd" || flags.format == "radarhd", "--format",
-               "expected pix2pixhd or radarhd, got '" + flags.format + "'");
-  if (flags.format == "radarhd" && flags.merge.empty()) {
-    RunRadarhdDataset(flags);
-    return;
-  }
-  if (!flags.merge.empty()) {
-    RequireInput(flags.runs.empty() && flags.out.empty(), "--merge",
-                 "expected --merge DS alone, without --runs or --out");
-    const size_t rows = mapping::MergeShardManifests(flags.merge);
-    MM_LOG_INFO("{}: merged {} manifest rows into {}", flags.merge, rows, mapping::kManifestFile);
-    return;
-  }
-  const mapping::ShardSpec shard =
-      flags.shard.empty() ? mapping::ShardSpec{} : mapping::ParseShardSpec(flags.shard, "--shard");
+pipeline::RadarhdSetOptions RadarhdSetOf(const DatasetFlags& flags) {
+  pipeline::RadarhdSetOptions o;
+  o.runs = flags.runs;
+  o.out = flags.out;
+  o.shard = ShardOf(flags);
+  o.dataset.split = flags.split;
+  o.dataset.test_runs = flags.test_runs;
+  o.dataset.incomplete = AllowIncomplete(flags.allow_incomplete);
+  o.dataset.test_fraction = flags.test_fraction;
+  o.dataset.seed = flags.seed;
+  o.dataset.first_trajectory = flags.first_trajectory;
+  o.dataset.threads = flags.threads;
+  o.dataset.stop_after_pairs = flags.max_pairs;
+  return o;
+}
+
+pipeline::TrainingSetOptions TrainingSetOf(const DatasetFlags& flags) {
   pipeline::TrainingSetOptions o;
   o.runs = flags.runs;
   o.out = flags.out;
-  o.shard = shard;
+  o.shard = ShardOf(flags);
   o.dataset.patches.augmentations = flags.augment;
   o.dataset.patches.seed = flags.seed;
   o.dataset.test_fraction = flags.test_fraction;
@@ -162,9 +116,31 @@ void RunDataset(const DatasetFlags& flags) {
   o.mapping.threads = flags.threads;
   o.mapping.incomplete = AllowIncomplete(flags.allow_incomplete);
   o.drift = flags.drift;
-  const pipeline::TrainingSet set = pipeline::WriteTrainingSet(o);
-  const mapping::DatasetResult& result = set.result;
-  ReportCompletion(flags.out, result.complete, shard);
+  return o;
+}
+
+void RunDataset(const DatasetFlags& flags) {
+  if (!flags.stats.empty()) {
+    RequireInput(flags.runs.empty() && flags.out.empty(), "--stats",
+                 "expected --stats DS alone, without --runs or --out");
+    PrintRadarhdStats(flags,
+                      pipeline::MeasureRadarhdSet(flags.stats, flags.stats_split, flags.every));
+    return;
+  }
+  RequireInput(flags.format == "pix2pixhd" || flags.format == "radarhd", "--format",
+               "expected pix2pixhd or radarhd, got '" + flags.format + "'");
+  if (flags.format == "radarhd" && flags.merge.empty()) {
+    pipeline::WriteRadarhdSet(RadarhdSetOf(flags));
+    return;
+  }
+  if (!flags.merge.empty()) {
+    RequireInput(flags.runs.empty() && flags.out.empty(), "--merge",
+                 "expected --merge DS alone, without --runs or --out");
+    const size_t rows = mapping::MergeShardManifests(flags.merge);
+    MM_LOG_INFO("{}: merged {} manifest rows into {}", flags.merge, rows, mapping::kManifestFile);
+    return;
+  }
+  pipeline::WriteTrainingSet(TrainingSetOf(flags));
 }
 
 }  // namespace

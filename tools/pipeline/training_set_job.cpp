@@ -79,7 +79,20 @@ TrainingSet WriteTrainingSet(const TrainingSetOptions& o) {
   progress.Finish();
   set.write_s = SecondsSince(start);
   MM_LOG_INFO("{}: {}", o.out, set.result.ToString());
+  LogDatasetCompletion(o.out, set.result.complete, o.shard);
   return set;
+}
+
+void LogDatasetCompletion(const std::string& out, bool complete, const mapping::ShardSpec& shard) {
+  if (!complete) {
+    MM_LOG_WARN(
+        "{}: incomplete (stopped after --max-pairs); run the same command again to "
+        "continue",
+        out);
+  } else if (!shard.Whole()) {
+    MM_LOG_INFO("{}: shard {} done; after all {} shards run `millimap dataset --merge {}`", out,
+                shard.ToString(), shard.count, out);
+  }
 }
 
 }  // namespace millimap::pipeline

@@ -35,7 +35,13 @@ struct TrainingSet {
   double map_s = 0, write_s = 0;  // wall seconds of the two phases
 };
 
-// InputError naming the option for invalid options or a run that cannot be mapped.
+// Logs the result and what is left to do (LogDatasetCompletion). InputError naming the option
+// for invalid options or a run that cannot be mapped.
 TrainingSet WriteTrainingSet(const TrainingSetOptions& options);
+
+// What is left to do after a dataset job that wrote `out`: run it again when it stopped at its
+// pair cap (`complete` false: a warning), or merge the shards when it was one of several;
+// nothing for a whole, complete set.
+void LogDatasetCompletion(const std::string& out, bool complete, const mapping::ShardSpec& shard);
 
 }  // namespace millimap::pipeline

@@ -9,47 +9,14 @@
 #include "mapping/dataset/manifest.h"
 #include "mapping/radarhd/radarhd_statistics.h"
 #include "sim/core/image_io.h"
-#include "sim/recording/record_codec.h"
-#include "sim/recording/recording_writer.h"
 #include "tests/support/input_error.h"
+#include "tests/support/radarhd_run.h"
 #include "tests/support/test_folder.h"
 
 namespace millimap::mapping {
 namespace {
 
 namespace fs = std::filesystem;
-
-// A run of 5 radar images at 20 Hz (image j lit at row 10 + j, column 30) and 3 lidar scans at
-// t = 0.01, 0.11 and 0.19 s (nearest images 0, 2 and 4), each a point 1 m ahead.
-std::string WriteRun(const std::string& dir, bool images = true) {
-  RecordingHeader header;
-  header.scene = "hand-made";
-  header.seed = 5;
-  header.radar.present = true;
-  header.radar.rate_hz = 20;
-  header.radar_images.present = images;
-  header.radar_images.rows = 256;
-  header.radar_images.columns = 64;
-  header.lidar.present = true;
-  header.lidar.rate_hz = 10;
-  RecordingWriter writer(dir, header);
-  for (int k = 0; k <= 20; ++k) {
-    writer.AddTruthPose(PoseStamped{0.01 * k, 0.1 * k, 0, 0, 0, 0, 0, 1});
-  }
-  for (int j = 0; j < 5; ++j) {
-    writer.WriteRadar(RadarFrame{0.05 * j, {}});
-    if (images) {
-      RadarImage image{0.05 * j, 256, 64, std::vector<uint8_t>(256 * 64, 0)};
-      image.pixels[(10 + j) * 64 + 30] = 200;
-      writer.WriteRadarImage(image);
-    }
-  }
-  for (double t : {0.01, 0.11, 0.19}) {
-    writer.WriteLidar(LidarScan{t, {{1.0f, 0.0f, 0.0f, 0.5f, 3}}});
-  }
-  writer.Finish();
-  return dir;
-}
 
 int LitRow(const cv::Mat& image) {
   for (int r = 0; r < image.rows; ++r) {
@@ -62,7 +29,8 @@ int LitRow(const cv::Mat& image) {
 
 TEST(RadarhdDataset, EachLidarScanIsPairedWithTheNearestRadarImage) {
   const std::string root = testing::TestFolder();
-  const std::string a = WriteRun(root + "/run_a"), b = WriteRun(root + "/run_b");
+  const std::string a = testing::WriteRadarhdRun(root + "/run_a");
+  const std::string b = testing::WriteRadarhdRun(root + "/run_b");
   RadarhdDatasetOptions options;
   options.split = "auto";
   options.test_fraction = 0.5;
@@ -96,7 +64,7 @@ TEST(RadarhdDataset, EachLidarScanIsPairedWithTheNearestRadarImage) {
 
 TEST(RadarhdDataset, ShardsWriteTheWholeSetBetweenThemAndARerunWritesNothing) {
   const std::string root = testing::TestFolder();
-  const std::string a = WriteRun(root + "/run_a");
+  const std::string a = testing::WriteRadarhdRun(root + "/run_a");
   RadarhdDatasetOptions options;
   options.split = "train";
   const std::string out = root + "/ds";
@@ -120,7 +88,7 @@ TEST(RadarhdDataset, ShardsWriteTheWholeSetBetweenThemAndARerunWritesNothing) {
 
 TEST(RadarhdDataset, ARunWithoutImagesIsNamed) {
   const std::string root = testing::TestFolder();
-  const std::string a = WriteRun(root + "/no_images", false);
+  const std::string a = testing::WriteRadarhdRun(root + "/no_images", false);
   const std::string what = testing::InputErrorOf(
       [&] { WriteRadarhdDataset({a}, root + "/ds", RadarhdDatasetOptions{}, ShardSpec{}); });
   EXPECT_NE(what.find("no_images/recording.yaml"), std::string::npos) << what;
