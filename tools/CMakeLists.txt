@@ -29,8 +29,9 @@ millimap_library(millimap_pipeline ${CMAKE_CURRENT_SOURCE_DIR}/pipeline
 add_dependencies(millimap_pipeline millimap_version)
 
 # The paper's experiments, end to end (tools/experiments): the reconstruction tables and the
-# surface-classification table; beside them the models' speed benchmarks. They run networks,
-# so they link libtorch through millimap_models, whose public headers are torch-free.
+# surface-classification table; beside them the models' speed benchmarks and the self-check.
+# They run networks, so they link libtorch through millimap_models, whose public headers are
+# torch-free.
 millimap_library(millimap_experiments ${CMAKE_CURRENT_SOURCE_DIR}/experiments
   PUBLIC_DEPS millimap_pipeline millimap_models millimap_config millimap_mapping millimap_sim)
 

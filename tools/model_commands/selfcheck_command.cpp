@@ -1,108 +1,24 @@
 // `millimap selfcheck`: checks that the libraries this build links work on this machine, with
-// known answers, and that the bundled configs parse.
+// known answers, and that the bundled configs parse (tools/experiments/selfcheck.h). Prints a
+// line per check as it ends and the tally; exit status 0 when every check passed, else 1.
 
-#include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <functional>
-#include <string>
 #include <vector>
 
-#include "models/map_prior.h"
-#include "sim/core/config_node.h"
-#include "sim/core/error.h"
-#include "sim/core/image_io.h"
-#include "sim/scene/embree/embree_scene.h"
-#include "sim/scene/io/floor_plan_io.h"
-#include "sim/scene/mesh/extrude.h"
-#include "tools/config/config_paths.h"
-#include "tools/config/construction_config.h"
+#include "tools/experiments/selfcheck.h"
 #include "tools/model_commands/model_commands.h"
 
 namespace millimap::tools {
 namespace {
 
-struct Check {
-  std::string name;
-  std::function<std::string()> run;  // returns "" on success, else what went wrong
-};
-
-std::string CheckBundledConfigs() {
-  const std::string dir = config::DataDir() + "/configs";
-  if (!std::filesystem::is_directory(dir)) return "no configs folder at " + dir;
-  int count = 0;
-  for (const auto& entry : std::filesystem::recursive_directory_iterator(dir)) {
-    if (entry.path().extension() != ".yaml") continue;
-    ConfigNode::LoadFile(entry.path().string());  // throws InputError naming the file
-    ++count;
-  }
-  return count > 0 ? "" : "no YAML files in " + dir;
+void PrintCheck(const experiments::SelfcheckResult& r) {
+  std::printf("%-40s %s\n", r.name.c_str(), r.passed() ? "ok" : ("FAIL: " + r.problem).c_str());
 }
 
-std::string CheckEmbreeOnBundledScene() {
-  // scenes/corridor.yaml: the corridor's centre line is y = 1 m and its west end wall (the outer
-  // shell, 0.3 m thick, centred on x = 0) has its inner face at x = 0.15 m. A ray from
-  // (5, 1, 1.2) toward -x therefore hits at exactly 4.85 m.
-  const ConstructionLibrary library = config::LoadBundledConstructionLibrary();
-  const FloorPlan plan = LoadValidFloorPlan(config::DataDir() + "/scenes/corridor.yaml", library);
-  const auto scene = EmbreeScene::Create(ExtrudeFloorPlan(plan, library));
-  Ray ray;
-  ray.origin = Eigen::Vector3f(5, 1, 1.2f);
-  ray.direction = Eigen::Vector3f(-1, 0, 0);
-  const RayHit hit = scene->Intersect(ray);
-  if (!hit.hit) return "the ray missed the corridor's end wall";
-  if (std::abs(hit.distance - 4.85f) > 1e-4f) {
-    return "hit at " + std::to_string(hit.distance) + " m, expected 4.85 m";
-  }
-  if (scene->mesh().construction_names[hit.construction] != "concrete_block_plaster") {
-    return "hit construction " + scene->mesh().construction_names[hit.construction];
-  }
-  return "";
-}
-
-std::string CheckPngRoundTrip() {
-  cv::Mat image(8, 8, CV_8UC1, cv::Scalar(205));
-  image.at<uint8_t>(3, 4) = 0;
-  const cv::Mat back = DecodePng(EncodePng(image), "selfcheck");
-  if (back.size() != image.size() || back.type() != image.type() ||
-      cv::countNonZero(back != image) != 0) {
-    return "PNG round trip changed pixels";
-  }
-  return "";
-}
-
-std::string CheckTorchMapPrior() {
-  // A horizontal line against a blank map: the horizontal detector [[-1,-1,-1],[2,2,2],...]
-  // responds 2 per pixel on the line and -1 on its two neighbouring rows, so the distance is
-  // positive; a map against itself is exactly 0.
-  cv::Mat blank(16, 16, CV_32FC1, cv::Scalar(0));
-  cv::Mat line = blank.clone();
-  line.row(8).setTo(1);
-  if (models::MapPriorDistance(line, line) != 0.0) return "distance of a map to itself is not 0";
-  if (!(models::MapPriorDistance(line, blank) > 0.0)) return "a line gives no response";
-  return "";
-}
-
-int RunSelfcheck() {
-  const std::vector<Check> checks = {
-      {"bundled configs parse", CheckBundledConfigs},
-      {"libpng round trip", CheckPngRoundTrip},
-      {"Embree ray on scenes/corridor.yaml", CheckEmbreeOnBundledScene},
-      {"libtorch " + models::TorchVersion() + " map-prior loss", CheckTorchMapPrior},
-  };
+int PrintTally(const std::vector<experiments::SelfcheckResult>& results) {
   int failures = 0;
-  for (const Check& check : checks) {
-    std::string problem;
-    try {
-      problem = check.run();
-    } catch (const std::exception& e) {
-      problem = e.what();
-    }
-    std::printf("%-40s %s\n", check.name.c_str(),
-                problem.empty() ? "ok" : ("FAIL: " + problem).c_str());
-    failures += problem.empty() ? 0 : 1;
-  }
-  std::printf("%zu passed, %d failed\n", checks.size() - failures, failures);
+  for (const experiments::SelfcheckResult& r : results) failures += r.passed() ? 0 : 1;
+  std::printf("%zu passed, %d failed\n", results.size() - failures, failures);
   return failures == 0 ? 0 : 1;
 }
 
@@ -110,7 +26,8 @@ int RunSelfcheck() {
 
 void AddSelfcheckCommand(CLI::App& app, CommandContext& context) {
   CLI::App* cmd = app.add_subcommand("selfcheck", "Check that this build's libraries work here");
-  cmd->callback([&context] { context.exit_code = RunSelfcheck(); });
+  cmd->callback(
+      [&context] { context.exit_code = PrintTally(experiments::RunSelfchecks(PrintCheck)); });
 }
 
 }  // namespace millimap::tools
