@@ -5,18 +5,21 @@
 
 namespace millimap {
 
+const FieldTable<AmclOdometryNoise>& AmclOdometryFields() {
+  using A = AmclOdometryNoise;
+  static const FieldTable<AmclOdometryNoise> table = {
+      Field("alpha1", &A::alpha1, AtLeast(0), "rotation noise from rotation, rad^2/rad^2"),
+      Field("alpha2", &A::alpha2, AtLeast(0), "rotation noise from translation, rad^2/m^2"),
+      Field("alpha3", &A::alpha3, AtLeast(0), "translation noise from translation, m^2/m^2"),
+      Field("alpha4", &A::alpha4, AtLeast(0), "translation noise from rotation, m^2/rad^2"),
+      Field("update_min_d", &A::update_min_d, Above(0, "m"), "m moved between increments"),
+      Field("update_min_a", &A::update_min_a, Above(0, "rad"), "rad turned between increments"),
+  };
+  return table;
+}
+
 bool AmclOdometryNoise::IsValid(std::string* error) const {
-  for (double a : {alpha1, alpha2, alpha3, alpha4}) {
-    if (!(a >= 0)) {
-      if (error) *error = "keys 'alpha1'..'alpha4': expected values >= 0";
-      return false;
-    }
-  }
-  if (!(update_min_d > 0) || !(update_min_a > 0)) {
-    if (error) *error = "keys 'update_min_d', 'update_min_a': expected values > 0 (m, rad)";
-    return false;
-  }
-  return true;
+  return CheckFields(AmclOdometryFields(), *this, error);
 }
 
 OdometryIncrement IncrementBetween(const Pose2D& from, const Pose2D& to) {

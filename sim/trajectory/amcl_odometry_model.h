@@ -19,6 +19,7 @@
 #include <cmath>
 #include <string>
 
+#include "sim/core/field_table.h"
 #include "sim/core/random.h"
 #include "sim/trajectory/trajectory.h"
 
@@ -35,6 +36,9 @@ struct AmclOdometryNoise {
 
   bool IsValid(std::string* error) const;
 };
+
+// Its keys (the odometry: map of profile amcl), rules and comments.
+const FieldTable<AmclOdometryNoise>& AmclOdometryFields();
 
 // The increment of the odometry model between two planar poses.
 struct OdometryIncrement {

@@ -11,17 +11,26 @@
 
 namespace millimap {
 
+const FieldTable<CoverageOptions>& CoverageFields() {
+  using C = CoverageOptions;
+  static const FieldTable<CoverageOptions> table = Join<C>({
+      Inline("", &C::planner, PlannerFields()),
+      Inline("", &C::smoothing, SmoothingFields()),
+      Inline("", &C::motion, MotionLimitsFields()),
+      {Field("goal_spacing_m", &C::goal_spacing_m, Above(0, "m"),
+             "lattice of coverage candidates, m"),
+       Field("coverage_radius_m", &C::coverage_radius_m, Above(0, "m"),
+             "a candidate counts as covered when seen within this range, m"),
+       Field("body_height_m", &C::body_height_m, AnyValue(),
+             "z of the body frame (robot base on the floor), m")},
+  });
+  return table;
+}
+
+// The rules of each key are in the table; the parts check their keys against each other.
 bool CoverageOptions::IsValid(std::string* error) const {
-  if (!planner.IsValid(error) || !smoothing.IsValid(error) || !motion.IsValid(error)) {
-    return false;
-  }
-  auto fail = [&](const std::string& what) {
-    if (error) *error = what;
-    return false;
-  };
-  if (!(goal_spacing_m > 0)) return fail("key 'goal_spacing_m': expected a spacing > 0 m");
-  if (!(coverage_radius_m > 0)) return fail("key 'coverage_radius_m': expected > 0 m");
-  return true;
+  if (!CheckFields(CoverageFields(), *this, error)) return false;
+  return planner.IsValid(error) && smoothing.IsValid(error) && motion.IsValid(error);
 }
 
 int ChooseStartCell(const GridPlanner& planner, const std::optional<Pose2D>& start,

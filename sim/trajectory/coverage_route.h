@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/core/field_table.h"
 #include "sim/core/ros_map.h"
 #include "sim/trajectory/drive_path.h"
 #include "sim/trajectory/grid_planner.h"
@@ -38,6 +39,10 @@ struct CoverageOptions {
 
   bool IsValid(std::string* error) const;
 };
+
+// The keys of a route map (robot:, handheld.route:): the planner's, smoothing's and motion
+// limits' and its own; `start` ([x, y, yaw], optional) is read by the config layer.
+const FieldTable<CoverageOptions>& CoverageFields();
 
 struct CoverageRoute {
   Pose2D start;

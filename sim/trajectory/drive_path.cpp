@@ -35,17 +35,28 @@ std::string DrivePrimitive::ToString() const {
   return s.str();
 }
 
+const FieldTable<SmoothingOptions>& SmoothingFields() {
+  using S = SmoothingOptions;
+  static const FieldTable<SmoothingOptions> table = {
+      // Checked against min_radius_m in IsValid.
+      Field("max_radius_m", &S::max_radius_m, AnyValue(), "largest fillet arc at corners, m"),
+      Field("min_radius_m", &S::min_radius_m, Above(0, "m"),
+            "corners tighter than this turn on the spot, m"),
+      Field("max_fillet_turn_rad", &S::max_fillet_turn_rad, Within("()", 0, M_PI, "rad"),
+            "sharper corners (about 150 deg) turn on the spot, rad"),
+  };
+  return table;
+}
+
+// The rules of each key are in the table above; what follows checks keys against each other.
 bool SmoothingOptions::IsValid(std::string* error) const {
   auto fail = [&](const std::string& what) {
     if (error) *error = what;
     return false;
   };
-  if (!(min_radius_m > 0)) return fail("key 'min_radius_m': expected a radius > 0 m");
-  if (!(max_radius_m >= min_radius_m)) return fail("key 'max_radius_m': expected >= min_radius_m");
-  if (!(max_fillet_turn_rad > 0 && max_fillet_turn_rad < M_PI)) {
-    return fail("key 'max_fillet_turn_rad': expected an angle in (0, pi) rad");
-  }
-  if (shortcut_lookahead < 1) return fail("key 'shortcut_lookahead': expected >= 1");
+  if (!CheckFields(SmoothingFields(), *this, error)) return false;
+  if (!(max_radius_m >= min_radius_m)) return fail("max_radius_m: expected >= min_radius_m");
+  if (shortcut_lookahead < 1) return fail("shortcut_lookahead: expected >= 1");
   return true;
 }
 

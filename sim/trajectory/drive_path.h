@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/core/field_table.h"
 #include "sim/trajectory/clearance_map.h"
 
 namespace millimap {
@@ -36,6 +37,9 @@ struct SmoothingOptions {
 
   bool IsValid(std::string* error) const;
 };
+
+// The keys of its config form (all but shortcut_lookahead), rules and comments.
+const FieldTable<SmoothingOptions>& SmoothingFields();
 
 // Greedy shortcutting; every kept segment satisfies map.SegmentClear(a, b, clearance). The
 // first and last points stay.

@@ -1,4 +1,3 @@
-#include "sim/core/error.h"
 #include "sim/trajectory/grid_planner.h"
 
 #include <algorithm>
@@ -7,18 +6,26 @@
 #include <queue>
 #include <stdexcept>
 
+#include "sim/core/error.h"
+
 namespace millimap {
 
-bool PlannerOptions::IsValid(std::string* error) const {
-  auto fail = [&](const std::string& what) {
-    if (error) *error = what;
-    return false;
+const FieldTable<PlannerOptions>& PlannerFields() {
+  using P = PlannerOptions;
+  static const FieldTable<PlannerOptions> table = {
+      Field("clearance_m", &P::clearance_m, AtLeast(0, "m"),
+            "least distance from the body centre to any non-free cell, m"),
+      Field("cell_m", &P::cell_m, Above(0, "m"), "planning grid block, m"),
+      Field("preferred_clearance_m", &P::preferred_clearance_m, Above(0, "m"),
+            "no cost penalty beyond this clearance, m"),
+      Field("clearance_weight", &P::clearance_weight, AtLeast(0),
+            "step cost factor 1 + weight * (1 - clearance / preferred)"),
   };
-  if (!(clearance_m >= 0)) return fail("key 'clearance_m': expected a distance >= 0 m");
-  if (!(cell_m > 0)) return fail("key 'cell_m': expected a size > 0 m");
-  if (!(preferred_clearance_m > 0)) return fail("key 'preferred_clearance_m': expected > 0 m");
-  if (!(clearance_weight >= 0)) return fail("key 'clearance_weight': expected >= 0");
-  return true;
+  return table;
+}
+
+bool PlannerOptions::IsValid(std::string* error) const {
+  return CheckFields(PlannerFields(), *this, error);
 }
 
 GridPlanner::GridPlanner(const ClearanceMap& map, const PlannerOptions& options)

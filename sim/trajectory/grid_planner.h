@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/core/field_table.h"
 #include "sim/trajectory/clearance_map.h"
 
 namespace millimap {
@@ -30,6 +31,9 @@ struct PlannerOptions {
 
   bool IsValid(std::string* error) const;
 };
+
+// Its keys (the robot: and route: maps of configs/trajectory/default.yaml), rules and comments.
+const FieldTable<PlannerOptions>& PlannerFields();
 
 class GridPlanner {
  public:

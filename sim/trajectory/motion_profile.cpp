@@ -1,23 +1,34 @@
-#include "sim/core/error.h"
 #include "sim/trajectory/motion_profile.h"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
+#include "sim/core/error.h"
+
 namespace millimap {
+
+const FieldTable<MotionLimits>& MotionLimitsFields() {
+  using M = MotionLimits;
+  static const FieldTable<MotionLimits> table = {
+      Field("max_speed_mps", &M::max_speed_mps, Above(0, "m/s"), "speed cap, m/s"),
+      Field("max_accel_mps2", &M::max_accel_mps2, Above(0, "m/s^2"),
+            "linear acceleration and braking, m/s^2"),
+      Field("max_turn_rate_rps", &M::max_turn_rate_rps, Above(0, "rad/s"), "yaw rate cap, rad/s"),
+      Field("max_angular_accel_rps2", &M::max_angular_accel_rps2, Above(0, "rad/s^2"),
+            "yaw acceleration on turns on the spot, rad/s^2"),
+  };
+  return table;
+}
 
 bool MotionLimits::IsValid(std::string* error) const {
   auto fail = [&](const std::string& what) {
     if (error) *error = what;
     return false;
   };
-  if (!(max_speed_mps > 0)) return fail("key 'max_speed_mps': expected a speed > 0 m/s");
-  if (!(max_accel_mps2 > 0)) return fail("key 'max_accel_mps2': expected > 0 m/s^2");
-  if (!(max_turn_rate_rps > 0)) return fail("key 'max_turn_rate_rps': expected > 0 rad/s");
-  if (!(max_angular_accel_rps2 > 0)) return fail("key 'max_angular_accel_rps2': expected > 0");
-  if (!(sample_step_m > 0)) return fail("key 'sample_step_m': expected > 0 m");
-  if (!(sample_step_s > 0)) return fail("key 'sample_step_s': expected > 0 s");
+  if (!CheckFields(MotionLimitsFields(), *this, error)) return false;
+  if (!(sample_step_m > 0)) return fail("sample_step_m: expected > 0 m");
+  if (!(sample_step_s > 0)) return fail("sample_step_s: expected > 0 s");
   return true;
 }
 

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/core/field_table.h"
 #include "sim/trajectory/drive_path.h"
 #include "sim/trajectory/trajectory.h"
 
@@ -27,6 +28,9 @@ struct MotionLimits {
 
   bool IsValid(std::string* error) const;
 };
+
+// The keys of its config form (all but the sample steps), rules and comments.
+const FieldTable<MotionLimits>& MotionLimitsFields();
 
 // Appends the motion along `path` to `trajectory` (which may be empty: then it starts at
 // `start_time`), with the body at height z. The robot is at rest at the start and the end.

@@ -18,22 +18,36 @@ CoverageOptions HandheldOptions::WalkingRoute() {
   return o;
 }
 
-bool HandheldOptions::IsValid(std::string* error) const {
-  if (!route.IsValid(error)) return false;
-  auto fail = [&](const std::string& what) {
-    if (error) *error = what;
-    return false;
+const FieldTable<HandheldOptions>& HandheldFields() {
+  using H = HandheldOptions;
+  static const FieldTable<HandheldOptions> table = {
+      Field("step_length_m", &H::step_length_m, Above(0, "m"),
+            "true step length, m (1.8 Hz at 1.26 m/s)"),
+      Field("chest_height_m", &H::chest_height_m, Above(0, "m"), "rig height, m"),
+      Field("bob_amplitude_m", &H::bob_amplitude_m, AtLeast(0, "m"),
+            "vertical bob once per step, m"),
+      Field("sway_amplitude_m", &H::sway_amplitude_m, AtLeast(0, "m"),
+            "sideways sway once per stride, m"),
+      Field("step_length_bias", &H::step_length_bias, Above(-1),
+            "relative bias of the PDR step length"),
+      Field("step_length_noise", &H::step_length_noise, AtLeast(0),
+            "relative std of the PDR step length per step"),
+      Field("heading_noise_rad", &H::heading_noise_rad, AtLeast(0, "rad"),
+            "PDR heading noise per step, rad"),
+      Field("heading_random_walk_rad_per_sqrt_s", &H::heading_random_walk_rad_per_sqrt_s,
+            AtLeast(0, "rad/sqrt(s)"), "gyro bias random walk, rad/sqrt(s)"),
   };
-  if (!(step_length_m > 0)) return fail("key 'step_length_m': expected a length > 0 m");
-  if (!(chest_height_m > 0)) return fail("key 'chest_height_m': expected a height > 0 m");
-  if (!(bob_amplitude_m >= 0) || !(sway_amplitude_m >= 0)) {
-    return fail("keys 'bob_amplitude_m', 'sway_amplitude_m': expected values >= 0 m");
+  return table;
+}
+
+// An error of the route names its key under route: ("route.max_speed_mps: ...").
+bool HandheldOptions::IsValid(std::string* error) const {
+  std::string route_error;
+  if (!route.IsValid(&route_error)) {
+    if (error) *error = "route." + route_error;
+    return false;
   }
-  if (!(step_length_noise >= 0) || !(heading_noise_rad >= 0) ||
-      !(heading_random_walk_rad_per_sqrt_s >= 0) || !(step_length_bias > -1)) {
-    return fail("PDR noise keys: expected standard deviations >= 0 and a bias > -1");
-  }
-  return true;
+  return CheckFields(HandheldFields(), *this, error);
 }
 
 Trajectory AddWalkingMotion(const Trajectory& planar, const HandheldOptions& o) {

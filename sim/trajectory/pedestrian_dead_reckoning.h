@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/core/field_table.h"
 #include "sim/core/ros_map.h"
 #include "sim/trajectory/coverage_route.h"
 #include "sim/trajectory/trajectory.h"
@@ -39,6 +40,9 @@ struct HandheldOptions {
   static CoverageOptions WalkingRoute();
   bool IsValid(std::string* error) const;
 };
+
+// Its keys but route: (a route map, CoverageFields()), rules and comments.
+const FieldTable<HandheldOptions>& HandheldFields();
 
 struct HandheldRun {
   Trajectory truth;                // rig poses, with bob and sway

@@ -12,23 +12,27 @@
 
 namespace millimap {
 
-bool SurveyOptions::IsValid(std::string* error) const {
-  if (!route.IsValid(error)) return false;
-  auto fail = [&](const std::string& what) {
-    if (error) *error = what;
-    return false;
+const FieldTable<SurveyOptions>& SurveyFields() {
+  using S = SurveyOptions;
+  static const FieldTable<SurveyOptions> table = {
+      Field("standoff_m", &S::standoff_m, Above(0, "m"),
+            "distance from the surface at the stop, m"),
+      Field("standoff_jitter_m", &S::standoff_jitter_m, AtLeast(0, "m"), "std of that distance, m"),
+      Field("angle_jitter_rad", &S::angle_jitter_rad, AtLeast(0, "rad"),
+            "std of the settled heading from perpendicular, rad"),
+      Field("sweep_half_angle_rad", &S::sweep_half_angle_rad, Within("[]", 0, M_PI, "rad"),
+            "sweep +-60 deg (AWR1443 azimuth field of view), rad"),
+      Field("sweep_rate_rps", &S::sweep_rate_rps, Above(0, "rad/s"),
+            "turn rate while sweeping, rad/s"),
+      Field("dwell_s", &S::dwell_s, AtLeast(0, "s"), "time perpendicular at each stop, s"),
+      Field("snap_radius_m", &S::snap_radius_m, AtLeast(0, "m"),
+            "the stop may move this far to reach free space, m"),
   };
-  if (!(standoff_m > 0)) return fail("key 'standoff_m': expected a distance > 0 m");
-  if (!(standoff_jitter_m >= 0) || !(angle_jitter_rad >= 0)) {
-    return fail("keys 'standoff_jitter_m', 'angle_jitter_rad': expected std >= 0");
-  }
-  if (!(sweep_half_angle_rad >= 0 && sweep_half_angle_rad <= M_PI)) {
-    return fail("key 'sweep_half_angle_rad': expected an angle in [0, pi] rad");
-  }
-  if (!(sweep_rate_rps > 0)) return fail("key 'sweep_rate_rps': expected a rate > 0 rad/s");
-  if (!(dwell_s >= 0)) return fail("key 'dwell_s': expected a time >= 0 s");
-  if (!(snap_radius_m >= 0)) return fail("key 'snap_radius_m': expected >= 0 m");
-  return true;
+  return table;
+}
+
+bool SurveyOptions::IsValid(std::string* error) const {
+  return route.IsValid(error) && CheckFields(SurveyFields(), *this, error);
 }
 
 std::string SurveyStop::ToString() const {

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/core/field_table.h"
 #include "sim/core/ros_map.h"
 #include "sim/core/semantic_class.h"
 #include "sim/trajectory/coverage_route.h"
@@ -39,6 +40,9 @@ struct SurveyOptions {
 
   bool IsValid(std::string* error) const;
 };
+
+// Its keys but route (the config's survey: map takes the robot's), rules and comments.
+const FieldTable<SurveyOptions>& SurveyFields();
 
 struct SurveyStop {
   size_t target = 0;  // index into the targets

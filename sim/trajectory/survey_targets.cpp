@@ -166,16 +166,25 @@ std::vector<size_t> NearestFirstOrder(const GridPlanner& planner, int start_cell
 
 }  // namespace
 
-bool SurveyTargetOptions::IsValid(std::string* error) const {
-  auto fail = [&](const std::string& what) {
-    if (error != nullptr) *error = what;
-    return false;
+const FieldTable<SurveyTargetOptions>& SurveyTargetFields() {
+  using T = SurveyTargetOptions;
+  static const FieldTable<SurveyTargetOptions> table = {
+      Field("spacing_m", &T::spacing_m, Above(0, "m"),
+            "one stop per this much face width at the radar's height, m"),
+      Field("min_face_width_m", &T::min_face_width_m, AtLeast(0, "m"),
+            "narrower faces (wall ends, reveals) get no stop, m"),
+      Field("max_per_class", &T::max_per_class, AtLeast(0, "(0: no cap)"),
+            "at most this many stops of one class (seeded subset); 0: all"),
   };
-  if (classes.empty()) return fail("key 'classes': expected at least one class");
-  if (!(spacing_m > 0)) return fail("key 'spacing_m': expected a distance > 0 m");
-  if (!(min_face_width_m >= 0)) return fail("key 'min_face_width_m': expected >= 0 m");
-  if (max_per_class < 0) return fail("key 'max_per_class': expected >= 0 (0: no cap)");
-  return true;
+  return table;
+}
+
+bool SurveyTargetOptions::IsValid(std::string* error) const {
+  if (classes.empty()) {
+    if (error != nullptr) *error = "classes: expected at least one class";
+    return false;
+  }
+  return CheckFields(SurveyTargetFields(), *this, error);
 }
 
 std::string SurveyTargetSet::ToString() const {

@@ -27,6 +27,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/core/field_table.h"
 #include "sim/core/ros_map.h"
 #include "sim/core/semantic_class.h"
 #include "sim/scene/embree/embree_scene.h"
@@ -45,6 +46,9 @@ struct SurveyTargetOptions {
 
   bool IsValid(std::string* error) const;
 };
+
+// Its keys but classes (a list of class names, read by the config layer), rules and comments.
+const FieldTable<SurveyTargetOptions>& SurveyTargetFields();
 
 struct SurveyTargetSet {
   std::vector<SurveyTarget> targets;  // in visiting order

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "sim/core/field_table.h"
 #include "sim/trajectory/coverage_route.h"
 #include "sim/trajectory/pedestrian_dead_reckoning.h"
 #include "sim/trajectory/survey_route.h"
@@ -21,6 +22,15 @@ struct TrajectoryConfig {
   SurveyOptions survey;           // survey mode (its route options are robot's)
   SurveyTargetOptions survey_targets;  // survey mode: which surfaces it stops at
   double survey_profile_rate_hz = 10;  // survey mode: range profiles per s in a dwell (milliMap)
+
+  // Errors name the key from the document's root ("handheld.route.max_speed_mps: ...").
+  bool IsValid(std::string* error) const;
 };
+
+// The keys of the config's top level but the mode maps (robot:, odometry:, handheld:, survey:,
+// each read through its struct's table), and those of survey: but its targets: map
+// (SurveyFields() and profile_rate_hz).
+const FieldTable<TrajectoryConfig>& TrajectoryConfigFields();
+const FieldTable<TrajectoryConfig>& TrajectorySurveyFields();
 
 }  // namespace millimap

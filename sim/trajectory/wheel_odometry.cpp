@@ -1,5 +1,6 @@
 #include "sim/trajectory/wheel_odometry.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "sim/core/error.h"
@@ -7,28 +8,55 @@
 
 namespace millimap {
 
-bool DifferentialDriveErrors::IsValid(std::string* error) const {
-  auto fail = [error](const std::string& what) {
-    if (error) *error = what;
-    return false;
+// Finite: Within("()", 0, kNoBound) leaves out infinity, which Above(0) admits.
+const FieldTable<DifferentialDriveErrors>& DifferentialDriveFields() {
+  using D = DifferentialDriveErrors;
+  const auto ratio = [] { return Within("()", 0, kNoBound); };
+  static const FieldTable<DifferentialDriveErrors> table = {
+      Field("wheelbase_m", &D::wheelbase_m, Within("()", 0, kNoBound, "m"),
+            "nominal wheelbase b, m (LabMate: 340 mm)"),
+      Field("diameter_ratio", &D::diameter_ratio, ratio(), "Ed = D_R / D_L"),
+      Field("wheelbase_ratio", &D::wheelbase_ratio, ratio(), "Eb = b_actual / b_nominal"),
+      Field("distance_scale", &D::distance_scale, ratio(),
+            "Es = average / nominal wheel diameter (UMBmark: tape measure)"),
+      Field("wheel_noise_m_per_sqrt_m", &D::wheel_noise_m_per_sqrt_m,
+            Within("[)", 0, kNoBound, "m/sqrt(m)"),
+            "random travel error of a wheel, std after 1 m rolled, m (Chong & Kleeman 1997)"),
   };
-  if (!(wheelbase_m > 0) || !std::isfinite(wheelbase_m)) {
-    return fail("key 'wheelbase_m': expected a wheelbase > 0 m");
-  }
-  for (double ratio : {diameter_ratio, wheelbase_ratio, distance_scale}) {
-    if (!(ratio > 0) || !std::isfinite(ratio)) {
-      return fail(
-          "keys 'diameter_ratio', 'wheelbase_ratio', 'distance_scale': expected ratios > 0");
-    }
-  }
-  if (!(wheel_noise_m_per_sqrt_m >= 0) || !std::isfinite(wheel_noise_m_per_sqrt_m)) {
-    return fail("key 'wheel_noise_m_per_sqrt_m': expected a value >= 0 m/sqrt(m)");
-  }
-  return true;
+  return table;
+}
+
+bool DifferentialDriveErrors::IsValid(std::string* error) const {
+  return CheckFields(DifferentialDriveFields(), *this, error);
+}
+
+const FieldTable<WheelOdometryOptions>& WheelOdometryFields() {
+  using W = WheelOdometryOptions;
+  static const FieldTable<WheelOdometryOptions> table = [] {
+    const auto amcl = [](const W& w) { return w.model == W::Model::kAmcl; };
+    FieldTable<W> wheels = Inline("", &W::wheels, DifferentialDriveFields());
+    for (FieldEntry<W>& e : wheels) e.in_use = [amcl](const W& w) { return !amcl(w); };
+    FieldTable<W> alphas = Inline("", &W::amcl, AmclOdometryFields());
+    for (FieldEntry<W>& e : alphas) e.in_use = amcl;
+    const FieldWord<W> profile = {
+        [](const W& w) { return std::string(w.model == W::Model::kAmcl ? "amcl" : "calibrated"); },
+        [](const std::string& word, W* w) {
+          const std::vector<std::string>& names = OdometryProfileNames();
+          if (std::find(names.begin(), names.end(), word) == names.end()) return false;
+          *w = OdometryProfile(word);
+          return true;
+        },
+        "odometry profile", "calibrated, uncalibrated or amcl"};
+    return Join<W>({{WordField<W>("profile", profile,
+                                  "calibrated, uncalibrated (Borenstein & Feng 1996) or amcl")},
+                    wheels,
+                    alphas});
+  }();
+  return table;
 }
 
 bool WheelOdometryOptions::IsValid(std::string* error) const {
-  return model == Model::kAmcl ? amcl.IsValid(error) : wheels.IsValid(error);
+  return CheckFields(WheelOdometryFields(), *this, error);
 }
 
 const std::vector<std::string>& OdometryProfileNames() {

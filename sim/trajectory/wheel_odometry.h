@@ -39,6 +39,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/core/field_table.h"
 #include "sim/trajectory/amcl_odometry_model.h"
 #include "sim/trajectory/trajectory.h"
 
@@ -68,6 +69,12 @@ struct WheelOdometryOptions {
 // "calibrated", "uncalibrated" or "amcl" (see above); InputError naming the profile otherwise.
 WheelOdometryOptions OdometryProfile(const std::string& name);
 const std::vector<std::string>& OdometryProfileNames();
+
+// The keys of the config's odometry: map: `profile` (a word: OdometryProfile sets every value,
+// so it comes first and the keys after it override), then the differential drive's keys, in
+// use unless the model is kAmcl, and AmclOdometryFields(), in use for kAmcl only.
+const FieldTable<DifferentialDriveErrors>& DifferentialDriveFields();
+const FieldTable<WheelOdometryOptions>& WheelOdometryFields();
 
 // Odometry poses from the truth: every truth keyframe (differential drive) or one per AMCL
 // increment, starting at the true start pose; z and times follow the truth. Seeded: the same

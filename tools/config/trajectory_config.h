@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "sim/core/config_node.h"
 #include "sim/trajectory/trajectory_options.h"
 
 namespace millimap::config {
@@ -13,5 +14,7 @@ using millimap::TrajectoryConfig;
 
 // Parses a trajectory config; absent keys keep the defaults of the structs.
 TrajectoryConfig LoadTrajectoryConfig(const std::string& path);
+// Parses one already loaded (root of the document).
+TrajectoryConfig ParseTrajectoryConfig(const ConfigNode& root);
 
 }  // namespace millimap::config
