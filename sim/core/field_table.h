@@ -16,6 +16,7 @@
 #include <functional>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <type_traits>
@@ -125,12 +126,14 @@ struct FieldWord {
 template <typename S, typename T>
 using FieldAccess = std::function<T&(S&)>;
 
+// An optional number is absent until given (its rule holds for an absent one).
 template <typename S>
-using FieldRef =
-    std::variant<FieldAccess<S, bool>, FieldAccess<S, int>, FieldAccess<S, int64_t>,
-                 FieldAccess<S, uint64_t>, FieldAccess<S, double>, FieldAccess<S, std::string>,
-                 FieldAccess<S, std::vector<int>>, FieldAccess<S, std::vector<double>>,
-                 FieldAccess<S, std::vector<Eigen::Vector3d>>, FieldWord<S>>;
+using FieldRef = std::variant<FieldAccess<S, bool>, FieldAccess<S, int>, FieldAccess<S, int64_t>,
+                              FieldAccess<S, uint64_t>, FieldAccess<S, double>,
+                              FieldAccess<S, std::optional<double>>, FieldAccess<S, std::string>,
+                              FieldAccess<S, Eigen::Vector3d>, FieldAccess<S, std::vector<int>>,
+                              FieldAccess<S, std::vector<double>>,
+                              FieldAccess<S, std::vector<Eigen::Vector3d>>, FieldWord<S>>;
 
 // T of a FieldAccess<S, T>.
 template <typename Access>
@@ -155,6 +158,8 @@ struct FieldEntry {
   // Null: always. Otherwise the entry is written and its rules checked only when true (an
   // optional list that is empty, a section that is switched off).
   std::function<bool(const S&)> in_use;
+  // A map without the key is an error when the entry is in use (Required below).
+  bool required = false;
 
   // The member, from a const struct: the accessors only form references.
   template <typename T>
@@ -223,6 +228,14 @@ FieldEntry<S> EnumField(std::string key, E S::*member, std::vector<std::pair<std
   return WordField<S>(std::move(key), std::move(word), std::move(comment));
 }
 
+// `entry`, whose key a map must have while the entry is in use (judged on what was read before
+// it: a section that a kind: word read first switches on).
+template <typename S>
+FieldEntry<S> Required(FieldEntry<S> entry) {
+  entry.required = true;
+  return entry;
+}
+
 // `table` of the struct at `member` of P, as entries of P.
 template <typename P, typename S>
 FieldTable<P> Lift(const FieldTable<S>& table, S P::*member) {
@@ -232,6 +245,7 @@ FieldTable<P> Lift(const FieldTable<S>& table, S P::*member) {
     l.key = e.key;
     l.rule = e.rule;
     l.comment = e.comment;
+    l.required = e.required;
     std::visit(
         [&](const auto& ref) {
           using Ref = std::decay_t<decltype(ref)>;
@@ -305,6 +319,9 @@ inline bool ValuesHold(const FieldRule& rule, int64_t v) {
 inline bool ValuesHold(const FieldRule& rule, uint64_t v) {
   return rule.Holds(static_cast<double>(v));
 }
+inline bool ValuesHold(const FieldRule& rule, const std::optional<double>& v) {
+  return !v || rule.Holds(*v);
+}
 inline bool ValuesHold(const FieldRule& rule, const std::string&) {
   return rule.kind == FieldRule::Kind::kAny;
 }
@@ -325,6 +342,8 @@ template <typename T>
 constexpr bool kIsList = false;
 template <typename T>
 constexpr bool kIsList<std::vector<T>> = true;
+template <>
+constexpr bool kIsList<Eigen::Vector3d> = true;
 }  // namespace field_table_detail
 
 // The rules of `table` on `s`, in table order: false with `error` "profile.adc_samples: must

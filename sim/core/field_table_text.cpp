@@ -22,6 +22,13 @@ void WriteValue(std::ostream& out, int value) { out << value; }
 void WriteValue(std::ostream& out, int64_t value) { out << value; }
 void WriteValue(std::ostream& out, uint64_t value) { out << value; }
 void WriteValue(std::ostream& out, double value) { out << FormatNumber(value); }
+void WriteValue(std::ostream& out, const std::optional<double>& value) {
+  if (value) {
+    WriteValue(out, *value);
+  } else {
+    out << "null";
+  }
+}
 void WriteValue(std::ostream& out, const std::string& value) {
   out << '"';
   for (const char c : value) {

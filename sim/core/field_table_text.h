@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <type_traits>
@@ -22,9 +23,10 @@ void WriteValue(std::ostream& out, bool value);
 void WriteValue(std::ostream& out, int value);
 void WriteValue(std::ostream& out, int64_t value);
 void WriteValue(std::ostream& out, uint64_t value);
-void WriteValue(std::ostream& out, double value);                  // shortest round-trip
-void WriteValue(std::ostream& out, const std::string& value);      // double-quoted
-void WriteValue(std::ostream& out, const Eigen::Vector3d& value);  // [x, y, z]
+void WriteValue(std::ostream& out, double value);                        // shortest round-trip
+void WriteValue(std::ostream& out, const std::optional<double>& value);  // null when absent
+void WriteValue(std::ostream& out, const std::string& value);            // double-quoted
+void WriteValue(std::ostream& out, const Eigen::Vector3d& value);        // [x, y, z]
 void WriteValue(std::ostream& out, const std::vector<int>& value);
 void WriteValue(std::ostream& out, const std::vector<double>& value);
 void WriteValue(std::ostream& out, const std::vector<Eigen::Vector3d>& value);

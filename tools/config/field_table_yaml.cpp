@@ -9,7 +9,19 @@ void ReadValue(const ConfigNode& node, int* value) { *value = node.As<int>(); }
 void ReadValue(const ConfigNode& node, int64_t* value) { *value = node.As<int64_t>(); }
 void ReadValue(const ConfigNode& node, uint64_t* value) { *value = node.As<uint64_t>(); }
 void ReadValue(const ConfigNode& node, double* value) { *value = node.As<double>(); }
+void ReadValue(const ConfigNode& node, std::optional<double>* value) {
+  if (node.IsNull()) {
+    value->reset();  // "null", as WriteValue writes an absent one
+  } else {
+    *value = node.As<double>();
+  }
+}
 void ReadValue(const ConfigNode& node, std::string* value) { *value = node.As<std::string>(); }
+void ReadValue(const ConfigNode& node, Eigen::Vector3d* value) {
+  const std::vector<double> v = node.As<std::vector<double>>();
+  if (v.size() != 3) node.Fail("expected [x, y, z]");
+  *value = {v[0], v[1], v[2]};
+}
 void ReadValue(const ConfigNode& node, std::vector<int>* value) {
   *value = node.As<std::vector<int>>();
 }

@@ -3,6 +3,7 @@
 // its unknown-key check, and the file:line of a key that a validation error names. Writing is
 // sim/core/field_table_text.h's (WriteFields), which this includes.
 
+#include <optional>
 #include <ostream>
 #include <string>
 #include <type_traits>
@@ -22,7 +23,9 @@ void ReadValue(const ConfigNode& node, int* value);
 void ReadValue(const ConfigNode& node, int64_t* value);
 void ReadValue(const ConfigNode& node, uint64_t* value);
 void ReadValue(const ConfigNode& node, double* value);
+void ReadValue(const ConfigNode& node, std::optional<double>* value);
 void ReadValue(const ConfigNode& node, std::string* value);
+void ReadValue(const ConfigNode& node, Eigen::Vector3d* value);  // [x, y, z]
 void ReadValue(const ConfigNode& node, std::vector<int>* value);
 void ReadValue(const ConfigNode& node, std::vector<double>* value);
 void ReadValue(const ConfigNode& node, std::vector<Eigen::Vector3d>* value);  // [[x, y, z], ...]
@@ -35,9 +38,9 @@ std::vector<std::string> KeysOf(const FieldTable<S>& table) {
   return keys;
 }
 
-// Reads every key of `table` that the map `node` has into `*s`; absent keys keep their value.
-// A key that is neither in `table` nor in `also_known` (keys other parsers read) is an error.
-// A null node reads nothing.
+// Reads every key of `table` that the map `node` has into `*s`, in table order; absent keys
+// keep their value, but for those Required and in use ("is missing"). A key that is neither in
+// `table` nor in `also_known` (keys other parsers read) is an error. A null node reads nothing.
 template <typename S>
 void ReadFields(const ConfigNode& node, const FieldTable<S>& table, S* s,
                 const std::vector<std::string>& also_known = {}) {
@@ -47,6 +50,7 @@ void ReadFields(const ConfigNode& node, const FieldTable<S>& table, S* s,
   known.insert(known.end(), also_known.begin(), also_known.end());
   node.RejectUnknownKeys(known);
   for (const FieldEntry<S>& e : table) {
+    if (e.required && (!e.in_use || e.in_use(*s))) node.RequireKey(e.key);
     if (e.section) {
       ReadFields(node[e.key], *e.section, s);
       continue;

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -181,6 +182,86 @@ TEST(FieldTableYaml, FailAtKeyFindsTheNearestLine) {
   // Looking up leaves the document as it was.
   EXPECT_EQ(root["list"].At(1)["y"].As<int>(), 3);
   EXPECT_EQ(root["a"].As<int>(), 1);
+}
+
+// A kind word switching a section on, required keys, an optional number and a point.
+struct Blob {
+  enum class Kind { kNone, kBox };
+  Kind kind = Kind::kNone;
+  std::optional<double> level;
+  Eigen::Vector3d at{0, 0, 0};
+  Part box;
+};
+
+FieldTable<Blob> BlobFields() {
+  using B = Blob;
+  return {
+      Required(WordField<B>(
+          "kind",
+          {[](const B& b) { return std::string(b.kind == B::Kind::kBox ? "box" : "none"); },
+           [](const std::string& w, B* b) {
+             b->kind = w == "box" ? B::Kind::kBox : B::Kind::kNone;
+             return w == "box" || w == "none";
+           },
+           "kind", "none or box"},
+          "")),
+      Field("level", &B::level, Above(0), "when given",
+            [](const B& b) { return b.level.has_value(); }),
+      Field("at", &B::at, Finite(), "m"),
+      Required(Section("box", &B::box, PartFields(), "kind box only",
+                       [](const B& b) { return b.kind == B::Kind::kBox; })),
+  };
+}
+
+Blob ParseBlob(const std::string& text) {
+  const ConfigNode root = ConfigNode::FromString(text, "b.yaml");
+  Blob b;
+  ReadFields(root, BlobFields(), &b);
+  std::string error;
+  if (!CheckFields(BlobFields(), b, &error)) FailAtKey(root, error);
+  return b;
+}
+
+std::string BlobErrorOf(const std::string& text) {
+  try {
+    ParseBlob(text);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(FieldTableYaml, RequiredKeysWhileInUse) {
+  EXPECT_EQ(BlobErrorOf("at: [1, 2, 3]\n"), "b.yaml:1: key 'kind': is missing");
+  EXPECT_EQ(BlobErrorOf("kind: none\n"), "");
+  EXPECT_EQ(BlobErrorOf("kind: box\n"), "b.yaml:1: key 'box': is missing");
+  EXPECT_EQ(ParseBlob("kind: box\nbox: {count: 3}\n").box.count, 3);
+}
+
+TEST(FieldTableYaml, OptionalNumbersAndPoints) {
+  Blob b = ParseBlob("kind: none\nat: [1, -2, 0.5]\n");
+  EXPECT_FALSE(b.level.has_value());
+  EXPECT_EQ(b.at, Eigen::Vector3d(1, -2, 0.5));
+  b = ParseBlob("kind: none\nlevel: 2.5\n");
+  EXPECT_EQ(b.level, 2.5);
+  EXPECT_EQ(BlobErrorOf("kind: none\nlevel: 0\n"), "b.yaml:2: key 'level': must be > 0");
+  EXPECT_EQ(BlobErrorOf("kind: none\nat: [1, .inf, 0]\n"),
+            "b.yaml:2: key 'at': values must be a finite number");
+  EXPECT_EQ(BlobErrorOf("kind: none\nat: [1, 2]\n"), "b.yaml:2: key 'at': expected [x, y, z]");
+  // Written and read back; an absent optional is left out.
+  b.kind = Blob::Kind::kBox;
+  b.at = {0.25, 1, -3};
+  std::ostringstream s;
+  WriteFields(s, BlobFields(), b);
+  const Blob back = ParseBlob(s.str());
+  EXPECT_EQ(back.level, 2.5);
+  EXPECT_EQ(back.at, b.at);
+  EXPECT_EQ(back.kind, Blob::Kind::kBox);
+  b.level.reset();
+  std::ostringstream t;
+  WriteFields(t, BlobFields(), b);
+  EXPECT_EQ(t.str().find("level"), std::string::npos);
+  EXPECT_FALSE(ParseBlob(t.str()).level.has_value());
 }
 
 }  // namespace
