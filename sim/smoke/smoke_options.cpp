@@ -23,20 +23,26 @@ static bool Fail(std::string* error, const std::string& text) {
   return false;
 }
 
+// Finite: Within("()", 0, kNoBound) leaves out infinity, which Above(0) admits.
+const FieldTable<SmokeDensity>& SmokeDensityFields() {
+  using D = SmokeDensity;
+  static const FieldTable<SmokeDensity> table = {
+      // Exactly one of the two (IsValid).
+      Field("visibility_m", &D::visibility_m, Within("()", 0, kNoBound, "m"),
+            "m, meteorological optical range V; alpha = ln(20) / V"),
+      Field("soot_density_g_m3", &D::soot_density_g_m3, Within("[)", 0, kNoBound, "g/m^3"),
+            "g/m^3, soot mass concentration rho; alpha = K_m rho"),
+      Field("mass_extinction_m2_per_g", &D::mass_extinction_m2_per_g,
+            Within("()", 0, kNoBound, "m^2/g"), "m^2/g, K_m for visible light (NIST FDS: 8.7)"),
+  };
+  return table;
+}
+
 bool SmokeDensity::IsValid(std::string* error, const std::string& key) const {
   if (visibility_m.has_value() == soot_density_g_m3.has_value()) {
-    return Fail(error, "key '" + key + "': give exactly one of visibility_m or soot_density_g_m3");
+    return Fail(error, key + ": give exactly one of visibility_m or soot_density_g_m3");
   }
-  if (visibility_m && !(*visibility_m > 0 && std::isfinite(*visibility_m))) {
-    return Fail(error, "key '" + key + ".visibility_m': expected a visibility > 0 m");
-  }
-  if (soot_density_g_m3 && !(*soot_density_g_m3 >= 0 && std::isfinite(*soot_density_g_m3))) {
-    return Fail(error, "key '" + key + ".soot_density_g_m3': expected a density >= 0 g/m^3");
-  }
-  if (!(mass_extinction_m2_per_g > 0 && std::isfinite(mass_extinction_m2_per_g))) {
-    return Fail(error, "key '" + key + ".mass_extinction_m2_per_g': expected a value > 0 m^2/g");
-  }
-  return true;
+  return CheckFields(SmokeDensityFields(), *this, error, key + ".");
 }
 
 std::string SmokeDensity::ToString() const {
@@ -49,32 +55,71 @@ std::string SmokeDensity::ToString() const {
   return s.str();
 }
 
+const FieldTable<SmokeBoxOptions>& SmokeBoxFields() {
+  using B = SmokeBoxOptions;
+  static const FieldTable<SmokeBoxOptions> table = {
+      Required(Field("center", &B::center, Finite(), "m, box centre x, y, z (scene frame)")),
+      Required(
+          Field("size", &B::size, Within("()", 0, kNoBound, "m"), "m, edge lengths along x, y, z")),
+      Required(Section("density", &B::density, SmokeDensityFields(),
+                       "exactly one of visibility_m or soot_density_g_m3")),
+  };
+  return table;
+}
+
+// The density's rules are checked with the box's (its section).
 bool SmokeBoxOptions::IsValid(std::string* error, const std::string& key) const {
-  for (int i = 0; i < 3; ++i) {
-    if (!(size[i] > 0 && std::isfinite(size[i]))) {
-      return Fail(error, "key '" + key + ".size': expected three edge lengths > 0 m");
-    }
-    if (!std::isfinite(center[i])) {
-      return Fail(error, "key '" + key + ".center': expected three finite numbers (m)");
-    }
+  return CheckFields(SmokeBoxFields(), *this, error, key + ".") &&
+         density.IsValid(error, key + ".density");
+}
+
+const FieldTable<HotLayerOptions>& HotLayerFields() {
+  using H = HotLayerOptions;
+  static const FieldTable<HotLayerOptions> table = {
+      Required(Section("density", &H::density, SmokeDensityFields(),
+                       "density well above the interface")),
+      Required(Field("initial_height_m", &H::initial_height_m, Finite(),
+                     "m, interface height z_i at t = 0 (scene frame, floor at 0)")),
+      Field("descent_rate_m_per_s", &H::descent_rate_m_per_s, Within("[)", 0, kNoBound, "m/s"),
+            "m/s, how fast the interface comes down"),
+      // Checked against initial_height_m in IsValid.
+      Field("min_height_m", &H::min_height_m, AnyValue(), "m, the interface stops here"),
+      Field("transition_m", &H::transition_m, Within("()", 0, kNoBound, "m"),
+            "m, 10 %-90 % thickness of the smooth transition"),
+  };
+  return table;
+}
+
+bool HotLayerOptions::IsValid(std::string* error, const std::string& key) const {
+  if (!CheckFields(HotLayerFields(), *this, error, key + ".")) return false;
+  if (!(min_height_m <= initial_height_m)) {
+    return Fail(error, key + ".min_height_m: expected <= initial_height_m");
   }
   return density.IsValid(error, key + ".density");
 }
 
-bool HotLayerOptions::IsValid(std::string* error, const std::string& key) const {
-  if (!std::isfinite(initial_height_m)) {
-    return Fail(error, "key '" + key + ".initial_height_m': expected a finite height (m)");
-  }
-  if (!(descent_rate_m_per_s >= 0 && std::isfinite(descent_rate_m_per_s))) {
-    return Fail(error, "key '" + key + ".descent_rate_m_per_s': expected a rate >= 0 m/s");
-  }
-  if (!(min_height_m <= initial_height_m)) {
-    return Fail(error, "key '" + key + ".min_height_m': expected <= initial_height_m");
-  }
-  if (!(transition_m > 0 && std::isfinite(transition_m))) {
-    return Fail(error, "key '" + key + ".transition_m': expected a thickness > 0 m");
-  }
-  return density.IsValid(error, key + ".density");
+const FieldTable<SmokeOptions>& SmokeFields() {
+  using O = SmokeOptions;
+  using K = O::Kind;
+  const auto kind_is = [](K kind) { return [kind](const O& o) { return o.kind == kind; }; };
+  static const FieldTable<SmokeOptions> table = {
+      Required(WordField<O>("kind",
+                            {[](const O& o) { return std::string(ToString(o.kind)); },
+                             [](const std::string& word, O* o) {
+                               for (K k : {K::kClear, K::kUniform, K::kBoxes, K::kHotLayer}) {
+                                 if (word == ToString(k)) o->kind = k;
+                               }
+                               return word == ToString(o->kind);
+                             },
+                             "smoke kind", "clear, uniform, boxes or hot_layer"},
+                            "clear | uniform | boxes | hot_layer")),
+      Required(Section("density", &O::uniform, SmokeDensityFields(),
+                       "uniform: exactly one of visibility_m or soot_density_g_m3",
+                       kind_is(K::kUniform))),
+      Required(Section("hot_layer", &O::hot_layer, HotLayerFields(),
+                       "hot_layer: a ceiling layer that descends", kind_is(K::kHotLayer))),
+  };
+  return table;
 }
 
 bool SmokeOptions::IsValid(std::string* error) const {
@@ -84,7 +129,7 @@ bool SmokeOptions::IsValid(std::string* error) const {
     case Kind::kUniform:
       return uniform.IsValid(error, "density");
     case Kind::kBoxes:
-      if (boxes.empty()) return Fail(error, "key 'boxes': expected at least one box");
+      if (boxes.empty()) return Fail(error, "boxes: expected at least one box");
       for (size_t i = 0; i < boxes.size(); ++i) {
         if (!boxes[i].IsValid(error, "boxes[" + std::to_string(i) + "]")) return false;
       }
@@ -92,7 +137,7 @@ bool SmokeOptions::IsValid(std::string* error) const {
     case Kind::kHotLayer:
       return hot_layer.IsValid(error, "hot_layer");
   }
-  return Fail(error, "key 'kind': unknown smoke kind");
+  return Fail(error, "kind: unknown smoke kind");
 }
 
 const char* ToString(SmokeOptions::Kind kind) {

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/core/field_table.h"
+
 namespace millimap {
 
 // Visible-light optics of smoke: the extinction alpha of a smoke field is the one at 550 nm,
@@ -68,5 +70,13 @@ struct SmokeOptions {
 };
 
 const char* ToString(SmokeOptions::Kind kind);
+
+// The keys of configs/smoke/*.yaml, rules and comments. SmokeFields(): kind (a word, required,
+// read first), then density: (kind uniform) and hot_layer: (kind hot_layer), each required while
+// its kind is in use; boxes: is a list of maps of SmokeBoxFields(), read by the config layer.
+const FieldTable<SmokeDensity>& SmokeDensityFields();
+const FieldTable<SmokeBoxOptions>& SmokeBoxFields();
+const FieldTable<HotLayerOptions>& HotLayerFields();
+const FieldTable<SmokeOptions>& SmokeFields();
 
 }  // namespace millimap
