@@ -32,32 +32,34 @@ std::string List(const std::vector<double>& v) {
 
 }  // namespace
 
+const std::vector<DrawRangeField>& RigRandomisationFields() {
+  using R = RigRandomisationOptions;
+  static const std::vector<DrawRangeField> fields = {
+      {"radar_height_m", &R::radar_height_m, AtLeast(0, "m")},
+      {"radar_pitch_deg", &R::radar_pitch_deg, Within("[]", -45, 45, "deg")},
+      {"chain_gain_error_db", &R::chain_gain_error_db, AnyValue()},
+      {"chain_phase_error_deg", &R::chain_phase_error_deg, AnyValue()},
+      {"noise_figure_db", &R::noise_figure_db, AtLeast(0, "dB")},
+      {"roughness_scale", &R::roughness_scale, Above(0)},
+      {"diffuse_lobe_alpha", &R::diffuse_lobe_alpha, AtLeast(0)},
+  };
+  return fields;
+}
+
 bool RigRandomisationOptions::IsValid(std::string* error) const {
-  const std::pair<const char*, const DrawRange*> ranges[] = {
-      {"radar_height_m", &radar_height_m},
-      {"radar_pitch_deg", &radar_pitch_deg},
-      {"chain_gain_error_db", &chain_gain_error_db},
-      {"chain_phase_error_deg", &chain_phase_error_deg},
-      {"noise_figure_db", &noise_figure_db},
-      {"roughness_scale", &roughness_scale},
-      {"diffuse_lobe_alpha", &diffuse_lobe_alpha}};
-  for (const auto& [key, r] : ranges) {
-    if (!(std::isfinite(r->lo) && std::isfinite(r->hi) && r->lo <= r->hi)) {
-      if (error) *error = std::string("key '") + key + "': expected [lo, hi] with lo <= hi";
+  for (const DrawRangeField& f : RigRandomisationFields()) {
+    const DrawRange& r = this->*f.member;
+    std::string what;
+    if (!(std::isfinite(r.lo) && std::isfinite(r.hi) && r.lo <= r.hi)) {
+      what = "expected [lo, hi] with lo <= hi";
+    } else if (!f.rule.Holds(r.lo) || !f.rule.Holds(r.hi)) {
+      what = "values " + f.rule.Text();
+    }
+    if (!what.empty()) {
+      if (error) *error = f.key + ": " + what;
       return false;
     }
   }
-  auto fail = [error](const char* key, const char* what) {
-    if (error) *error = std::string("key '") + key + "': " + what;
-    return false;
-  };
-  if (radar_height_m.lo < 0) return fail("radar_height_m", "expected heights >= 0 m");
-  if (std::abs(radar_pitch_deg.lo) > 45 || std::abs(radar_pitch_deg.hi) > 45) {
-    return fail("radar_pitch_deg", "expected within +-45 deg");
-  }
-  if (noise_figure_db.lo < 0) return fail("noise_figure_db", "expected >= 0 dB");
-  if (!(roughness_scale.lo > 0)) return fail("roughness_scale", "expected factors > 0");
-  if (diffuse_lobe_alpha.lo < 0) return fail("diffuse_lobe_alpha", "expected >= 0");
   return true;
 }
 

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/core/field_table.h"
 #include "sim/scene/model/construction.h"
 #include "sim/simulation/simulation.h"
 
@@ -37,6 +38,15 @@ struct RigRandomisationOptions {
   DrawRange diffuse_lobe_alpha{0, 0};
   bool IsValid(std::string* error) const;  // error names the key
 };
+
+// Each key of configs/randomisation/*.yaml (a range [lo, hi]), its member and the rule both
+// ends obey; the config layer reads the keys from it, IsValid checks the rules.
+struct DrawRangeField {
+  std::string key;
+  DrawRange RigRandomisationOptions::*member;
+  FieldRule rule;
+};
+const std::vector<DrawRangeField>& RigRandomisationFields();
 
 // What one run drew, for its record (RigDraw::ToYaml, written beside the Recording).
 struct RigDraw {
