@@ -142,8 +142,20 @@ TEST(ConstructionConfigTest, BadInputErrorsNameFileLineAndKey) {
        {"test.yaml:9", "'constructions.wall_a.lidar.reflectance'", "[0, 1]"}},
       {Replace("transmittance: 0.1", "transmittance: -0.1"),
        {"'constructions.wall_a.lidar.transmittance'", "[0, 1]"}},
+      {Replace("reflectance: 0.8", "reflectance: 1.2"),
+       {"test.yaml:9: key 'constructions.wall_a.lidar.reflectance': must be in [0, 1]"}},
       {Replace("transmittance: 0.1", "transmittance: 0.3"),
-       {"'constructions.wall_a.lidar'", "exceeds 1"}},
+       {"test.yaml:9: key 'constructions.wall_a.lidar': reflectance + transmittance = 1.1 "
+        "exceeds 1"}},
+      {Replace("reflectance: 0.8", "reflectence: 0.8"),
+       {"test.yaml:9: key 'constructions.wall_a.lidar.reflectence': unknown key; expected one "
+        "of: reflectance, transmittance"}},
+      {Replace("      reflectance: 0.8\n", ""),
+       {"key 'constructions.wall_a.lidar.reflectance': is missing"}},
+      {Replace("    class: wall\n", ""), {"key 'constructions.wall_a.class': is missing"}},
+      {Replace("class: wall", "class: window"),
+       {"test.yaml:4: key 'constructions.wall_a.class': unknown semantic class 'window'; "
+        "expected wall, door, glass, lift, other"}},
       {Replace("roughness_rms_mm: 0.2", "roughness_rms_mm: -1"),
        {"test.yaml:11", "'constructions.wall_a.roughness_rms_mm'", ">= 0"}},
       {Replace("roughness_rms_mm: 0.2", "roughness_mm: 0.2"),

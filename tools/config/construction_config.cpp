@@ -6,31 +6,15 @@
 
 #include "sim/materials/itu_material.h"
 #include "tools/config/config_paths.h"
+#include "tools/config/field_table_yaml.h"
 
 namespace millimap::config {
 namespace {
-
-std::string KnownClasses() {
-  std::string known;
-  for (int i = 0; i < kNumSemanticClasses; ++i) {
-    known += (known.empty() ? "" : ", ") + std::string(ToString(static_cast<SemanticClass>(i)));
-  }
-  return known;
-}
 
 std::string Number(double x) {
   std::ostringstream s;
   s << x;
   return s.str();
-}
-
-// A fraction in [0, 1] at `key` of `node`, or `fallback` when the key is absent.
-double FractionAt(const ConfigNode& node, const std::string& key, double fallback) {
-  const double value = node.Get<double>(key, fallback);
-  if (!(value >= 0.0 && value <= 1.0)) {
-    node[key].Fail("expected a fraction in [0, 1], got " + Number(value));
-  }
-  return value;
 }
 
 // The [min, max] band in GHz every material must be valid over.
@@ -60,20 +44,13 @@ MaterialLayer ParseLayer(const ConfigNode& node, const std::pair<double, double>
   return layer;
 }
 
+// class and lidar: through ConstructionFields(), checked by LidarSurface::IsValid.
 Construction ParseConstruction(const std::string& name, const ConfigNode& node,
                                const std::pair<double, double>& band_ghz) {
   node.RequireMap();
-  node.RejectUnknownKeys({"class", "layers", "lidar", "roughness_rms_mm"});
   Construction c;
   c.name = name;
-
-  const std::string class_name = node.Require<std::string>("class");
-  const std::optional<SemanticClass> semantic_class = ParseSemanticClass(class_name);
-  if (!semantic_class) {
-    node["class"].Fail("unknown semantic class '" + class_name + "' (known: " + KnownClasses() +
-                       ")");
-  }
-  c.semantic_class = *semantic_class;
+  ReadFields(node, ConstructionFields(), &c, {"layers", "roughness_rms_mm"});
 
   node.RequireKey("layers");
   const ConfigNode layers = node["layers"];
@@ -81,18 +58,8 @@ Construction ParseConstruction(const std::string& name, const ConfigNode& node,
   if (layers.size() == 0) layers.Fail("expected at least one layer");
   for (size_t i = 0; i < layers.size(); ++i) c.layers.push_back(ParseLayer(layers.At(i), band_ghz));
 
-  node.RequireKey("lidar");
-  const ConfigNode lidar = node["lidar"];
-  lidar.RequireMap();
-  lidar.RejectUnknownKeys({"reflectance", "transmittance"});
-  lidar.RequireKey("reflectance");
-  c.lidar.reflectance = FractionAt(lidar, "reflectance", c.lidar.reflectance);
-  c.lidar.transmittance = FractionAt(lidar, "transmittance", 0.0);
-  if (c.lidar.reflectance + c.lidar.transmittance > 1.0) {
-    lidar.Fail("reflectance + transmittance = " +
-               Number(c.lidar.reflectance + c.lidar.transmittance) +
-               " exceeds 1 (energy conservation)");
-  }
+  std::string error;
+  if (!c.lidar.IsValid(&error)) FailAtKey(node["lidar"], error);
 
   const double roughness_mm = node.Require<double>("roughness_rms_mm");
   if (!(roughness_mm >= 0)) {

@@ -1,10 +1,56 @@
 #include "sim/scene/model/construction.h"
 
+#include <optional>
 #include <sstream>
 
 #include "sim/core/error.h"
 
 namespace millimap {
+
+const FieldTable<LidarSurface>& LidarSurfaceFields() {
+  using L = LidarSurface;
+  static const FieldTable<LidarSurface> table = {
+      Required(Field("reflectance", &L::reflectance, Within("[]", 0, 1),
+                     "diffuse (Lambertian) reflectance at 905 nm")),
+      Field("transmittance", &L::transmittance, Within("[]", 0, 1),
+            "fraction of the beam that passes through (default 0)"),
+  };
+  return table;
+}
+
+bool LidarSurface::IsValid(std::string* error) const {
+  if (!CheckFields(LidarSurfaceFields(), *this, error)) return false;
+  if (reflectance + transmittance > 1.0) {
+    std::ostringstream s;
+    s << "reflectance + transmittance = " << reflectance + transmittance
+      << " exceeds 1 (energy conservation)";
+    if (error != nullptr) *error = s.str();
+    return false;
+  }
+  return true;
+}
+
+const FieldTable<Construction>& ConstructionFields() {
+  using C = Construction;
+  static const FieldTable<Construction> table = [] {
+    std::string known;
+    for (int i = 0; i < kNumSemanticClasses; ++i) {
+      known += (known.empty() ? "" : ", ") + std::string(ToString(static_cast<SemanticClass>(i)));
+    }
+    const FieldWord<C> word = {[](const C& c) { return std::string(ToString(c.semantic_class)); },
+                               [](const std::string& name, C* c) {
+                                 const std::optional<SemanticClass> s = ParseSemanticClass(name);
+                                 if (s) c->semantic_class = *s;
+                                 return s.has_value();
+                               },
+                               "semantic class", known};
+    return FieldTable<C>{
+        Required(WordField<C>("class", word, "semantic class of the surfaces built of it")),
+        Required(Section("lidar", &C::lidar, LidarSurfaceFields(), "905 nm surface")),
+    };
+  }();
+  return table;
+}
 
 double Construction::TotalThickness() const {
   double total = 0;

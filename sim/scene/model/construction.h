@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/core/field_table.h"
 #include "sim/core/semantic_class.h"
 
 namespace millimap {
@@ -21,7 +22,14 @@ struct MaterialLayer {
 struct LidarSurface {
   double reflectance = 0.5;    // diffuse (Lambertian) reflectance, in [0, 1]
   double transmittance = 0.0;  // fraction of the beam that passes through, in [0, 1]
+
+  // The rules of LidarSurfaceFields() and reflectance + transmittance <= 1 (an error without
+  // a key names the map).
+  bool IsValid(std::string* error) const;
 };
+
+// The keys of a construction's lidar: map (configs/constructions.yaml), rules and comments.
+const FieldTable<LidarSurface>& LidarSurfaceFields();
 
 struct Construction {
   std::string name;                         // e.g. "stud_wall"
@@ -33,6 +41,11 @@ struct Construction {
   double TotalThickness() const;
   std::string ToString() const;
 };
+
+// The keys of a construction in configs/constructions.yaml that are members: class and lidar:
+// (both required). layers: (their materials checked against the design band) and
+// roughness_rms_mm (mm, the member is in m) are read by the config layer.
+const FieldTable<Construction>& ConstructionFields();
 
 // Constructions by name.
 class ConstructionLibrary {
