@@ -27,16 +27,21 @@ TriangleMesh SubMesh(const TriangleMesh& mesh, const std::vector<uint8_t>& keep)
 
 }  // namespace
 
+const FieldTable<GeometricGhostOptions>& GeometricGhostFields() {
+  using G = GeometricGhostOptions;
+  static const FieldTable<GeometricGhostOptions> table = {
+      Field("ghost_distance_m", &G::ghost_distance_m, Above(0, "m"),
+            "m, geometric ghost label: a point farther than this from every vertical surface is "
+            "a ghost"),
+      Field("opaque_below_db", &G::opaque_below_db, AtMost(0, "dB"),
+            "dB, geometric ghost label: a surface passing less than this one way (normal "
+            "incidence) blocks the line of sight"),
+  };
+  return table;
+}
+
 bool GeometricGhostOptions::IsValid(std::string* error) const {
-  if (!(ghost_distance_m > 0)) {
-    if (error != nullptr) *error = "ghost_distance_m: expected > 0";
-    return false;
-  }
-  if (!(opaque_below_db <= 0)) {
-    if (error != nullptr) *error = "opaque_below_db: expected <= 0 dB";
-    return false;
-  }
-  return true;
+  return CheckFields(GeometricGhostFields(), *this, error);
 }
 
 GeometricGhostLabel::GeometricGhostLabel(const TriangleMesh& mesh,

@@ -17,6 +17,7 @@
 #include <memory>
 #include <string>
 
+#include "sim/core/field_table.h"
 #include "sim/scene/embree/embree_scene.h"
 #include "sim/scene/mesh/triangle_mesh.h"
 #include "sim/scene/model/construction.h"
@@ -25,10 +26,17 @@
 namespace millimap {
 
 struct GeometricGhostOptions {
-  double ghost_distance_m = 0.2;  // m: farther than this from every vertical surface is a ghost
-  double opaque_below_db = -10;   // dB: one-way transmission under which a surface is opaque
+  // m: a point farther than this from every vertical surface is a ghost. About 3 range bins,
+  // and the lateral error of a 15-degree beam's peak estimate at a wall seen face-on.
+  double ghost_distance_m = 0.2;
+  // dB: a surface whose one-way transmission at normal incidence is below this blocks the line
+  // of sight.
+  double opaque_below_db = -10;
   bool IsValid(std::string* error) const;
 };
+
+// Its keys (in the radar YAML's simulation: map), rules and comments.
+const FieldTable<GeometricGhostOptions>& GeometricGhostFields();
 
 class GeometricGhostLabel {
  public:

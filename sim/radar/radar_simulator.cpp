@@ -32,27 +32,14 @@ PathTracerOptions TracerOptions(const RadarSimulatorOptions& options,
   return tracer;
 }
 
-GeometricGhostOptions GhostOptions(const RadarSimulatorOptions& options) {
-  GeometricGhostOptions ghost;
-  ghost.ghost_distance_m = options.ghost_distance_m;
-  ghost.opaque_below_db = options.opaque_below_db;
-  return ghost;
-}
-
 }  // namespace
 
 const FieldTable<RadarSimulatorOptions>& RadarSimulatorFields() {
   using O = RadarSimulatorOptions;
   static const FieldTable<RadarSimulatorOptions> table = Join<O>({
       Inline("", &O::tracer, PathTracerFields()),
-      // ghost_distance_m and opaque_below_db: GeometricGhostOptions::IsValid checks them.
-      {Field("ghost_distance_m", &O::ghost_distance_m, AnyValue(),
-             "m, geometric ghost label: a point farther than this from every vertical surface is "
-             "a ghost"),
-       Field("opaque_below_db", &O::opaque_below_db, AnyValue(),
-             "dB, geometric ghost label: a surface passing less than this one way (normal "
-             "incidence) blocks the line of sight"),
-       Field("min_path_snr_db", &O::min_path_snr_db, Finite(),
+      Inline("", &O::ghost, GeometricGhostFields()),
+      {Field("min_path_snr_db", &O::min_path_snr_db, Finite(),
              "dB: returns weaker than this in a range-Doppler cell (at boresight) are dropped"),
        Field("layered_spectra", &O::layered_spectra, AnyValue(),
              "paths off layered walls take their reflection across the chirp band (internal "
@@ -63,7 +50,6 @@ const FieldTable<RadarSimulatorOptions>& RadarSimulatorFields() {
 
 bool RadarSimulatorOptions::IsValid(std::string* error) const {
   if (!tracer.IsValid(error)) return false;
-  if (!GhostOptions(*this).IsValid(error)) return false;
   return CheckFields(RadarSimulatorFields(), *this, error);
 }
 
@@ -73,7 +59,7 @@ RadarSimulator::RadarSimulator(const EmbreeScene& scene, const ConstructionLibra
     : options_(Validated(options)),
       chain_(config),
       tracer_(scene, library, config.CenterFrequencyHz(), TracerOptions(options_, chain_)),
-      geometric_(scene.mesh(), library, config.CenterFrequencyHz(), GhostOptions(options_)) {
+      geometric_(scene.mesh(), library, config.CenterFrequencyHz(), options_.ghost) {
   if (options_.layered_spectra) {
     layered_ = std::make_unique<LayeredRangeSpectra>(scene.mesh().construction_names, library,
                                                      chain_.config(), threads);

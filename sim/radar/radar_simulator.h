@@ -30,13 +30,7 @@ namespace millimap {
 
 struct RadarSimulatorOptions {
   PathTracerOptions tracer;
-  // m: for the geometric label, a point farther than this from every vertical surface is a
-  // ghost. About 3 range bins, and the lateral error of a 15-degree beam's peak estimate at a
-  // wall seen face-on.
-  double ghost_distance_m = 0.2;
-  // dB: for the geometric label, a surface whose one-way transmission at normal incidence is
-  // below this blocks the line of sight (geometric_ghost_label.h).
-  double opaque_below_db = -10;
+  GeometricGhostOptions ghost;  // the geometric label (geometric_ghost_label.h)
   // dB: a return whose SNR alone in its range-Doppler cell (RadarSignalChain::CellSnr) is below
   // this is not synthesised. The tracer already drops those below it even at boresight (the
   // antenna pattern only lowers the SNR), before tracing their shadow rays. Thousands of weak
@@ -51,7 +45,8 @@ struct RadarSimulatorOptions {
 };
 
 // The keys of the radar YAML's simulation: section (configs/radar/awr1443.yaml), one flat map:
-// PathTracerFields() and the simulator's own, with their rules and comments.
+// PathTracerFields(), GeometricGhostFields() and the simulator's own, with their rules and
+// comments.
 const FieldTable<RadarSimulatorOptions>& RadarSimulatorFields();
 
 // CPU seconds spent in each stage of the frames simulated so far (the benchmark's split).

@@ -81,8 +81,8 @@ TEST(RadarConfigLoader, BundledSimulationSectionHoldsTheSimulatorDefaults) {
   EXPECT_EQ(o.tracer.diffuse, d.tracer.diffuse);
   EXPECT_EQ(o.tracer.transmission, d.tracer.transmission);
   EXPECT_DOUBLE_EQ(o.tracer.diffuse_lobe_alpha, d.tracer.diffuse_lobe_alpha);
-  EXPECT_DOUBLE_EQ(o.ghost_distance_m, d.ghost_distance_m);
-  EXPECT_DOUBLE_EQ(o.opaque_below_db, d.opaque_below_db);
+  EXPECT_DOUBLE_EQ(o.ghost.ghost_distance_m, d.ghost.ghost_distance_m);
+  EXPECT_DOUBLE_EQ(o.ghost.opaque_below_db, d.ghost.opaque_below_db);
   EXPECT_DOUBLE_EQ(o.min_path_snr_db, d.min_path_snr_db);
   EXPECT_EQ(o.layered_spectra, d.layered_spectra);
 }
@@ -96,6 +96,11 @@ TEST(RadarConfigLoader, SimulationSectionErrorsNameTheKey) {
             "radar.yaml:2: key 'simulation.max_bounces': must be in [1, 8]");
   EXPECT_EQ(SimulationErrorOf("simulation:\n  min_path_snr_db: .nan\n"),
             "radar.yaml:2: key 'simulation.min_path_snr_db': must be a finite number");
+  // The geometric label's keys, from GeometricGhostFields().
+  EXPECT_EQ(SimulationErrorOf("simulation:\n  ghost_distance_m: 0\n"),
+            "radar.yaml:2: key 'simulation.ghost_distance_m': must be > 0 m");
+  EXPECT_EQ(SimulationErrorOf("simulation:\n\n  opaque_below_db: 3\n"),
+            "radar.yaml:3: key 'simulation.opaque_below_db': must be <= 0 dB");
   EXPECT_EQ(SimulationErrorOf("simulation:\n  beam_spacing_deg: 0\n")
                 .rfind("radar.yaml:2: key 'simulation.beam_spacing_deg'", 0),
             0u);
