@@ -109,9 +109,10 @@ TEST(FaultCli, SlowTrainKilledAtRandomPointsResumesToTheSameWeights) {
                 .exit_code, 0);
   ASSERT_EQ(RunMillimap("-q dataset --format radarhd --runs " + root + "/run --out " + root +
                         "/ds").exit_code, 0);
-  // Four epochs, so that a kill can fall between checkpoints; a schedule by steps, not minutes.
+  // Eight epochs, so that a kill can fall between checkpoints and torch's start-up is well under
+  // half the run; a schedule by steps, not minutes.
   WriteFileAtomic(root + "/tiny.yaml",
-                  "network: {history: 4, width: 4, levels: 2}\nbatch: 4\nepochs: 4\n"
+                  "network: {history: 4, width: 4, levels: 2}\nbatch: 4\nepochs: 8\n"
                   "threads: 1\nvalidation_frames: 8\n");
   auto train = [&](const std::string& out, bool resume) {
     return "-q train --data " + root + "/ds --out " + out +
@@ -121,10 +122,12 @@ TEST(FaultCli, SlowTrainKilledAtRandomPointsResumesToTheSameWeights) {
   const double wall_s = WallSeconds(train(root + "/whole", false), &exit_code);
   ASSERT_EQ(exit_code, 0);
   int kills = 0, refused = 0, identical = 0;
-  // One point anywhere; two in the last quarter, past the first of four epochs' checkpoints
-  // (about half way, after torch's start-up), so that a resume from a checkpoint is tried.
+  // One point anywhere; two between 52 % and 85 % of the run: past the first of eight epochs'
+  // checkpoints (about 40 %, after torch's start-up), so that a resume from a checkpoint is
+  // tried, and far enough from the end that a killed run a little faster than the timed one is
+  // still killed (a window up to the end missed its kills when the timed run was the slower).
   std::vector<double> points = KillPoints(wall_s, 31);
-  for (size_t i = 1; i < points.size(); ++i) points[i] = 0.75 * wall_s + 0.25 * points[i];
+  for (size_t i = 1; i < points.size(); ++i) points[i] = 0.5 * wall_s + 0.35 * points[i];
   for (const double at : points) {
     const std::string out = root + "/killed_" + std::to_string(kills);
     if (!RunMillimapKilledAfter(train(out, false), at)) continue;
