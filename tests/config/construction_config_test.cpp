@@ -7,6 +7,7 @@
 
 #include "sim/core/error.h"
 #include "sim/materials/construction_response.h"
+#include "tests/support/input_error.h"
 
 namespace millimap::config {
 namespace {
@@ -38,12 +39,8 @@ std::string Replace(const std::string& from, const std::string& to) {
 
 // The InputError message of parsing `text`, or "" when it parses.
 std::string ErrorOf(const std::string& text) {
-  try {
-    ParseConstructionLibrary(ConfigNode::FromString(text, "test.yaml"));
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return testing::InputErrorOf(
+      [&] { ParseConstructionLibrary(ConfigNode::FromString(text, "test.yaml")); });
 }
 
 TEST(ConstructionConfigTest, BundledLibraryHasTheSharedNames) {

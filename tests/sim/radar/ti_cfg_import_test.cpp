@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "sim/core/error.h"
+#include "tests/support/input_error.h"
 
 namespace millimap {
 namespace {
@@ -11,12 +12,7 @@ const std::string kCfg =
     std::string(MILLIMAP_SOURCE_DIR) + "/tests/sim/radar/data/awr1443_best_range_res.cfg";
 
 std::string ErrorOf(const std::string& text) {
-  try {
-    ImportTiCfgText(text, "x.cfg");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return testing::InputErrorOf([&] { ImportTiCfgText(text, "x.cfg"); });
 }
 
 TEST(TiCfgImport, BestRangeResolutionProfileGivesTheVisualizerFigures) {

@@ -6,9 +6,10 @@
 #include <cstdio>
 #include <string>
 
-#include "tests/support/test_folder.h"
 #include "sim/core/error.h"
 #include "tests/sim/scene/test_library.h"
+#include "tests/support/input_error.h"
+#include "tests/support/test_folder.h"
 
 namespace millimap {
 namespace {
@@ -99,14 +100,11 @@ std::string Replace(std::string s, const std::string& from, const std::string& t
 
 // The error message of loading and validating `text` as "bad.yaml", or "" when it passes.
 std::string ErrorOf(const std::string& text) {
-  try {
+  return testing::InputErrorOf([&] {
     FloorPlanLines lines;
     const FloorPlan plan = ParseFloorPlan(text, "bad.yaml", &lines);
     ValidateFloorPlan(plan, testing::TestLibrary(), "bad.yaml", &lines);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  });
 }
 
 TEST(FloorPlanIo, BaseIsValid) { EXPECT_EQ(ErrorOf(Base()), ""); }

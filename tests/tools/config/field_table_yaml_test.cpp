@@ -7,6 +7,7 @@
 #include <string>
 
 #include "sim/core/error.h"
+#include "tests/support/input_error.h"
 
 namespace millimap::config {
 namespace {
@@ -68,12 +69,7 @@ Thing Parse(const std::string& text) {
 }
 
 std::string ErrorOf(const std::string& text) {
-  try {
-    Parse(text);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return testing::InputErrorOf([&] { Parse(text); });
 }
 
 std::string Write(const Thing& t) {

@@ -16,12 +16,7 @@ std::string SimulationErrorOf(const std::string& text) {
 }
 
 std::string ErrorOf(const std::string& text) {
-  try {
-    ParseRadarConfig(text, "radar.yaml");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return testing::InputErrorOf([&] { ParseRadarConfig(text, "radar.yaml"); });
 }
 
 void ExpectSame(const RadarConfig& a, const RadarConfig& b) {

@@ -7,6 +7,7 @@
 
 #include "sim/core/error.h"
 #include "sim/smoke/smoke_field.h"
+#include "tests/support/input_error.h"
 
 namespace millimap::config {
 namespace {
@@ -14,12 +15,7 @@ namespace {
 const std::string kConfigs = std::string(MILLIMAP_SOURCE_DIR) + "/configs/smoke/";
 
 std::string ErrorOf(const std::string& yaml) {
-  try {
-    ParseSmokeConfig(ConfigNode::FromString(yaml, "s.yaml"));
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return testing::InputErrorOf([&] { ParseSmokeConfig(ConfigNode::FromString(yaml, "s.yaml")); });
 }
 
 TEST(SmokeConfigTest, BundledConfigsLoadAndBuildFields) {

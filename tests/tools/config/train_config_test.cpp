@@ -10,6 +10,7 @@
 #include "sim/core/atomic_file.h"
 #include "sim/core/error.h"
 #include "sim/core/field_table_text.h"
+#include "tests/support/input_error.h"
 #include "tests/support/test_folder.h"
 
 namespace millimap::config {
@@ -17,12 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string ErrorOf(const std::string& yaml) {
-  try {
-    ParseTrainOptions(ConfigNode::FromString(yaml, "t.yaml"));
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return testing::InputErrorOf([&] { ParseTrainOptions(ConfigNode::FromString(yaml, "t.yaml")); });
 }
 
 // configs/train/shipped.yaml is what the shipped model's sidecar says it was trained with, but

@@ -8,6 +8,7 @@
 
 #include "sim/core/atomic_file.h"
 #include "sim/core/error.h"
+#include "tests/support/input_error.h"
 #include "tests/support/test_folder.h"
 
 namespace millimap::config {
@@ -18,12 +19,7 @@ TrajectoryConfig Parse(const std::string& text) {
 }
 
 std::string ErrorOf(const std::string& text) {
-  try {
-    Parse(text);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return testing::InputErrorOf([&] { Parse(text); });
 }
 
 TEST(TrajectoryConfigTest, BundledDefaultMatchesTheStructs) {
@@ -64,8 +60,9 @@ TEST(TrajectoryConfigTest, SurveySampleIsTheDefaultSurveyCappedAtTwoStopsAClass)
 
 TEST(TrajectoryConfigTest, SurveyTargetsParseAndBadClassesNameTheKey) {
   const std::string path = millimap::testing::TestFolder() + "/survey.yaml";
-  WriteFileAtomic(path, "survey:\n  profile_rate_hz: 5\n  targets:\n    classes: [door, glass]\n"
-                        "    max_per_class: 3\n");
+  WriteFileAtomic(path,
+                  "survey:\n  profile_rate_hz: 5\n  targets:\n    classes: [door, glass]\n"
+                  "    max_per_class: 3\n");
   const TrajectoryConfig c = LoadTrajectoryConfig(path);
   EXPECT_EQ(c.survey_profile_rate_hz, 5);
   EXPECT_EQ(c.survey_targets.classes,
@@ -94,9 +91,9 @@ TEST(TrajectoryConfigTest, OdometryProfilesAndTheirKeys) {
   EXPECT_EQ(c.odometry.wheels.diameter_ratio, 1.00084);
   EXPECT_EQ(c.odometry.wheels.wheel_noise_m_per_sqrt_m, 0);
   // A key of the other model, or an unknown profile, names the key.
-  for (const char* text : {"odometry:\n  alpha1: 0.1\n",
-                           "odometry:\n  profile: amcl\n  diameter_ratio: 1.01\n",
-                           "odometry:\n  profile: sloppy\n"}) {
+  for (const char* text :
+       {"odometry:\n  alpha1: 0.1\n", "odometry:\n  profile: amcl\n  diameter_ratio: 1.01\n",
+        "odometry:\n  profile: sloppy\n"}) {
     WriteFileAtomic(path, text);
     try {
       LoadTrajectoryConfig(path);
