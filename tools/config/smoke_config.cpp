@@ -1,10 +1,11 @@
 #include "tools/config/smoke_config.h"
 
-#include <cmath>
+#include <optional>
 #include <sstream>
 #include <vector>
 
 #include "sim/core/error.h"
+#include "sim/core/number_text.h"
 #include "tools/config/field_table_yaml.h"
 
 namespace millimap::config {
@@ -33,6 +34,24 @@ SmokeOptions LoadSmokeConfig(const std::string& path) {
   return ParseSmokeConfig(ConfigNode::LoadFile(path));
 }
 
+namespace {
+
+// The keys of a --smoke spec and the density members they set; the values' rules are the
+// density table's (sim/smoke/smoke_options.cpp), checked by SmokeOptions::IsValid.
+struct SpecKey {
+  const char* key;
+  const char* member;  // its key in a smoke config's density: map
+  void (*set)(SmokeDensity*, double);
+};
+const SpecKey kSpecKeys[] = {
+    {"visibility", "visibility_m", [](SmokeDensity* d, double v) { d->visibility_m = v; }},
+    {"soot", "soot_density_g_m3", [](SmokeDensity* d, double v) { d->soot_density_g_m3 = v; }},
+    {"mass_extinction", "mass_extinction_m2_per_g",
+     [](SmokeDensity* d, double v) { d->mass_extinction_m2_per_g = v; }},
+};
+
+}  // namespace
+
 SmokeOptions ParseSmokeSpec(const std::string& spec) {
   const std::string where = "smoke '" + spec + "'";
   SmokeOptions options;
@@ -50,35 +69,27 @@ SmokeOptions ParseSmokeSpec(const std::string& spec) {
                           item + "'");
     }
     const std::string text = item.substr(eq + 1);
-    double value = 0;
-    size_t used = 0;
-    try {
-      value = std::stod(text, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != text.size() || !std::isfinite(value)) {
+    const std::optional<double> value = ParseNumber(text);
+    if (!value) {
       ThrowInputError(where + ": key '" + key + "'", "expected a number, got '" + text + "'");
     }
-    if (key == "visibility") {
-      if (!(value > 0))
-        ThrowInputError(where + ": key 'visibility'", "expected a visibility > 0 m");
-      options.uniform.visibility_m = value;
-    } else if (key == "soot") {
-      if (!(value >= 0)) ThrowInputError(where + ": key 'soot'", "expected a density >= 0 g/m^3");
-      options.uniform.soot_density_g_m3 = value;
-    } else if (key == "mass_extinction") {
-      if (!(value > 0)) {
-        ThrowInputError(where + ": key 'mass_extinction'", "expected a value > 0 m^2/g");
-      }
-      options.uniform.mass_extinction_m2_per_g = value;
-    } else {
+    const SpecKey* known = nullptr;
+    for (const SpecKey& k : kSpecKeys) known = key == k.key ? &k : known;
+    if (known == nullptr) {
       ThrowInputError(where + ": key '" + key + "'",
                       "unknown key (known: visibility, soot, mass_extinction)");
     }
+    known->set(&options.uniform, *value);
   }
   std::string error;
   if (!options.IsValid(&error)) {
+    // "density.visibility_m: must be > 0 m" names the spec's key.
+    for (const SpecKey& k : kSpecKeys) {
+      const std::string prefix = std::string("density.") + k.member + ": ";
+      if (error.rfind(prefix, 0) == 0) {
+        ThrowInputError(where + ": key '" + k.key + "'", error.substr(prefix.size()));
+      }
+    }
     ThrowInputError(where, "give exactly one of visibility=<m> or soot=<g/m^3>");
   }
   return options;

@@ -137,7 +137,9 @@ TEST(SmokeConfigTest, BareSpecForms) {
     }
     return std::string();
   };
-  EXPECT_NE(error_of("visibility=0").find("key 'visibility'"), std::string::npos);
+  // The density table's rule, under the spec's own key.
+  EXPECT_EQ(error_of("visibility=0"), "smoke 'visibility=0': key 'visibility': must be > 0 m");
+  EXPECT_EQ(error_of("soot=-1"), "smoke 'soot=-1': key 'soot': must be >= 0 g/m^3");
   EXPECT_NE(error_of("visibility=abc").find("expected a number"), std::string::npos);
   EXPECT_NE(error_of("vis=3").find("key 'vis'"), std::string::npos);
   EXPECT_NE(error_of("visibility=2,soot=1").find("exactly one"), std::string::npos);
