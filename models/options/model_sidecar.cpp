@@ -15,8 +15,6 @@ namespace {
 // A YAML double-quoted scalar: a JSON string is one (YAML 1.2 is a superset of JSON).
 std::string Quote(const std::string& text) { return Json(text).dump(); }
 
-std::string N(double value) { return FormatNumber(value); }
-
 }  // namespace
 
 const char* ToString(ModelKind kind) {
@@ -81,7 +79,7 @@ std::string SidecarYaml(const ModelSidecar& s) {
     y << "architecture:\n";
     WriteFields(y, UpsamplerNetworkFields(), s.upsampler_options.network, 2);
     y << "config:\n"
-      << UpsamplerConfigYaml(s.upsampler_options, 2) << "threshold: " << N(s.threshold)
+      << UpsamplerConfigYaml(s.upsampler_options, 2) << "threshold: " << FormatNumber(s.threshold)
       << "  # pixel probability at or above which a point\n";
   } else {
     y << "architecture: {network: denoising_autoencoder}\n"

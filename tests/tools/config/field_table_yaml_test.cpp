@@ -219,12 +219,7 @@ Blob ParseBlob(const std::string& text) {
 }
 
 std::string BlobErrorOf(const std::string& text) {
-  try {
-    ParseBlob(text);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return testing::InputErrorOf([&] { ParseBlob(text); });
 }
 
 TEST(FieldTableYaml, RequiredKeysWhileInUse) {
