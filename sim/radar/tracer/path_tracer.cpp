@@ -378,6 +378,13 @@ class FrameTrace {
     path.last_class = hit.semantic_class;
     path.last_reflection = at.reflection;
     FinishPath(&path, b, -u_hat);
+    if (b.interactions == 0) {
+      // A hit straight from the sensor: the way back is the launch ray's own segment, which met
+      // nothing before the hit, so the return is received with no shadow ray.
+      s_.received.push_back(static_cast<int32_t>(s_.pending.size()));
+      s_.pending.push_back(path);
+      return;
+    }
     Branch shadow;
     shadow.origin = at.x + kSurfaceOffset * at.n;
     shadow.direction = u_hat;

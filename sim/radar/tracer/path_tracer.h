@@ -11,11 +11,13 @@
 // - diffuse returns, a next-event connection from every hit back to the receiver, weighted by the
 //   directive lobe around the specular direction (directive_scattering.h):
 //   |gain|^2 = lambda^2 |prod|^2 |R|^2 (1 - rho^2) p(psi) dOmega / ((4 pi d)^2),
-//   with dOmega the launch ray's solid angle and d the connection length. The connection's shadow
-//   ray is traced like a transmitted branch: each thin construction it crosses multiplies the
-//   return by its transmission coefficient at the crossing's incidence (so a target behind a pane
-//   comes back through it, attenuated by its |T|^2 each way), and it stops where the return would
-//   fall below min_return_gain2 (a concrete wall) or at max_interactions.
+//   with dOmega the launch ray's solid angle and d the connection length. A hit straight from
+//   the sensor needs no shadow ray (the way back is the launch ray's own segment, which met
+//   nothing before the hit). Any other connection's shadow ray is traced like a transmitted
+//   branch: each thin construction it crosses multiplies the return by its transmission
+//   coefficient at the crossing's incidence (so a target behind a pane comes back through it,
+//   attenuated by its |T|^2 each way), and it stops where the return would fall below
+//   min_return_gain2 (a concrete wall) or at max_interactions.
 // A captured path's length is the image distance: sqrt((unfolded length to the ray's closest
 // approach)^2 + miss^2). A ray transmitted through a slab's main face (TriangleTag::slab_thickness,
 // up to 60 degrees of incidence) resumes beyond the opposite face in the same Embree query, by
