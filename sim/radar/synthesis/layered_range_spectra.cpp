@@ -53,6 +53,7 @@ LayeredRangeSpectra::LayeredRangeSpectra(const std::vector<std::string>& constru
       }
     }
     tables_.emplace_back();
+    envelopes_.emplace_back();
     if (flat) continue;
     std::vector<std::complex<float>>& table = tables_.back();
     table.resize(size_t(angles_) * 2 * kSamplesPerAngle);
@@ -79,7 +80,27 @@ LayeredRangeSpectra::LayeredRangeSpectra(const std::vector<std::string>& constru
         }
       }
     });
+    envelopes_.back() = EnvelopeOf(table);
   }
+}
+
+std::vector<float> LayeredRangeSpectra::EnvelopeOf(
+    const std::vector<std::complex<float>>& table) const {
+  // [angle][pol][nu sample] magnitudes, then each angle row's bound over what Evaluate mixes.
+  std::vector<float> magnitude(table.size());
+  for (size_t i = 0; i < table.size(); ++i) magnitude[i] = std::abs(table[i]);
+  std::vector<float> envelope(size_t(angles_) * kSamplesPerAngle, 0.0f);
+  for (int i = 0; i + 1 < angles_; ++i) {
+    for (int s = 0; s < kSamplesPerAngle; ++s) {
+      float bound = 0;
+      for (int row = 2 * i; row < 2 * i + 4; ++row) {
+        const float* m = &magnitude[size_t(row) * kSamplesPerAngle];
+        bound = std::max({bound, m[s], m[std::min(s + 1, kSamplesPerAngle - 1)]});
+      }
+      envelope[size_t(i) * kSamplesPerAngle + s] = bound;
+    }
+  }
+  return envelope;
 }
 
 bool LayeredRangeSpectra::Applies(const PathReflection& reflection) const {
@@ -93,11 +114,38 @@ size_t LayeredRangeSpectra::layered_constructions() const {
       std::count_if(tables_.begin(), tables_.end(), [](const auto& t) { return !t.empty(); }));
 }
 
+void LayeredRangeSpectra::NarrowToBinsAbove(const PathReflection& reflection, double cycles,
+                                            double amplitude, int* first, int* count) const {
+  if (!(amplitude > 0)) return;
+  const std::vector<float>& envelope = envelopes_[reflection.construction];
+  const int i = AngleRow(reflection.incidence_rad);
+  const float* row = &envelope[size_t(i) * kSamplesPerAngle];
+  // |Y| <= envelope / |r(f_c)|: the interpolation's weights are >= 0 and sum to 1, and the
+  // phase has modulus 1 / |r(f_c)|. A margin of 1e-5 covers the float rounding of both.
+  const double threshold = amplitude * std::abs(reflection.coefficient) / (1 + 1e-5);
+  const double peak_bin = cycles * bins_;
+  auto may_reach = [&](int bin) {
+    const double at = (bin - peak_bin + kBinsBelow) * kStepsPerBin;
+    if (!(at >= 0 && at < kSamplesPerAngle - 1)) return false;
+    return row[static_cast<int>(at)] >= threshold;
+  };
+  int lo = *first, hi = *first + *count - 1;
+  while (lo <= hi && !may_reach(lo)) ++lo;
+  while (hi >= lo && !may_reach(hi)) --hi;
+  *first = lo;
+  *count = hi - lo + 1;
+}
+
+int LayeredRangeSpectra::AngleRow(double incidence_rad) const {
+  const double a = std::clamp(incidence_rad / angle_step_, 0.0, angles_ - 1.0);
+  return std::min(static_cast<int>(a), angles_ - 2);
+}
+
 void LayeredRangeSpectra::Evaluate(const PathReflection& reflection, double cycles, int first,
                                    int count, std::complex<double>* out) const {
   const std::vector<std::complex<float>>& table = tables_[reflection.construction];
   const double a = std::clamp(reflection.incidence_rad / angle_step_, 0.0, angles_ - 1.0);
-  const int i = std::min(static_cast<int>(a), angles_ - 2);
+  const int i = AngleRow(reflection.incidence_rad);
   const double wa = a - i;
   const double te = reflection.te_share;
   // Weights of the four tables (two angles x TE/TM), then 1 / conj(r(f_c)).

@@ -51,18 +51,31 @@ class LayeredRangeSpectra {
   void Evaluate(const PathReflection& reflection, double cycles, int first, int count,
                 std::complex<double>* out) const;
 
+  // Narrows the bins [*first, *first + *count) of such a path to the first and last bin whose
+  // |Y| may reach `amplitude`, by a bound from the tables' envelope (a bin outside is below it;
+  // one inside may be too); *count is 0 when none may. No change for `amplitude` <= 0.
+  void NarrowToBinsAbove(const PathReflection& reflection, double cycles, double amplitude,
+                         int* first, int* count) const;
+
   size_t layered_constructions() const;
 
  private:
   static constexpr int kStepsPerBin = 8;
   static constexpr int kSamplesPerAngle = (kBinsBelow + kBinsAbove) * kStepsPerBin + 1;
 
-  int bins_ = 0;                  // K
-  int samples_ = 0;               // N
-  double angle_step_ = 0;         // rad
+  // The table row below `incidence_rad` (Evaluate interpolates it with the next).
+  int AngleRow(double incidence_rad) const;
+  // [angle][nu sample]: the largest |U| that Evaluate mixes at that angle row and sample (both
+  // angles, both polarisations, this sample and the next).
+  std::vector<float> EnvelopeOf(const std::vector<std::complex<float>>& table) const;
+
+  int bins_ = 0;           // K
+  int samples_ = 0;        // N
+  double angle_step_ = 0;  // rad
   int angles_ = 0;
   // [construction] -> [angle][pol TE, TM][nu sample], empty for a non-layered construction.
   std::vector<std::vector<std::complex<float>>> tables_;
+  std::vector<std::vector<float>> envelopes_;  // [construction] -> EnvelopeOf its table, or empty
 };
 
 }  // namespace millimap

@@ -40,17 +40,28 @@ void AddPathRangeDopplerSpectra(const RadarConfig& config, const std::vector<Rad
     if (layered.spectra != nullptr && peak >= layered.spectral_floor &&
         layered.spectra->Applies(path.last_reflection)) {
       // The construction's spectrum over its tabulated bins, trimmed at both ends to the
-      // bins above the tolerance.
+      // bins above the tolerance: first to those the tables' envelope says may reach it, then
+      // by the values. When none does, the trim keeps the last tabulated bin.
+      const double scale = peak / range.window_sum();
+      const PathReflection& reflection = path.last_reflection;
       first_k = center_k - LayeredRangeSpectra::kBinsBelow;
       width_k = spectral_width;
-      layered.spectra->Evaluate(path.last_reflection, sample_cycles, first_k, width_k, r.data());
-      const double scale = peak / range.window_sum();
-      int lo = 0, hi = width_k - 1;
-      while (lo < hi && std::abs(r[lo]) * scale < tolerance) ++lo;
-      while (hi > lo && std::abs(r[hi]) * scale < tolerance) --hi;
-      std::copy(r.begin() + lo, r.begin() + hi + 1, r.begin());
-      first_k += lo;
-      width_k = hi - lo + 1;
+      layered.spectra->NarrowToBinsAbove(reflection, sample_cycles, tolerance / scale, &first_k,
+                                         &width_k);
+      if (width_k > 0) {
+        layered.spectra->Evaluate(reflection, sample_cycles, first_k, width_k, r.data());
+        int lo = 0, hi = width_k - 1;
+        while (lo < hi && std::abs(r[lo]) * scale < tolerance) ++lo;
+        while (hi > lo && std::abs(r[hi]) * scale < tolerance) --hi;
+        std::copy(r.begin() + lo, r.begin() + hi + 1, r.begin());
+        first_k += lo;
+        width_k = hi - lo + 1;
+      }
+      if (width_k == 0 || (width_k == 1 && std::abs(r[0]) * scale < tolerance)) {
+        first_k = center_k - LayeredRangeSpectra::kBinsBelow + spectral_width - 1;
+        width_k = 1;
+        layered.spectra->Evaluate(reflection, sample_cycles, first_k, width_k, r.data());
+      }
     } else {
       const int h_k = range.HalfWidth(peak, tolerance, max_range_half_width);
       width_k = std::min(2 * h_k + 1, num_k);

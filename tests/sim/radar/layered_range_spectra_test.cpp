@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <vector>
 
 #include "sim/materials/construction_response.h"
@@ -47,6 +48,18 @@ RadarPath LayeredEcho(const RadarConfig& config, const ConstructionLibrary& libr
   return p;
 }
 
+RangeDopplerCube BothFfts(const RadarConfig& config, const AdcCube& adc) {
+  const RangeDopplerProcessor processor(config);
+  RangeDopplerCube cube = processor.RangeFft(adc);
+  processor.DopplerFft(&cube);
+  return cube;
+}
+
+// The time-domain reference of paths at their carrier gain: every ADC sample, both FFTs.
+RangeDopplerCube DirectCube(const RadarConfig& config, const std::vector<RadarPath>& paths) {
+  return BothFfts(config, SynthesizeDirect(config, paths));
+}
+
 // The time-domain reference: every ADC sample of the path times H_n = conj(R(f_n) / r(f_c)),
 // through the range and Doppler FFTs.
 RangeDopplerCube DirectCube(const RadarConfig& config, const ConstructionLibrary& library,
@@ -73,10 +86,7 @@ RangeDopplerCube DirectCube(const RadarConfig& config, const ConstructionLibrary
       }
     }
   }
-  const RangeDopplerProcessor processor(config);
-  RangeDopplerCube cube = processor.RangeFft(adc);
-  processor.DopplerFft(&cube);
-  return cube;
+  return BothFfts(config, adc);
 }
 
 TEST(LayeredRangeSpectra, OnlyLayeredConstructionsGetTables) {
@@ -168,6 +178,91 @@ TEST(LayeredRangeSpectra, ABackSheetEchoAppearsBehindTheFrontOne) {
   // Carrier only: the Blackman sidelobes, 58 dB down, and nothing more.
   const double carrier_front = *std::max_element(carrier.begin() + 57, carrier.begin() + 63);
   EXPECT_LT(20 * std::log10(carrier[best] / carrier_front), -55);
+}
+
+// The envelope's bound leaves out only bins below the amplitude asked for, and it narrows: on
+// random reflections of both walls (incidence, TE share, carrier coefficient, beat, amplitude),
+// every bin of the 33 tabulated whose |Y| reaches the amplitude lies inside the narrowed span.
+TEST(LayeredRangeSpectra, NarrowingKeepsEveryBinThatReachesTheAmplitude) {
+  const RadarConfig config;
+  const ConstructionLibrary library = Library();
+  const LayeredRangeSpectra spectra({"stud_wall", "wide_stud_wall"}, library, config);
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(0, 1);
+  const int width = LayeredRangeSpectra::kBinsBelow + LayeredRangeSpectra::kBinsAbove + 1;
+  std::vector<std::complex<double>> y(width);
+  double narrowed_bins = 0;
+  const int trials = 2000;
+  for (int t = 0; t < trials; ++t) {
+    const PathReflection reflection{static_cast<int32_t>(t % 2), u(rng) * M_PI / 2, u(rng),
+                                    std::polar(0.05 + 0.9 * u(rng), 2 * M_PI * u(rng))};
+    const double cycles = 0.05 + 0.4 * u(rng);
+    const int center = static_cast<int>(std::lround(cycles * config.RangeFftSize()));
+    const int first = center - LayeredRangeSpectra::kBinsBelow;
+    spectra.Evaluate(reflection, cycles, first, width, y.data());
+    double peak = 0;
+    for (const auto& v : y) peak = std::max(peak, std::abs(v));
+    const double amplitude = peak * std::pow(10.0, -4 * u(rng));  // 0 to 80 dB under the peak
+    int narrowed_first = first, count = width;
+    spectra.NarrowToBinsAbove(reflection, cycles, amplitude, &narrowed_first, &count);
+    ASSERT_GE(count, 1) << "trial " << t << ": the peak itself reaches the amplitude";
+    for (int j = 0; j < width; ++j) {
+      const bool inside = first + j >= narrowed_first && first + j < narrowed_first + count;
+      if (std::abs(y[j]) >= amplitude) {
+        EXPECT_TRUE(inside) << "trial " << t << " bin " << j;
+      }
+    }
+    narrowed_bins += count;
+  }
+  EXPECT_LT(narrowed_bins / trials, 0.8 * width);  // it does leave bins out
+  int first = 10, count = width;
+  spectra.NarrowToBinsAbove({0, 0.3, 0.5, {0.4, 0}}, 0.1, 0.0, &first, &count);
+  EXPECT_EQ(first, 10);  // nothing asked: nothing narrowed
+  EXPECT_EQ(count, width);
+}
+
+// The whole pass on random paths, layered and not, with the signal chain's kind of tolerance:
+// the sum of the paths' exact spectra (every ADC sample, both FFTs) to within what the tables'
+// interpolation and the truncation at the tolerance allow.
+TEST(LayeredRangeSpectra, RandomPathsWithAToleranceEqualTheDirectSynthesis) {
+  const RadarConfig config;
+  const ConstructionLibrary library = Library();
+  const std::vector<std::string> names = {"stud_wall", "wide_stud_wall"};
+  const LayeredRangeSpectra spectra(names, library, config);
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<RadarPath> paths;
+  RangeDopplerCube direct;
+  for (int i = 0; i < 24; ++i) {
+    const int32_t index = i % 3 == 2 ? -1 : i % 3;  // every third path has no layered reflection
+    const std::string& name = names[std::max(index, 0)];
+    RadarPath path = LayeredEcho(config, library, name, std::max(index, 0), 1 + 7 * u(rng),
+                                 u(rng) * 1.4, u(rng));
+    path.gain *= std::pow(10.0, -2 * u(rng));  // 0 to 40 dB weaker
+    path.departure = path.arrival = testing::Direction(u(rng) - 0.5, 0.1 * (u(rng) - 0.5));
+    path.doppler_hz = 400 * (u(rng) - 0.5);
+    if (index < 0) path.last_reflection.construction = -1;
+    const RangeDopplerCube one =
+        index < 0 ? DirectCube(config, {path}) : DirectCube(config, library, name, path);
+    if (direct.data.empty()) {
+      direct = one;
+    } else {
+      for (size_t c = 0; c < one.data.size(); ++c) direct.data[c] += one.data[c];
+    }
+    paths.push_back(path);
+  }
+  double peak = 0;
+  for (const auto& v : direct.data) peak = std::max(peak, double(std::abs(v)));
+  const double tolerance = 1e-5 * peak;
+  RangeDopplerCube fast = direct;
+  std::fill(fast.data.begin(), fast.data.end(), std::complex<float>(0, 0));
+  AddPathRangeDopplerSpectra(config, paths, &fast, tolerance, LayeredSynthesis{&spectra, 0.0});
+  double diff = 0;
+  for (size_t c = 0; c < direct.data.size(); ++c) {
+    diff = std::max(diff, double(std::abs(direct.data[c] - fast.data[c])));
+  }
+  EXPECT_LT(diff, 5e-3 * peak);
+  EXPECT_GT(diff, 0);  // the comparison has something to compare
 }
 
 }  // namespace
