@@ -96,46 +96,37 @@ RadarBenchResult BenchRadar(const RadarBenchOptions& options, const Construction
     const Eigen::Vector3d velocity = poses[i].linear() * Eigen::Vector3d(speed, 0, 0);
     points += simulator.Simulate(poses[i], velocity, options.seed + i, &timing).points.size();
   }
-  const double frame_s = timing.tracing_s + timing.signal_s + timing.labelling_s;
+  const double frame_s = timing.total_s();
 
-  // Pass 2, the split of the signal chain and the rays the tracer issued.
-  double synthesis_s = 0, process_s = 0, bare_s = 0;
+  // Pass 2, the rays the tracer issued, and bare Embree: the same batches, nothing else.
+  double bare_s = 0;
   PathTracerStats stats;
   for (size_t i = 0; i < poses.size(); ++i) {
     const Eigen::Vector3d velocity = poses[i].linear() * Eigen::Vector3d(speed, 0, 0);
     RayLog log;
     stats.ray_log = &log;
-    std::vector<RadarPath> paths = simulator.tracer().Trace(poses[i], velocity, &stats);
-    simulator.DropWeakPaths(&paths);
-    const double t0 = ThreadCpuSeconds();
-    const RangeDopplerCube cube = simulator.chain().SynthesizeRangeDopplerCube(
-        paths, options.seed + i, simulator.layered_spectra());
-    const double t1 = ThreadCpuSeconds();
-    const RadarDetections detections = simulator.chain().ProcessRangeDopplerCube(cube, paths);
-    const double t2 = ThreadCpuSeconds();
-    synthesis_s += t1 - t0;
-    process_s += t2 - t1;
-    // Bare Embree: the same batches, nothing else.
+    simulator.tracer().Trace(poses[i], velocity, &stats);
     std::vector<RayHit> hits;
     std::vector<uint8_t> occluded;
-    const double t3 = ThreadCpuSeconds();
+    const double t0 = ThreadCpuSeconds();
     for (const std::vector<Ray>& batch : log.intersect_batches) scene->Intersect(batch, &hits);
     for (const std::vector<Ray>& batch : log.occluded_batches) scene->Occluded(batch, &occluded);
-    bare_s += ThreadCpuSeconds() - t3;
-    (void)detections;
+    bare_s += ThreadCpuSeconds() - t0;
   }
 
   const double n = static_cast<double>(poses.size());
   result.frames = static_cast<int>(poses.size());
   result.frames_per_s_one_core = frame_s > 0 ? n / frame_s : 0;
-  result.tracing_ms = 1e3 * timing.tracing_s / n;
-  // The simulator times synthesis and processing together; pass 2 apportions that total.
-  const double chain_s = synthesis_s + process_s;
-  const double share = chain_s > 0 ? synthesis_s / chain_s : 0;
-  result.synthesis_ms = 1e3 * timing.signal_s * share / n;
-  result.fft_cfar_ms = 1e3 * timing.signal_s * (1 - share) / n;
-  result.labelling_ms = 1e3 * timing.labelling_s / n;
-  result.bare_embree_ms = 1e3 * bare_s / n;
+  const auto ms = [n](double s) { return 1e3 * s / n; };
+  result.tracing_ms = ms(timing.tracing_s);
+  result.synthesis_ms = ms(timing.signal.synthesis_s());
+  result.noise_ms = ms(timing.signal.noise_s);
+  result.noise_fft_ms = ms(timing.signal.noise_fft_s);
+  result.paths_ms = ms(timing.signal.paths_s);
+  result.fft_cfar_ms = ms(timing.signal.detection_s);
+  result.image_ms = ms(timing.signal.image_s);
+  result.labelling_ms = ms(timing.labelling_s);
+  result.bare_embree_ms = ms(bare_s);
   result.ratio_to_bare_embree = bare_s > 0 ? frame_s / bare_s : 0;
   result.rays_intersected_per_frame = static_cast<double>(stats.rays_intersected) / n;
   result.rays_occluded_per_frame = static_cast<double>(stats.rays_occluded) / n;
@@ -150,8 +141,10 @@ std::string RadarBenchResult::ToString() const {
   s << "radar bench: " << frames << " frames in a generated office of " << floor_area_m2
     << " m^2 (" << triangles << " triangles)\n"
     << "frames/s (one core) " << frames_per_s_one_core << "\n"
-    << "per frame, ms: tracing " << tracing_ms << ", synthesis " << synthesis_ms
-    << ", FFT+CFAR+angles " << fft_cfar_ms << ", ghost labels " << labelling_ms << "\n"
+    << "per frame, ms: tracing " << tracing_ms << ", synthesis " << synthesis_ms << " (noise "
+    << noise_ms << ", its FFTs " << noise_fft_ms << ", paths " << paths_ms << "), CFAR+angles "
+    << fft_cfar_ms << ", range-azimuth image " << image_ms << ", ghost labels " << labelling_ms
+    << "\n"
     << "bare Embree " << bare_embree_ms << " ms/frame; ratio frame / bare Embree "
     << ratio_to_bare_embree << "\n"
     << "per frame: " << rays_intersected_per_frame << " intersect (" << shadow_rays_per_frame
@@ -167,7 +160,11 @@ std::string RadarBenchResult::ToJson() const {
                      {"frames_per_s_one_core", frames_per_s_one_core},
                      {"tracing_ms", tracing_ms},
                      {"synthesis_ms", synthesis_ms},
+                     {"noise_ms", noise_ms},
+                     {"noise_fft_ms", noise_fft_ms},
+                     {"paths_ms", paths_ms},
                      {"fft_cfar_ms", fft_cfar_ms},
+                     {"image_ms", image_ms},
                      {"labelling_ms", labelling_ms},
                      {"bare_embree_ms", bare_embree_ms},
                      {"ratio_to_bare_embree", ratio_to_bare_embree},

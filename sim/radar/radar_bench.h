@@ -1,7 +1,8 @@
 #pragma once
 // Timing of the radar simulator (`millimap bench radar`): frames per second on one core in a
-// generated office of about 1,100 m^2, the split between tracing, IF synthesis and FFT + CFAR
-// (+ angles), and the ratio of the whole frame to the bare Embree cost of the same rays.
+// generated office of about 1,100 m^2, the split by stage (tracing; synthesis: the noise, its
+// FFTs, the paths; CFAR and angles; the range-azimuth image where the radar config turns it on;
+// ghost labels), and the ratio of the whole frame to the bare Embree cost of the same rays.
 //
 // The generator's office floor is ~275 m^2, so the scene is `tiles` floors of one generated
 // office building (seed `building_seed`, floors 0..tiles-1, each with its own outer walls) laid
@@ -40,9 +41,12 @@ struct RadarBenchResult {
   size_t triangles = 0;
   double frames_per_s_one_core = 0;     // frames per second of thread CPU time (whole frame)
   double tracing_ms = 0;                // per frame, thread CPU ms: path tracing
-  double synthesis_ms = 0;              // synthesis: the noise's ADC samples and their range and
-                                        // Doppler FFTs, and the paths into the range-Doppler cube
+  double synthesis_ms = 0;              // synthesis: noise_ms + noise_fft_ms + paths_ms
+  double noise_ms = 0;                  //   the noise's ADC samples
+  double noise_fft_ms = 0;              //   their range and Doppler FFTs
+  double paths_ms = 0;                  //   the paths into the range-Doppler cube
   double fft_cfar_ms = 0;               // the channels' sum, CFAR, peak grouping, angles, labels
+  double image_ms = 0;                  // the range-azimuth image (0 when it is off)
   double labelling_ms = 0;              // geometric ghost labels
   double bare_embree_ms = 0;            // the frame's rays through bare Embree
   double ratio_to_bare_embree = 0;      // whole frame / bare Embree

@@ -74,7 +74,8 @@ RadarDetections RadarSimulator::Simulate(const Eigen::Isometry3d& world_T_sensor
   AttenuateInSmoke(world_T_sensor, time_s, &paths);
   DropWeakPaths(&paths);
   const double t1 = ThreadCpuSeconds();
-  RadarDetections detections = chain_.ProcessFrame(paths, seed, layered_.get());
+  RadarDetections detections = chain_.ProcessFrame(paths, seed, layered_.get(),
+                                                   timing != nullptr ? &timing->signal : nullptr);
   detections.range_azimuth_image.time = time_s;
   const double t2 = ThreadCpuSeconds();
   const Eigen::Vector3d sensor = world_T_sensor.translation();
@@ -85,7 +86,6 @@ RadarDetections RadarSimulator::Simulate(const Eigen::Isometry3d& world_T_sensor
   const double t3 = ThreadCpuSeconds();
   if (timing != nullptr) {
     timing->tracing_s += t1 - t0;
-    timing->signal_s += t2 - t1;
     timing->labelling_s += t3 - t2;
     timing->frames += 1;
     timing->paths += paths.size();

@@ -51,15 +51,16 @@ const FieldTable<RadarSimulatorOptions>& RadarSimulatorFields();
 
 // CPU seconds spent in each stage of the frames simulated so far (the benchmark's split).
 struct RadarTiming {
-  double tracing_s = 0;    // path tracing, Embree queries included
-  double signal_s = 0;     // synthesis, FFTs, CFAR, angles
-  double labelling_s = 0;  // geometric ghost labels
+  double tracing_s = 0;      // path tracing, Embree queries included
+  SignalChainTiming signal;  // synthesis, FFTs, CFAR, angles, the range-azimuth image
+  double labelling_s = 0;    // geometric ghost labels
   size_t frames = 0;
   size_t paths = 0;
 
+  double total_s() const { return tracing_s + signal.total_s() + labelling_s; }
   RadarTiming& operator+=(const RadarTiming& o) {
     tracing_s += o.tracing_s;
-    signal_s += o.signal_s;
+    signal += o.signal;
     labelling_s += o.labelling_s;
     frames += o.frames;
     paths += o.paths;

@@ -142,8 +142,10 @@ std::string SimulationTiming::ToString() const {
   std::ostringstream s;
   s << "time: setup " << share(setup_s) << ", frames " << share(frames_s) << " on " << threads
     << " threads, writing " << share(writing_s) << "; CPU s in the frames: radar tracing "
-    << radar.tracing_s << ", radar signal " << radar.signal_s << ", ghost labels "
-    << radar.labelling_s << ", lidar " << lidar_cpu_s;
+    << radar.tracing_s << ", radar signal " << radar.signal.total_s() << " (noise "
+    << radar.signal.noise_s << ", its FFTs " << radar.signal.noise_fft_s << ", paths "
+    << radar.signal.paths_s << ", detection " << radar.signal.detection_s << ", image "
+    << radar.signal.image_s << "), ghost labels " << radar.labelling_s << ", lidar " << lidar_cpu_s;
   return s.str();
 }
 

@@ -1,6 +1,6 @@
-// `millimap bench radar [--frames 60] [--radar awr1443.yaml] [--json]`: radar frames per second
-// on one core in a generated ~1,100 m^2 office, the split by stage and the ratio to bare Embree
-// (sim/radar/radar_bench.h).
+// `millimap bench radar [--frames 60] [--radar awr1443.yaml] [--image on|off] [--json]`: radar
+// frames per second on one core in a generated ~1,100 m^2 office, the split by stage and the
+// ratio to bare Embree (sim/radar/radar_bench.h).
 
 #include <cstdio>
 #include <memory>
@@ -27,6 +27,7 @@ void AddBenchRadarCommand(CLI::App& app, CommandContext& context) {
     int frames = 60;
     int tiles = 4;
     uint64_t seed = 1;
+    std::string image;  // empty: as the radar config says
     bool json = false;
   };
   auto flags = std::make_shared<Flags>();
@@ -35,11 +36,16 @@ void AddBenchRadarCommand(CLI::App& app, CommandContext& context) {
   cmd->add_option("--tiles", flags->tiles, "Office floors laid side by side (1 to 4)")
       ->capture_default_str();
   cmd->add_option("--seed", flags->seed, "Thermal-noise seed")->capture_default_str();
+  cmd->add_option("--image", flags->image,
+                  "The range-azimuth image of each frame, on or off (default: as the radar "
+                  "config's range_azimuth_image.enabled)")
+      ->check(CLI::IsMember({"on", "off"}));
   cmd->add_flag("--json", flags->json, "Print the figures as JSON");
   cmd->callback([flags, &context] {
     RadarBenchOptions options;
     options.radar = config::LoadRadarConfig(flags->radar);
     options.simulator = config::LoadRadarSimulatorOptions(flags->radar);
+    if (!flags->image.empty()) options.radar.range_azimuth_image.enabled = flags->image == "on";
     RequireInput(flags->frames >= 1, "--frames", "expected at least 1 frame");
     RequireInput(flags->tiles >= 1 && flags->tiles <= 4, "--tiles", "expected 1 to 4");
     options.frames = flags->frames;

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "sim/core/error.h"
+#include "sim/core/thread_cpu_time.h"
 #include "sim/radar/detection/cfar.h"
 #include "sim/radar/synthesis/range_domain_synthesis.h"
 #include "sim/radar/synthesis/range_doppler_synthesis.h"
@@ -120,9 +121,12 @@ RangeDopplerCube RadarSignalChain::SynthesizeRangeDopplerCube(
 
 RangeDopplerCube RadarSignalChain::RangeDopplerCubeOf(const std::vector<RadarPath>& paths,
                                                       const AdcCube& noise,
-                                                      const LayeredRangeSpectra* layered) const {
+                                                      const LayeredRangeSpectra* layered,
+                                                      SignalChainTiming* timing) const {
+  const double t0 = timing != nullptr ? ThreadCpuSeconds() : 0;
   RangeDopplerCube cube = range_doppler_.RangeFft(noise);
   range_doppler_.DopplerFft(&cube);
+  const double t1 = timing != nullptr ? ThreadCpuSeconds() : 0;
   // The same truncation as SynthesizeRangeCube's: the left-out sidelobes are coherent over the
   // loops, so its tolerance grows by the Doppler window's sum, as the paths' peaks do.
   double doppler_sum = 0, doppler_sum2 = 0;
@@ -137,6 +141,10 @@ RangeDopplerCube RadarSignalChain::RangeDopplerCubeOf(const std::vector<RadarPat
   spectral.spectra = layered;
   spectral.spectral_floor = 0.1 * RangeBinNoise() * std::sqrt(doppler_sum2);
   AddPathRangeDopplerSpectra(config_, paths, &cube, 1e-2 * RangeBinNoise() * doppler_sum, spectral);
+  if (timing != nullptr) {
+    timing->noise_fft_s += t1 - t0;
+    timing->paths_s += ThreadCpuSeconds() - t1;
+  }
   return cube;
 }
 
@@ -246,14 +254,38 @@ RadarDetections RadarSignalChain::ProcessRangeDopplerCube(
   return frame;
 }
 
+SignalChainTiming& SignalChainTiming::operator+=(const SignalChainTiming& o) {
+  noise_s += o.noise_s;
+  noise_fft_s += o.noise_fft_s;
+  paths_s += o.paths_s;
+  detection_s += o.detection_s;
+  image_s += o.image_s;
+  return *this;
+}
+
 RadarDetections RadarSignalChain::ProcessFrame(const std::vector<RadarPath>& paths, uint64_t seed,
-                                               const LayeredRangeSpectra* layered) const {
+                                               const LayeredRangeSpectra* layered,
+                                               SignalChainTiming* timing) const {
+  SignalChainTiming frame_timing;
+  auto now = [timing] { return timing != nullptr ? ThreadCpuSeconds() : 0; };
+  const double t0 = now();
   const AdcCube noise = NoiseAdc(seed);
-  RadarDetections frame = ProcessRangeDopplerCube(RangeDopplerCubeOf(paths, noise, layered), paths);
+  const double t1 = now();
+  const RangeDopplerCube cube =
+      RangeDopplerCubeOf(paths, noise, layered, timing != nullptr ? &frame_timing : nullptr);
+  const double t2 = now();
+  RadarDetections frame = ProcessRangeDopplerCube(cube, paths);
+  const double t3 = now();
   if (imager_) {
     // Truncated sidelobes 40 dB under the noise of a bin, as the point clouds' (above).
     frame.range_azimuth_image =
         imager_->Image(imager_->FromPaths(paths, noise, 1e-2 * imager_->RangeBinNoise()), 0);
+  }
+  if (timing != nullptr) {
+    frame_timing.noise_s = t1 - t0;
+    frame_timing.detection_s = t3 - t2;
+    frame_timing.image_s = imager_ ? now() - t3 : 0;
+    *timing += frame_timing;
   }
   return frame;
 }

@@ -42,6 +42,19 @@ struct CellDetection {
   float noise_log2 = 0;       // range-CFAR noise estimate
 };
 
+// Thread CPU seconds of a frame's signal chain, stage by stage (ProcessFrame), summed over the
+// frames it is passed to.
+struct SignalChainTiming {
+  double noise_s = 0;      // the thermal noise's ADC samples (AddThermalNoise)
+  double noise_fft_s = 0;  // their range and Doppler FFTs
+  double paths_s = 0;      // the paths into the range-Doppler cube (AddPathRangeDopplerSpectra)
+  double detection_s = 0;  // channels' sum, CFAR, peak grouping, angles, labels
+  double image_s = 0;      // the range-azimuth image, when it is on
+  double synthesis_s() const { return noise_s + noise_fft_s + paths_s; }
+  double total_s() const { return synthesis_s() + detection_s + image_s; }
+  SignalChainTiming& operator+=(const SignalChainTiming& o);
+};
+
 class RadarSignalChain {
  public:
   // `config` must be valid (RadarConfig::IsValid); throws InputError otherwise.
@@ -54,9 +67,11 @@ class RadarSignalChain {
   // With `layered` (may be null), paths off layered constructions take their spectra across the
   // chirp from -20 dB cell SNR up (layered_range_spectra.h). With
   // config.range_azimuth_image.enabled, the frame's range_azimuth_image is RadarHD's image of
-  // the same paths and noise (range_azimuth_image.h), stamped 0.
+  // the same paths and noise (range_azimuth_image.h), stamped 0. `timing` (may be null) gets
+  // each stage's thread CPU time added.
   RadarDetections ProcessFrame(const std::vector<RadarPath>& paths, uint64_t seed,
-                               const LayeredRangeSpectra* layered = nullptr) const;
+                               const LayeredRangeSpectra* layered = nullptr,
+                               SignalChainTiming* timing = nullptr) const;
   // Processes given ADC data; `paths` (may be empty) only labels the points.
   RadarDetections Process(const AdcCube& adc, const std::vector<RadarPath>& paths) const;
   // The range profile alone (RangeDopplerProcessor::RangeProfile) of a synthesised frame.
@@ -91,9 +106,11 @@ class RadarSignalChain {
   // Thermal noise of one frame as ADC samples (AddThermalNoise), and range-transformed.
   AdcCube NoiseAdc(uint64_t seed) const;
   RangeDopplerCube NoiseRangeCube(uint64_t seed) const;
-  // `noise` range- and Doppler-transformed, plus the paths (SynthesizeRangeDopplerCube).
+  // `noise` range- and Doppler-transformed, plus the paths (SynthesizeRangeDopplerCube); the
+  // FFTs' and the paths' times added to `timing` (may be null).
   RangeDopplerCube RangeDopplerCubeOf(const std::vector<RadarPath>& paths, const AdcCube& noise,
-                                      const LayeredRangeSpectra* layered) const;
+                                      const LayeredRangeSpectra* layered,
+                                      SignalChainTiming* timing = nullptr) const;
   // Standard deviation of the thermal noise in one range bin of one chirp, sqrt(W) at the ADC.
   double RangeBinNoise() const;
 
