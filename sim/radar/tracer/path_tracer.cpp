@@ -173,9 +173,10 @@ class FrameTrace {
     }
   }
 
-  // The wave's hits in one Embree batch, then the surface responses of those that interact, in
-  // a loop of their own: their table reads miss the cache, and here the misses of many hits
-  // overlap instead of stalling the branching that follows.
+  // The wave's hits in one Embree batch, then the surface responses of those that interact (a
+  // construction met, not the far face of the one being crossed, by a branch with interactions
+  // left), in a loop of their own: their table reads miss the cache, and here the misses of many
+  // hits overlap instead of stalling the branching that follows.
   void IntersectWave(PathTracerStats* stats) {
     const std::vector<Branch>& wave = s_.wave;
     s_.rays.resize(wave.size());
@@ -193,7 +194,8 @@ class FrameTrace {
     }
     s_.responses.resize(wave.size());
     for (size_t i = 0; i < wave.size(); ++i) {
-      if (s_.hits[i].hit && static_cast<int64_t>(s_.hits[i].element) != wave[i].inside_element) {
+      if (s_.hits[i].hit && static_cast<int64_t>(s_.hits[i].element) != wave[i].inside_element &&
+          wave[i].interactions < o_.max_interactions) {
         s_.responses[i] = Respond(wave[i], s_.hits[i]);
       }
     }
