@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "sim/core/error.h"
 #include "sim/core/thread_cpu_time.h"
@@ -29,6 +30,11 @@ PathTracerOptions TracerOptions(const RadarSimulatorOptions& options,
   tracer.passband_length_m =
       1.001 * filter.passband_edge_hz() * kSpeedOfLight / config.SlopeHzPerS();
   tracer.stopband_gain2 = filter.stopband_gain() * filter.stopband_gain();
+  // DropWeakPaths' test, on the tracer's diffuse returns as they are formed (a copy of the
+  // chain, so the test does not depend on where the simulator lives).
+  const double min_snr = std::pow(10.0, options.min_path_snr_db / 10);
+  auto snr = std::make_shared<const RadarSignalChain>(chain);
+  tracer.keep_return = [snr, min_snr](const RadarPath& p) { return snr->CellSnr(p) >= min_snr; };
   return tracer;
 }
 

@@ -380,6 +380,7 @@ class FrameTrace {
     path.last_class = hit.semantic_class;
     path.last_reflection = at.reflection;
     FinishPath(&path, b, -u_hat);
+    if (o_.keep_return && !o_.keep_return(path)) return;
     if (b.interactions == 0) {
       // A hit straight from the sensor: the way back is the launch ray's own segment, which met
       // nothing before the hit, so the return is received with no shadow ray.

@@ -31,6 +31,7 @@
 
 #include <Eigen/Geometry>
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -62,6 +63,11 @@ struct PathTracerOptions {
   // |gain|^2 in the min_return_gain2 test (RadarSimulator sets both from the radar config).
   double passband_length_m = 0;
   double stopband_gain2 = 1;
+  // A diffuse return that fails this test when it is formed (its length, gain and directions
+  // known) is not kept, nor its shadow ray traced. RadarSimulator passes the SNR floor that its
+  // DropWeakPaths applies after the trace, which the rest of the trace can only make harder to
+  // pass: the shadow ray's transmissions and the smoke only attenuate. Empty: no such test.
+  std::function<bool(const RadarPath&)> keep_return;
 
   // The rules of PathTracerFields(), then max_interactions against max_bounces and the members
   // RadarSimulator sets.

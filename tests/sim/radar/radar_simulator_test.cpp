@@ -107,5 +107,32 @@ TEST(RadarSimulator, PathsBelowTheSnrFloorAreDroppedAndTheirDetectionsKept) {
   EXPECT_GE(matched(b, a), b.points.size() * 95 / 100);
 }
 
+// The tracer applies DropWeakPaths' SNR test to each diffuse return as it forms it, and skips
+// its shadow ray: what survives DropWeakPaths is the same, path for path, as from a trace without
+// that test, and the trace itself keeps fewer returns.
+TEST(RadarSimulator, TheTracersSnrTestKeepsWhatDropWeakPathsKeeps) {
+  const auto scene = EmbreeScene::Create(testing::CorridorMesh());
+  const ConstructionLibrary library = testing::RoughConcreteLibrary();
+  const RadarSimulator radar(*scene, library, RadarConfig{}, RadarSimulatorOptions{});
+  PathTracerOptions untested = radar.tracer().options();
+  ASSERT_TRUE(static_cast<bool>(untested.keep_return));
+  untested.keep_return = nullptr;
+  const RadarPathTracer plain(*scene, library, RadarConfig{}.CenterFrequencyHz(), untested);
+  const Eigen::Isometry3d pose = testing::CorridorRadarPose();
+  const Eigen::Vector3d velocity(0.5, 0, 0);
+  std::vector<RadarPath> tested = radar.tracer().Trace(pose, velocity);
+  std::vector<RadarPath> all = plain.Trace(pose, velocity);
+  EXPECT_LT(tested.size(), all.size());
+  radar.DropWeakPaths(&tested);
+  radar.DropWeakPaths(&all);
+  ASSERT_GT(all.size(), 10u);
+  ASSERT_EQ(tested.size(), all.size());
+  for (size_t i = 0; i < all.size(); ++i) {
+    EXPECT_EQ(tested[i].length_m, all[i].length_m) << i;
+    EXPECT_EQ(tested[i].gain, all[i].gain) << i;
+    EXPECT_EQ(tested[i].arrival, all[i].arrival) << i;
+  }
+}
+
 }  // namespace
 }  // namespace millimap
