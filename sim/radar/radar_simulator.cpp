@@ -30,8 +30,9 @@ PathTracerOptions TracerOptions(const RadarSimulatorOptions& options,
   tracer.passband_length_m =
       1.001 * filter.passband_edge_hz() * kSpeedOfLight / config.SlopeHzPerS();
   tracer.stopband_gain2 = filter.stopband_gain() * filter.stopband_gain();
-  // DropWeakPaths' test, on the tracer's diffuse returns as they are formed (a copy of the
-  // chain, so the test does not depend on where the simulator lives).
+  // The SNR floor: DropWeakPaths applies it after the trace, and the tracer to its diffuse
+  // returns as it forms them (a copy of the chain, so the test does not depend on where the
+  // simulator lives).
   const double min_snr = std::pow(10.0, options.min_path_snr_db / 10);
   auto snr = std::make_shared<const RadarSignalChain>(chain);
   tracer.keep_return = [snr, min_snr](const RadarPath& p) { return snr->CellSnr(p) >= min_snr; };
@@ -100,10 +101,10 @@ RadarDetections RadarSimulator::Simulate(const Eigen::Isometry3d& world_T_sensor
 }
 
 void RadarSimulator::DropWeakPaths(std::vector<RadarPath>* paths) const {
-  const double min_snr = std::pow(10.0, options_.min_path_snr_db / 10);
-  paths->erase(std::remove_if(paths->begin(), paths->end(),
-                              [&](const RadarPath& p) { return chain_.CellSnr(p) < min_snr; }),
-               paths->end());
+  const auto& keep = tracer_.options().keep_return;  // the SNR floor (TracerOptions)
+  paths->erase(
+      std::remove_if(paths->begin(), paths->end(), [&](const RadarPath& p) { return !keep(p); }),
+      paths->end());
 }
 
 void RadarSimulator::SetSmoke(const SmokeField* smoke, const RadarSmokeOptions& options) {
