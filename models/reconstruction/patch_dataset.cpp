@@ -12,6 +12,7 @@
 #include "sim/core/error.h"
 #include "sim/core/image_io.h"
 #include "sim/core/parallel_for.h"
+#include "sim/core/ros_map.h"
 
 namespace millimap::models {
 namespace {
@@ -115,6 +116,25 @@ PatchDataset LoadPatchDataset(const std::string& dir, int patch_size, bool with_
   dataset.manifest_fnv1a = mapping::StableHashOfFile(manifest.string());
   dataset.train = LoadSplit(root, "train", train, patch_size, with_truth, threads);
   dataset.test = LoadSplit(root, "test", test, patch_size, with_truth, threads);
+  return dataset;
+}
+
+PatchDataset RandomPatchDataset(int pairs, int patch_size) {
+  const auto levels = torch::tensor({kFreePixel, kOccupiedPixel, kUnknownPixel}, torch::kUInt8);
+  const auto random_maps = [&](int64_t channels) {
+    return levels.index(
+        {torch::randint(0, 3, {pairs, channels, patch_size, patch_size}, torch::kInt64)});
+  };
+  PatchDataset dataset;
+  dataset.dir = "(random pairs in memory)";
+  dataset.patch_size = patch_size;
+  dataset.manifest_fnv1a = "0000000000000000";
+  for (int i = 0; i < pairs; ++i) dataset.train.files.push_back(std::to_string(i) + ".png");
+  dataset.train.input = random_maps(2);
+  dataset.train.input.select(1, 1).zero_();
+  dataset.train.input.select(1, 1).select(1, patch_size / 2).fill_(255);
+  dataset.train.lidar = random_maps(1);
+  dataset.train.truth = random_maps(1);
   return dataset;
 }
 

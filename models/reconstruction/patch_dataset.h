@@ -32,6 +32,11 @@ struct PatchDataset {
 PatchDataset LoadPatchDataset(const std::string& dir, int patch_size, bool with_truth,
                               int threads);
 
+// `pairs` random train pairs in memory, for the speed benchmarks (conv timing does not depend
+// on the values): each cell free, occupied or unknown from torch's generator, the trajectory a
+// line across the middle; lidar and truth targets; no test split.
+PatchDataset RandomPatchDataset(int pairs, int patch_size);
+
 // Float tensors of the pairs `indices` of `split`, in [-1, 1] (map_encoding.h): input
 // [n, 2, P, P] and the chosen target [n, 1, P, P].
 torch::Tensor InputBatch(const PatchSplit& split, const std::vector<int64_t>& indices);

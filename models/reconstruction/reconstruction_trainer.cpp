@@ -35,10 +35,29 @@ double ScheduledRate(const TrainOptions& o, double progress) {
   return o.learning_rate * std::clamp((1.0 - progress) / decay, 0.0, 1.0);
 }
 
+// Wall seconds since the last Lap, added to the stage `*seconds` (none: not timed).
+class StageClock {
+ public:
+  explicit StageClock(bool on) : on_(on), last_(Now()) {}
+  void Lap(double TrainingStepTimes::*stage, TrainingStepTimes* times) {
+    if (!on_ || times == nullptr) return;
+    const Clock::time_point now = Now();
+    times->*stage += std::chrono::duration<double>(now - last_).count();
+    last_ = now;
+  }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  static Clock::time_point Now() { return Clock::now(); }
+  bool on_;
+  Clock::time_point last_;
+};
+
 class ReconstructionTrainer {
  public:
-  ReconstructionTrainer(const TrainOptions& options, const TrainRun& run)
-      : o_(options), run_(run), group_(run.distributed) {
+  // Trains on `data`, loaded from run.dataset_dir (or made in memory for TimeTrainingSteps).
+  ReconstructionTrainer(const TrainOptions& options, const TrainRun& run, PatchDataset data)
+      : o_(options), run_(run), group_(run.distributed), data_(std::move(data)) {
     torch::set_num_threads(o_.threads);
     torch::manual_seed(o_.seed);
     const int world = group_.world_size();
@@ -67,8 +86,6 @@ class ReconstructionTrainer {
       d_optimizer_ = std::make_unique<torch::optim::Adam>(discriminator_->parameters(),
                                                           adam(o_.learning_rate));
     }
-    const bool truth = o_.target == TrainTarget::kTruth;
-    data_ = LoadPatchDataset(run.dataset_dir, o_.generator.patch_size, truth, o_.threads);
     steps_per_epoch_ = data_.train.size() / o_.batch;
     order_ = EpochOrder(data_.train.size(), o_.seed);
     RequireInput(steps_per_epoch_ > 0, run.dataset_dir,
@@ -112,13 +129,28 @@ class ReconstructionTrainer {
     return sidecar_;
   }
 
+  // `steps` steps at the full rate, each stage's wall time added to `*times`.
+  void TimeSteps(int64_t steps, TrainingStepTimes* times) {
+    for (int64_t i = 0; i < steps; ++i, ++step_) {
+      double loss_g = 0, loss_d = 0;
+      Step(order_.Shard(step_, steps_per_epoch_, o_.batch, group_.rank(), group_.world_size()),
+           o_.learning_rate, &loss_g, &loss_d, times);
+      if (times != nullptr) ++times->steps;
+    }
+  }
+
  private:
-  void Step(const std::vector<int64_t>& indices, double rate, double* loss_g, double* loss_d) {
+  void Step(const std::vector<int64_t>& indices, double rate, double* loss_g, double* loss_d,
+            TrainingStepTimes* times = nullptr) {
+    using T = TrainingStepTimes;
+    StageClock clock(times != nullptr);
     SetLearningRate(*g_optimizer_, rate);
     const bool truth = o_.target == TrainTarget::kTruth;
     const torch::Tensor s = InputBatch(data_.train, indices);
     const torch::Tensor x = TargetBatch(data_.train, indices, truth);
+    clock.Lap(&T::batch_s, times);
     const torch::Tensor fake = generator_->forward(s);
+    clock.Lap(&T::generator_s, times);
     const LossOptions& w = o_.loss;
     torch::Tensor g_loss = torch::zeros({});
     MultiscaleFeatures real;
@@ -130,15 +162,21 @@ class ReconstructionTrainer {
         g_loss = g_loss + w.feature_matching *
                               FeatureMatchingLoss(judged, real, o_.discriminator.layers);
       }
+      clock.Lap(&T::gan_s, times);
     }
-    if (w.perceptual > 0) g_loss = g_loss + w.perceptual * PerceptualLoss(features_, fake, x);
+    if (w.perceptual > 0) {
+      g_loss = g_loss + w.perceptual * PerceptualLoss(features_, fake, x);
+      clock.Lap(&T::perceptual_s, times);
+    }
     if (w.prior > 0) g_loss = g_loss + w.prior * KernelPriorLoss(fake, x, prior_kernels_);
     if (w.l1 > 0) g_loss = g_loss + w.l1 * torch::l1_loss(fake, x);
+    clock.Lap(&T::prior_s, times);
     g_optimizer_->zero_grad();
     g_loss.backward();
     group_.AverageGradients(generator_->parameters());
     g_optimizer_->step();
     *loss_g = g_loss.item<double>();
+    clock.Lap(&T::generator_update_s, times);
     if (w.gan <= 0) return;
     SetLearningRate(*d_optimizer_, rate);
     const MultiscaleFeatures judged = discriminator_->forward(torch::cat({s, fake.detach()}, 1));
@@ -149,6 +187,7 @@ class ReconstructionTrainer {
     group_.AverageGradients(discriminator_->parameters());
     d_optimizer_->step();
     *loss_d = d_loss.item<double>();
+    clock.Lap(&T::discriminator_update_s, times);
   }
 
   // The epoch's mean losses over its `steps` steps (the validation says how many pairs).
@@ -225,7 +264,31 @@ class ReconstructionTrainer {
 ModelSidecar TrainReconstruction(const TrainOptions& options, const TrainRun& run) {
   std::string error;
   RequireInput(options.IsValid(&error), "training options", error);
-  return GuardTorch([&] { return ReconstructionTrainer(options, run).Run(); });
+  return GuardTorch([&] {
+    PatchDataset data = LoadPatchDataset(run.dataset_dir, options.generator.patch_size,
+                                         options.target == TrainTarget::kTruth, options.threads);
+    return ReconstructionTrainer(options, run, std::move(data)).Run();
+  });
+}
+
+TrainingStepTimes TimeTrainingSteps(const TrainOptions& options, int pairs, int warmup, int steps) {
+  std::string error;
+  RequireInput(options.IsValid(&error), "training options", error);
+  RequireInput(pairs >= options.batch, "--pairs",
+               "expected at least one batch (" + std::to_string(options.batch) + ")");
+  RequireInput(warmup >= 0 && steps >= 1, "--steps", "expected at least 1 step timed");
+  TrainingStepTimes times;
+  GuardTorch([&] {
+    torch::manual_seed(options.seed);
+    TrainRun run;
+    run.dataset_dir = "(random pairs in memory)";
+    ReconstructionTrainer trainer(options, run,
+                                  RandomPatchDataset(pairs, options.generator.patch_size));
+    trainer.TimeSteps(warmup, nullptr);
+    trainer.TimeSteps(steps, &times);
+    return ModelSidecar{};
+  });
+  return times;
 }
 
 }  // namespace millimap::models

@@ -20,6 +20,7 @@
 // training_state.pt and then model.yaml (models/options/model_sidecar.h), each atomically.
 // A training resumed from them continues with the same result as one never stopped.
 
+#include <cstdint>
 #include <string>
 
 #include "models/options/model_sidecar.h"
@@ -40,6 +41,29 @@ struct TrainRun {
 // (LoadPatchDataset), a batch that the world size does not divide, a dataset other than the
 // resumed one's, or bad weights; IoError when MODEL_DIR cannot be written.
 ModelSidecar TrainReconstruction(const TrainOptions& options, const TrainRun& run);
+
+// Wall seconds spent in each stage of the reconstruction training's steps, summed over `steps`.
+struct TrainingStepTimes {
+  int64_t steps = 0;
+  double batch_s = 0;             // the batch's input and target tensors
+  double generator_s = 0;         // the generator's forward pass
+  double gan_s = 0;               // the discriminator on real and generated maps, GAN and FM losses
+  double perceptual_s = 0;        // the feature network on both maps, the perceptual loss
+  double prior_s = 0;             // the map prior and L1 terms
+  double generator_update_s = 0;  // the generator loss's backward pass and Adam step
+  double discriminator_update_s = 0;  // the discriminator's forward, backward and Adam step
+  double total_s() const {
+    return batch_s + generator_s + gan_s + perceptual_s + prior_s + generator_update_s +
+           discriminator_update_s;
+  }
+};
+
+// Runs `warmup` and then `steps` training steps of `options` at its full learning rate on
+// `pairs` random pairs in memory (RandomPatchDataset), single process, and returns the timed
+// steps' stage times; nothing is written. The feature network is read from
+// options.loss.feature_network as training reads it. InputError for invalid options, fewer
+// pairs than a batch, no step timed, or a feature network that does not load.
+TrainingStepTimes TimeTrainingSteps(const TrainOptions& options, int pairs, int warmup, int steps);
 
 // Trains the denoising autoencoder of models/reconstruction/feature_network.h on the
 // dataset's target patches (lidar, and truth where present); single process.

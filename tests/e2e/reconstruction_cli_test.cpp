@@ -1,7 +1,7 @@
-// End to end: `millimap train`, `train-features`, `reconstruct`, `bench reconstruct` and
-// `experiment reconstruction --quick` through the command line; one-line errors with exit 2 for
-// a model of another architecture, truncated weights, a directory without its sidecar and a
-// dataset whose pairs do not match; and the shipped model beating the raw radar grid on a
+// End to end: `millimap train`, `train-features`, `reconstruct`, `bench reconstruct`, `bench
+// train` and `experiment reconstruction --quick` through the command line; one-line errors with
+// exit 2 for a model of another architecture, truncated weights, a directory without its sidecar
+// and a dataset whose pairs do not match; and the shipped model beating the raw radar grid on a
 // small simulated run.
 
 #include <gtest/gtest.h>
@@ -73,6 +73,9 @@ TEST_F(ReconstructionCli, TrainReconstructAndBench) {
   const Json bench = testing::LastJsonObject(r.output);
   EXPECT_GT(bench.value("ms_per_patch_1_thread", 0.0), 0.0) << r.output;
   EXPECT_GT(bench.value("patches_per_s_2_threads", 0.0), 0.0) << r.output;
+  r = testing::RunMillimap("bench train --pairs 16 --warmup 0 --steps 1 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_GT(testing::LastJsonObject(r.output).value("steps_per_s_2_threads", 0.0), 0.0) << r.output;
   // Resuming a finished training does nothing more and succeeds.
   r = testing::RunMillimap("-q train --data " + Path("ds") + " --out " + Path("model") +
                            " --resume");

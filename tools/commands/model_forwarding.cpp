@@ -49,6 +49,7 @@ const std::vector<ModelCommand>& ModelCommands() {
       {{"train-features"}, "Train the perceptual loss's feature network on a training set's maps"},
       {{"reconstruct"}, "Reconstruct a run's dense map from its radar with a trained model"},
       {{"bench", "reconstruct"}, "Inference ms per patch (1 and 2 cores)"},
+      {{"bench", "train"}, "Training ms a step by stage, steps a second (1, 2 cores)"},
       {{"experiment", "reconstruction"}, "The paper's reconstruction tables in our setting"},
       {{"classify", "train"},
        "Train a surface classifier on survey runs (grouped cross-validation by stop)"},
@@ -64,7 +65,8 @@ const std::vector<ModelCommand>& ModelCommands() {
       {{"import", "bag"}, "A ROS 1 bag (rosbag_storage: none, bz2, lz4 chunks)", "millimap-import"},
       {{"import", "mcap"}, "A ROS 2 bag in MCAP storage (file or bag folder)", "millimap-import"},
       {{"import", "db3"}, "A ROS 2 bag in SQLite storage (file or bag folder)", "millimap-import"},
-      {{"import", "ti-uart"}, "A TI mmWave demo UART capture (points, side info, range profiles)",
+      {{"import", "ti-uart"},
+       "A TI mmWave demo UART capture (points, side info, range profiles)",
        "millimap-import"},
   };
   return commands;

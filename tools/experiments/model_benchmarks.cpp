@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "models/reconstruction/reconstruction_model.h"
+#include "models/reconstruction/training.h"
 #include "models/semantic/surface_model.h"
 #include "models/upsampler/upsampling.h"
 #include "sim/core/error.h"
@@ -92,6 +93,32 @@ std::vector<cv::Mat> RandomFrames(int history) {
 }
 
 }  // namespace
+
+TrainBenchmark RunTrainBenchmark(const TrainBenchmarkOptions& o) {
+  RequireInput(o.steps >= 1, "--steps", "expected at least 1");
+  RequireInput(o.warmup >= 0, "--warmup", "expected 0 or more");
+  models::TrainOptions options = config::LoadTrainConfig(o.config);
+  const auto time = [&](int threads, TrainStageMs* ms) {
+    options.threads = threads;
+    const models::TrainingStepTimes t =
+        models::TimeTrainingSteps(options, o.pairs, o.warmup, o.steps);
+    const double per_step = 1e3 / static_cast<double>(t.steps);
+    *ms = {t.batch_s * per_step,
+           t.generator_s * per_step,
+           t.gan_s * per_step,
+           t.perceptual_s * per_step,
+           t.prior_s * per_step,
+           t.generator_update_s * per_step,
+           t.discriminator_update_s * per_step,
+           t.total_s() * per_step};
+    return 1e3 / ms->total;
+  };
+  TrainBenchmark r;
+  r.batch = options.batch;
+  r.steps_per_s_1_thread = time(1, &r.one_thread);
+  r.steps_per_s_2_threads = time(2, &r.two_threads);
+  return r;
+}
 
 ReconstructBenchmark RunReconstructBenchmark(const ReconstructBenchmarkOptions& o) {
   RequireInput(o.patches >= 1, "--patches", "expected at least 1");

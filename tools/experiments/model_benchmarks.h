@@ -29,6 +29,31 @@ struct ReconstructBenchmark {
 // not load.
 ReconstructBenchmark RunReconstructBenchmark(const ReconstructBenchmarkOptions& options);
 
+// One training step of the reconstruction cGAN (`millimap bench train`): the config's networks
+// and losses on seeded random pairs in memory, single process, timed by stage after warm-up
+// steps, on one intra-op thread and on two.
+struct TrainBenchmarkOptions {
+  std::string config;  // a training config (configs/train/default.yaml)
+  int pairs = 256;     // random pairs the batches are drawn from
+  int warmup = 2;      // steps run before each timing
+  int steps = 10;      // steps timed on each thread count
+};
+
+struct TrainStageMs {  // ms a step in each stage (models::TrainingStepTimes' stages)
+  double batch = 0, generator = 0, gan = 0, perceptual = 0, prior = 0, generator_update = 0,
+         discriminator_update = 0, total = 0;
+};
+
+struct TrainBenchmark {
+  int batch = 0;  // pairs a step
+  TrainStageMs one_thread, two_threads;
+  double steps_per_s_1_thread = 0;
+  double steps_per_s_2_threads = 0;
+};
+
+// InputError naming the config for a bad one, or the flag for counts out of range.
+TrainBenchmark RunTrainBenchmark(const TrainBenchmarkOptions& options);
+
 // A surface classifier on one core, on SOIs drawn from the model's own standardisation
 // statistics (N(60, 10) where it has none): one SOI a call, as a robot classifies each frame,
 // and a stop's profiles a call.

@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
     AddTrainFeaturesCommand(app, context);
     AddReconstructCommand(app, context);
     AddBenchReconstructCommand(app, context);
+    AddBenchTrainCommand(app, context);
     AddExperimentReconstructionCommand(app, context);
     AddClassifyTrainCommand(app, context);
     AddClassifyEvalCommand(app, context);

@@ -14,6 +14,7 @@ void AddTrainCommand(CLI::App& app, CommandContext& context);
 void AddTrainFeaturesCommand(CLI::App& app, CommandContext& context);
 void AddReconstructCommand(CLI::App& app, CommandContext& context);
 void AddBenchReconstructCommand(CLI::App& app, CommandContext& context);
+void AddBenchTrainCommand(CLI::App& app, CommandContext& context);
 void AddExperimentReconstructionCommand(CLI::App& app, CommandContext& context);
 void AddClassifyTrainCommand(CLI::App& app, CommandContext& context);
 void AddClassifyEvalCommand(CLI::App& app, CommandContext& context);

@@ -27,6 +27,22 @@ TEST(RunReconstructBenchmark, GivesPositiveFiguresForAFewPatches) {
       {r.ms_per_patch_1_thread, r.ms_per_patch_batched_1_thread, r.patches_per_s_2_threads});
 }
 
+TEST(RunTrainBenchmark, TimesEveryStageOfTheDefaultConfigsStep) {
+  const std::string config = std::string(MILLIMAP_SOURCE_DIR) + "/configs/train/default.yaml";
+  const TrainBenchmark r = RunTrainBenchmark({config, 16, 0, 1});
+  EXPECT_EQ(r.batch, 16);
+  for (const TrainStageMs& ms : {r.one_thread, r.two_threads}) {
+    // Every term of the default losses runs, so every stage takes time; the total is their sum.
+    ExpectPositive({ms.batch, ms.generator, ms.gan, ms.perceptual, ms.prior, ms.generator_update,
+                    ms.discriminator_update});
+    EXPECT_NEAR(ms.total,
+                ms.batch + ms.generator + ms.gan + ms.perceptual + ms.prior + ms.generator_update +
+                    ms.discriminator_update,
+                1e-9 * ms.total);
+  }
+  EXPECT_NEAR(r.steps_per_s_1_thread, 1e3 / r.one_thread.total, 1e-9 * r.steps_per_s_1_thread);
+}
+
 TEST(RunClassifyBenchmark, GivesPositiveFiguresForAFewSois) {
   // 40 SOIs in batches of 7: the last call takes the 5 left over.
   const ClassifyBenchmark r = RunClassifyBenchmark({kPretrained + "/surface_cnn", 40, 7});
@@ -51,6 +67,15 @@ TEST(ModelBenchmarks, NameTheFlagOfACountBelowOne) {
   EXPECT_NE(InputErrorOf([&] {
               RunReconstructBenchmark({model, 3, 0});
             }).find("--batch"),
+            std::string::npos);
+  const std::string config = std::string(MILLIMAP_SOURCE_DIR) + "/configs/train/default.yaml";
+  EXPECT_NE(InputErrorOf([&] {
+              RunTrainBenchmark({config, 16, 0, 0});
+            }).find("--steps"),
+            std::string::npos);
+  EXPECT_NE(InputErrorOf([&] {
+              RunTrainBenchmark({config, 15, 0, 1});  // fewer pairs than the batch of 16
+            }).find("--pairs"),
             std::string::npos);
   EXPECT_NE(InputErrorOf([&] {
               RunClassifyBenchmark({model, 0, 2});
