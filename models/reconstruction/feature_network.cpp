@@ -4,6 +4,7 @@
 
 #include "models/reconstruction/generator.h"
 #include "models/reconstruction/map_encoding.h"
+#include "models/reconstruction/subpixel_conv_transpose.h"
 #include "sim/core/random.h"
 
 namespace millimap::models {
@@ -19,8 +20,8 @@ nn::Conv2d Down(int in, int out, bool bias) {
   return nn::Conv2d(nn::Conv2dOptions(in, out, 4).stride(2).padding(1).bias(bias));
 }
 
-nn::ConvTranspose2d Up(int in, int out, bool bias) {
-  return nn::ConvTranspose2d(
+SubpixelConvTranspose2d Up(int in, int out, bool bias) {
+  return SubpixelConvTranspose2d(
       nn::ConvTranspose2dOptions(in, out, 4).stride(2).padding(1).bias(bias));
 }
 

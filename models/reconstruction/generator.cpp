@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "models/reconstruction/subpixel_conv_transpose.h"
 #include "sim/core/error.h"
 
 namespace millimap::models {
@@ -15,13 +16,13 @@ nn::Conv2d Conv(int in, int out, int kernel, int stride, int padding, bool bias)
       nn::Conv2dOptions(in, out, kernel).stride(stride).padding(padding).bias(bias));
 }
 
-nn::ConvTranspose2d ConvUp(int in, int out, int kernel, int padding, int output_padding,
-                           bool bias) {
-  return nn::ConvTranspose2d(nn::ConvTranspose2dOptions(in, out, kernel)
-                                 .stride(2)
-                                 .padding(padding)
-                                 .output_padding(output_padding)
-                                 .bias(bias));
+SubpixelConvTranspose2d ConvUp(int in, int out, int kernel, int padding, int output_padding,
+                               bool bias) {
+  return SubpixelConvTranspose2d(nn::ConvTranspose2dOptions(in, out, kernel)
+                                     .stride(2)
+                                     .padding(padding)
+                                     .output_padding(output_padding)
+                                     .bias(bias));
 }
 
 nn::InstanceNorm2d Norm(int channels) {
@@ -146,7 +147,8 @@ void InitialiseWeights(torch::nn::Module& module) {
   torch::NoGradGuard no_grad;
   for (const auto& child : module.modules(/*include_self=*/false)) {
     const bool conv = child->as<nn::Conv2d>() != nullptr ||
-                      child->as<nn::ConvTranspose2d>() != nullptr;
+                      child->as<nn::ConvTranspose2d>() != nullptr ||
+                      child->as<SubpixelConvTranspose2d>() != nullptr;
     if (!conv) continue;
     for (auto& p : child->named_parameters(/*recurse=*/false)) {
       // init::normal_ is compiled in libtorch: Tensor::normal_ inlined here trips GCC 12's

@@ -4,8 +4,8 @@
 // - Global (pix2pixHD's global generator, Wang et al. CVPR 2018, as milliMap's released code
 //   uses it): reflection pad, 7 x 7 conv to ngf filters, instance norm, ReLU; `downsamplings`
 //   stride-2 3 x 3 convs doubling the filters; `blocks` residual blocks (two reflection-padded
-//   3 x 3 convs with instance norm); as many stride-2 transposed convs halving them; reflection
-//   pad, 7 x 7 conv to the output, tanh.
+//   3 x 3 convs with instance norm); as many stride-2 transposed convs halving them (computed as
+//   sub-pixel convs, subpixel_conv_transpose.h); reflection pad, 7 x 7 conv to the output, tanh.
 // - U-Net (pix2pix, Isola et al. CVPR 2017): `downsamplings` levels of stride-2 4 x 4 convs
 //   (filters ngf * min(2^i, 8), LeakyReLU 0.2, instance norm except at the ends) and mirrored
 //   transposed convs whose inputs are concatenated with the encoder's output of the same size.
