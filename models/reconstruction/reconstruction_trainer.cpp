@@ -53,6 +53,10 @@ class StageClock {
   Clock::time_point last_;
 };
 
+void RequireGradients(torch::nn::Module& module, bool on) {
+  for (auto& p : module.parameters()) p.requires_grad_(on);
+}
+
 class ReconstructionTrainer {
  public:
   // Trains on `data`, loaded from run.dataset_dir (or made in memory for TimeTrainingSteps).
@@ -73,7 +77,7 @@ class ReconstructionTrainer {
     if (o_.loss.perceptual > 0) {
       LoadModule(*features_, o_.loss.feature_network + "/" + kFeatureNetworkFile,
                  "feature network");
-      for (auto& p : features_->parameters()) p.requires_grad_(false);
+      RequireGradients(*features_, false);
     }
     prior_kernels_ = o_.loss.prior_kernels == PriorKernels::kEdge ? EdgeDetectorKernels()
                                                                   : LineDetectorKernels();
@@ -156,6 +160,9 @@ class ReconstructionTrainer {
     MultiscaleFeatures real;
     if (w.gan > 0) {
       real = discriminator_->forward(torch::cat({s, x}, 1));
+      // The generator's loss needs the gradient through the discriminator's input, not its
+      // weights' (which pix2pixHD computes and then zeroes): frozen until the backward is done.
+      RequireGradients(*discriminator_, false);
       const MultiscaleFeatures judged = discriminator_->forward(torch::cat({s, fake}, 1));
       g_loss = g_loss + w.gan * LeastSquaresGanLoss(judged, /*real=*/true);
       if (w.feature_matching > 0) {
@@ -173,6 +180,7 @@ class ReconstructionTrainer {
     clock.Lap(&T::prior_s, times);
     g_optimizer_->zero_grad();
     g_loss.backward();
+    if (w.gan > 0) RequireGradients(*discriminator_, true);
     group_.AverageGradients(generator_->parameters());
     g_optimizer_->step();
     *loss_g = g_loss.item<double>();
