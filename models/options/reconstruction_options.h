@@ -88,6 +88,10 @@ struct FeatureTrainOptions {
   int epochs = 4;
   int max_steps = 0;           // 0: none
   double drop_fraction = 0.5;  // occupied cells removed from the input (denoising)
+  // Weigh each occupied cell's restoration error by the training targets' ratio of other cells
+  // to occupied ones (inverse class frequency), so that restoring walls pays as much as
+  // painting the free space; off: the plain L1, which a map of all free cells nearly meets.
+  bool balance_occupied = true;
   uint64_t seed = 1;
   int threads = 2;
   bool IsValid(std::string* error) const;

@@ -118,6 +118,8 @@ const FieldTable<FeatureTrainOptions>& FeatureTrainOptionsFields() {
       Field("max_steps", &F::max_steps, AtLeast(0), "stop after this many steps (0: none)"),
       Field("drop_fraction", &F::drop_fraction, Within("[)", 0, 1),
             "share of occupied cells turned free in the input"),
+      Field("balance_occupied", &F::balance_occupied, AnyValue(),
+            "weigh occupied cells by the targets' other-to-occupied ratio"),
       Field("seed", &F::seed, AnyValue(), ""),
       Field("threads", &F::threads, Within("[]", 1, 256), "intra-op threads"),
   };

@@ -75,6 +75,18 @@ torch::Tensor PerceptualLoss(FeatureNetwork& network, const torch::Tensor& gener
   return loss;
 }
 
+torch::Tensor RestorationLoss(const torch::Tensor& restored, const torch::Tensor& clean,
+                              double occupied_weight) {
+  const torch::Tensor occupied = clean.lt(kOccupiedBelow).to(clean.scalar_type());
+  const torch::Tensor weight = 1.0 + (occupied_weight - 1.0) * occupied;
+  return (weight * (restored - clean).abs()).sum() / weight.sum();
+}
+
+double OccupiedBalanceWeight(const torch::Tensor& targets) {
+  const double occupied = targets.lt(0.5 * (kOccupiedPixel + kUnknownPixel)).sum().item<double>();
+  return occupied > 0 ? (static_cast<double>(targets.numel()) - occupied) / occupied : 1.0;
+}
+
 torch::Tensor CorruptMaps(const torch::Tensor& maps, double drop_fraction, uint64_t seed,
                           uint64_t stream) {
   torch::Tensor out = maps.contiguous().clone();

@@ -36,6 +36,16 @@ TORCH_MODULE(FeatureNetwork);
 torch::Tensor PerceptualLoss(FeatureNetwork& network, const torch::Tensor& generated,
                              const torch::Tensor& target);
 
+// The restoration loss: the mean of w |restored - clean| over the cells, weighted by w =
+// occupied_weight where the clean cell is occupied and 1 elsewhere, divided by the mean weight
+// (so a weight of 1 is the plain L1).
+torch::Tensor RestorationLoss(const torch::Tensor& restored, const torch::Tensor& clean,
+                              double occupied_weight);
+
+// The inverse class frequency of occupied cells in `targets` (8-bit map pixels): the number of
+// other cells over the number of occupied ones; 1 when none is occupied.
+double OccupiedBalanceWeight(const torch::Tensor& targets);
+
 // The denoising input: `maps` (encoded, [-1, 1]) with each occupied cell (value below the
 // occupied/unknown midpoint) turned free with probability `drop_fraction`, drawn from
 // Random(seed, stream) (sim/core/random.h), so a resumed training draws the same masks.

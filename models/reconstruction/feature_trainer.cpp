@@ -52,6 +52,9 @@ ModelSidecar Train(const FeatureTrainOptions& o, const TrainRun& run) {
   RequireInput(steps_per_epoch > 0, run.dataset_dir,
                "has " + std::to_string(train.size(0)) + " target patches, fewer than one batch (" +
                    std::to_string(o.batch) + ")");
+  const double occupied_weight = o.balance_occupied ? OccupiedBalanceWeight(train) : 1.0;
+  MM_LOG_INFO("features: {} train targets, occupied cells weighted {:.2f}", train.size(0),
+              occupied_weight);
   int64_t total = steps_per_epoch * o.epochs;
   if (o.max_steps > 0) total = std::min<int64_t>(total, o.max_steps);
 
@@ -75,13 +78,13 @@ ModelSidecar Train(const FeatureTrainOptions& o, const TrainRun& run) {
         EncodeMaps(train.index_select(0, torch::tensor(indices, torch::kInt64)));
     const torch::Tensor noisy =
         CorruptMaps(clean, o.drop_fraction, o.seed, kCorruptionStream + step);
-    const torch::Tensor loss = torch::l1_loss(network->forward(noisy), clean);
+    const torch::Tensor loss = RestorationLoss(network->forward(noisy), clean, occupied_weight);
     optimizer.zero_grad();
     loss.backward();
     optimizer.step();
     loss_sum += loss.item<double>();
     char detail[48];
-    std::snprintf(detail, sizeof detail, "L1 %.4g", loss.item<double>());
+    std::snprintf(detail, sizeof detail, "loss %.4g", loss.item<double>());
     progress.SetDetail(detail);
     progress.Advance();
     const bool epoch_end = (step + 1) % steps_per_epoch == 0 || step + 1 == total;
@@ -93,7 +96,7 @@ ModelSidecar Train(const FeatureTrainOptions& o, const TrainRun& run) {
     m.loss_g = loss_sum / steps_in_epoch;
     m.val_iou_occupied = RestorationIou(network, test, o.drop_fraction, o.seed);
     m.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    MM_LOG_INFO("features epoch {}: L1 {:.4g}, restored occupied IoU {:.4f} on test targets",
+    MM_LOG_INFO("features epoch {}: loss {:.4g}, restored occupied IoU {:.4f} on test targets",
                 m.epoch, m.loss_g, m.val_iou_occupied);
     loss_sum = 0;
     sidecar.metrics.push_back(m);

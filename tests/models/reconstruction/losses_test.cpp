@@ -1,5 +1,6 @@
 // The losses against values worked out by hand: the map prior (line and edge kernels) of a
-// one-pixel line, least squares GAN, feature matching, the perceptual loss, the corruption.
+// one-pixel line, least squares GAN, feature matching, the perceptual loss, the corruption and
+// the feature network's occupancy-weighted restoration loss.
 
 #include <gtest/gtest.h>
 
@@ -7,6 +8,7 @@
 #include "models/reconstruction/feature_network.h"
 #include "models/reconstruction/gan_losses.h"
 #include "models/reconstruction/map_encoding.h"
+#include "models/reconstruction/patch_dataset.h"
 
 namespace millimap::models {
 namespace {
@@ -93,6 +95,30 @@ TEST(CorruptMaps, TurnsOnlyOccupiedCellsFreeAtTheGivenRate) {
   EXPECT_EQ((out == kUnknownLevel).sum().item<int64_t>(), maps.numel() - occupied);
   EXPECT_TRUE(torch::equal(out, CorruptMaps(maps, 0.5, 1, 2)));  // seeded
   EXPECT_FALSE(torch::equal(out, CorruptMaps(maps, 0.5, 1, 3)));
+}
+
+TEST(RestorationLoss, WeighsOccupiedCellsByTheBalanceWeight) {
+  // Four cells: one occupied (restored free: error 1.992), three free (one restored with error
+  // 0.5). Weight 3 on the occupied cell: (3 * 1.992 + 0.5) / (3 + 1 + 1 + 1).
+  const torch::Tensor clean = torch::tensor({kOccupiedLevel, kFreeLevel, kFreeLevel, kFreeLevel});
+  const torch::Tensor restored =
+      torch::tensor({kFreeLevel, kFreeLevel - 0.5f, kFreeLevel, kFreeLevel});
+  const double error = kFreeLevel - kOccupiedLevel;
+  EXPECT_NEAR(RestorationLoss(restored, clean, 3.0).item<double>(), (3 * error + 0.5) / 6, 1e-6);
+  // Weight 1 is the plain L1.
+  EXPECT_NEAR(RestorationLoss(restored, clean, 1.0).item<double>(),
+              torch::l1_loss(restored, clean).item<double>(), 1e-6);
+  // An 8 x 8 map: a wall row (8 cells), 4 unknown cells, 52 free; the balance weight is 56 / 8.
+  torch::Tensor pixels = torch::full({1, 1, 8, 8}, kFreePixel, torch::kUInt8);
+  pixels.index_put_({0, 0, 3}, kOccupiedPixel);
+  pixels.index_put_({0, 0, 5, torch::indexing::Slice(0, 4)}, kUnknownPixel);
+  const double w = OccupiedBalanceWeight(pixels);
+  EXPECT_DOUBLE_EQ(w, 56.0 / 8.0);
+  // Painted all free, it costs the walls' weighted error and the unknown cells' plain one.
+  const torch::Tensor all_free = torch::full({1, 1, 8, 8}, kFreeLevel);
+  EXPECT_NEAR(RestorationLoss(all_free, EncodeMaps(pixels), w).item<double>(),
+              (8 * w * error + 4 * (kFreeLevel - kUnknownLevel)) / (8 * w + 56), 1e-6);
+  EXPECT_DOUBLE_EQ(OccupiedBalanceWeight(torch::full({2, 2}, kFreePixel, torch::kUInt8)), 1.0);
 }
 
 TEST(MapEncoding, LevelsAndNearestStateDecoding) {
