@@ -34,12 +34,18 @@ std::vector<cv::Mat> DecodeBatch(const torch::Tensor& output) {
 }
 
 std::vector<cv::Mat> GenerateMaps(Generator& generator, const torch::Tensor& input, int batch) {
-  torch::NoGradGuard no_grad;
+  c10::InferenceMode inference;
   std::vector<cv::Mat> maps;
   for (int64_t start = 0; start < input.size(0); start += batch) {
     const int64_t n = std::min<int64_t>(batch, input.size(0) - start);
-    const std::vector<cv::Mat> part = DecodeBatch(generator.forward(input.narrow(0, start, n)));
-    maps.insert(maps.end(), part.begin(), part.end());
+    torch::Tensor part = input.narrow(0, start, n);
+    // libtorch 1.13 runs a batch of one small input through its native conv instead of oneDNN
+    // (ConvParams::use_mkldnn: batch 1, kernel of 3 or less, under 20,480 values: the residual
+    // blocks' 128 x 8 x 8), 20 times slower here. A lone patch goes through beside a copy of
+    // itself; every layer works per patch (instance norm, no batch statistics).
+    if (n == 1) part = part.repeat({2, 1, 1, 1});
+    const std::vector<cv::Mat> decoded = DecodeBatch(generator.forward(part).narrow(0, 0, n));
+    maps.insert(maps.end(), decoded.begin(), decoded.end());
   }
   return maps;
 }

@@ -17,7 +17,8 @@ namespace millimap::models {
 // map_saver pixel patches (CV_8UC1) of a generator output [N, 1, P, P] (map_encoding.h).
 std::vector<cv::Mat> DecodeBatch(const torch::Tensor& output);
 
-// The generator's maps of `input` [N, C, P, P] (encoded), `batch` patches at a time, no grad.
+// The generator's maps of `input` [N, C, P, P] (encoded), `batch` patches at a time, in
+// inference mode; a lone patch comes out as it would in a batch.
 std::vector<cv::Mat> GenerateMaps(Generator& generator, const torch::Tensor& input, int batch);
 
 struct PatchScores {

@@ -6,7 +6,9 @@
 #include "models/reconstruction/discriminator.h"
 #include "models/reconstruction/feature_network.h"
 #include "models/reconstruction/generator.h"
+#include "models/reconstruction/patch_scoring.h"
 #include "sim/core/error.h"
+#include "sim/core/ros_map.h"
 
 namespace millimap::models {
 namespace {
@@ -29,6 +31,30 @@ TEST(Generator, GlobalKeepsThePatchShapeForEveryDepthAndWidth) {
       }
     }
   }
+}
+
+TEST(GenerateMaps, ALonePatchComesOutAsItDoesInABatch) {
+  // The default generator (128 filters at 8 x 8 px: what libtorch runs on its native conv for
+  // a batch of one), its output conv scaled up so that the maps hold all three states.
+  torch::manual_seed(5);
+  const std::shared_ptr<Generator> generator = MakeGenerator(GeneratorOptions{});
+  generator->eval();
+  {
+    torch::NoGradGuard no_grad;
+    for (auto& p : generator->parameters()) {
+      if (p.dim() == 4 && p.size(0) == 1) p.mul_(50);  // the last 7 x 7 conv, 16 -> 1
+    }
+  }
+  const torch::Tensor input = torch::rand({3, 2, 64, 64}) * 2 - 1;
+  const std::vector<cv::Mat> batched = GenerateMaps(*generator, input, 3);
+  const std::vector<cv::Mat> alone = GenerateMaps(*generator, input.narrow(0, 1, 1), 1);
+  ASSERT_EQ(alone.size(), 1u);
+  ASSERT_EQ(batched.size(), 3u);
+  for (const uint8_t level : {kOccupiedPixel, kUnknownPixel, kFreePixel}) {
+    EXPECT_GT(cv::countNonZero(batched[1] == level), 50) << int(level);
+  }
+  // The pixels agree but where a value lies within float rounding of a threshold.
+  EXPECT_LE(cv::countNonZero(alone[0] != batched[1]), 2);
 }
 
 TEST(Generator, UNetKeepsThePatchShapeForEveryLevelCount) {
