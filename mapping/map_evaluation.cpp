@@ -129,6 +129,8 @@ MapEvaluation EvaluateMap(const RosMap& map, const RosMap& truth, const Observed
                                options.taus_m);
   e.region = CompareStates(predicted, region_padded, truth.resolution);
   e.whole = CompareStates(predicted, truth_padded, truth.resolution);
+  e.map_wall_thickness_cells = MeanWallThicknessCells(predicted);
+  e.truth_wall_thickness_cells = MeanWallThicknessCells(region_padded);
   e.coverage = region.Coverage();
   e.seen_surface = region.seen_surface;
   e.all_surface = region.all_surface;
@@ -153,6 +155,8 @@ Json EvaluationJson(const MapEvaluation& e) {
           {"chamfer_m", e.surfaces.chamfer_m},
           {"mod_hausdorff_m", e.surfaces.mod_hausdorff_m},
           {"map_occupied_cells", e.surfaces.map_occupied},
+          {"wall_thickness_cells",
+           {{"map", e.map_wall_thickness_cells}, {"truth", e.truth_wall_thickness_cells}}},
           {"cells_compared", e.region.cells_compared},
           {"whole_truth", MetricsJson(e.whole)},
           {"map_resolution_m", e.map_resolution_m},

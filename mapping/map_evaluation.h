@@ -38,6 +38,9 @@ struct MapEvaluation {
   double map_resolution_m = 0;
   double truth_resolution_m = 0;
   bool resampled = false;  // the map was resampled onto the truth's grid
+  // MeanWallThicknessCells of the map and of the region's true surface (at the truth's cells).
+  double map_wall_thickness_cells = 0;
+  double truth_wall_thickness_cells = 0;
   // F-score at `tau_m` (one of the options' taus; the first when absent).
   double FScoreAt(double tau_m) const;
   std::string ToString() const;

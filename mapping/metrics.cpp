@@ -139,6 +139,46 @@ std::string SurfaceMetrics::ToString() const {
   return s.str();
 }
 
+double MeanWallThicknessCells(const cv::Mat& states) {
+  RequireInput(states.type() == CV_8UC1, "MeanWallThicknessCells", "expected a CV_8UC1 raster");
+  // Each occupied cell's run length along one axis: `lines` lines of `length` cells, cell k of
+  // line i at at(i, k).
+  const auto runs = [&](bool rows) {
+    cv::Mat out(states.size(), CV_32S, cv::Scalar(0));
+    const int lines = rows ? states.rows : states.cols, length = rows ? states.cols : states.rows;
+    const auto cell = [&](cv::Mat& m, int i, int k) -> int& {
+      return rows ? m.at<int>(i, k) : m.at<int>(k, i);
+    };
+    const auto occupied = [&](int i, int k) {
+      return (rows ? states.at<uint8_t>(i, k) : states.at<uint8_t>(k, i)) == kOccupied;
+    };
+    for (int i = 0; i < lines; ++i) {
+      for (int k = 0; k < length;) {
+        if (!occupied(i, k)) {
+          ++k;
+          continue;
+        }
+        int end = k;
+        while (end < length && occupied(i, end)) ++end;
+        for (int j = k; j < end; ++j) cell(out, i, j) = end - k;
+        k = end;
+      }
+    }
+    return out;
+  };
+  const cv::Mat along_rows = runs(true), along_cols = runs(false);
+  double sum = 0;
+  int64_t count = 0;
+  for (int r = 0; r < states.rows; ++r) {
+    for (int c = 0; c < states.cols; ++c) {
+      if (states.at<uint8_t>(r, c) != kOccupied) continue;
+      sum += std::min(along_rows.at<int>(r, c), along_cols.at<int>(r, c));
+      ++count;
+    }
+  }
+  return count > 0 ? sum / static_cast<double>(count) : 0.0;
+}
+
 SurfaceMetrics CompareSurfaces(const cv::Mat& predicted, const cv::Mat& truth,
                                const cv::Mat& observed, double resolution,
                                const std::vector<double>& taus_m) {

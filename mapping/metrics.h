@@ -84,6 +84,11 @@ struct SurfaceMetrics {
   std::string ToString() const;
 };
 
+// The mean thickness of a map's walls, in cells: over its occupied cells, the mean of the shorter
+// of the two runs of occupied cells through the cell, along its row and along its column (a wall
+// one cell thick gives 1 whatever its direction, a diagonal one 1 to 2). 0 when none is occupied.
+double MeanWallThicknessCells(const cv::Mat& states);
+
 // `predicted` and `truth`: CellState rasters of one grid (cells `resolution` m); `observed`: a
 // CellState raster of the same grid whose occupied cells are the observed true surface.
 // `taus_m`: tolerances, m, each > 0.

@@ -17,6 +17,30 @@ using test::O;
 using test::U;
 using test::States;
 
+TEST(MeanWallThickness, CountsTheShorterRunThroughEachOccupiedCell) {
+  // A horizontal wall one cell thick and a vertical one two cells thick, apart.
+  const cv::Mat walls = States(5, 6, {O, O, O, O, F, F,  //
+                                      F, F, F, F, F, F,  //
+                                      F, F, F, F, O, O,  //
+                                      F, F, F, F, O, O,  //
+                                      U, U, U, U, O, O});
+  // Horizontal: 4 cells of 1; vertical: 6 cells, each on a row run of 2 and a column run of 3.
+  EXPECT_NEAR(MeanWallThicknessCells(walls), (4 * 1.0 + 6 * 2.0) / 10, 1e-12);
+  // A diagonal staircase one cell thick: every cell's runs are 1.
+  const cv::Mat diagonal = States(3, 3,
+                                  {O, F, F,  //
+                                   F, O, F,  //
+                                   F, F, O});
+  EXPECT_DOUBLE_EQ(MeanWallThicknessCells(diagonal), 1.0);
+  // A corner: the cell where the arms meet has runs of 3 and 3.
+  const cv::Mat corner = States(3, 3,
+                                {O, O, O,  //
+                                 O, F, F,  //
+                                 O, F, F});
+  EXPECT_NEAR(MeanWallThicknessCells(corner), (4 * 1.0 + 3.0) / 5, 1e-12);
+  EXPECT_DOUBLE_EQ(MeanWallThicknessCells(States(1, 2, {F, U})), 0.0);
+}
+
 TEST(Metrics, HandMadeMaps) {
   const cv::Mat truth = States(3, 4, {O, O, O, O,  //
                                       F, F, F, F,  //

@@ -58,6 +58,8 @@ void PrintTable(const mapping::MapEvaluation& e, const std::string& map_source) 
   std::printf("%-32s %10.4f dm\n", "L1 distance (milliMap)", e.region.l1_dm);
   std::printf("%-32s %10.4f m\n", "Chamfer distance", e.surfaces.chamfer_m);
   std::printf("%-32s %10.4f m\n", "modified Hausdorff", e.surfaces.mod_hausdorff_m);
+  std::printf("%-32s %10.2f %8.2f\n", "wall thickness, cells: map / truth",
+              e.map_wall_thickness_cells, e.truth_wall_thickness_cells);
   std::printf("%-32s %10.4f\n", "IoU occupied (whole truth)", e.whole.iou_occupied);
   std::printf("%-32s %10lld\n", "cells compared (region)",
               static_cast<long long>(e.region.cells_compared));
