@@ -23,7 +23,9 @@
 #include "sim/recording/record_codec.h"
 #include "sim/recording/recording_reader.h"
 #include "tools/config/scene_truth.h"
+#include "tools/config/train_config.h"
 #include "tools/figures/html_page.h"
+#include "tools/figures/line_plot.h"
 #include "tools/pipeline/provenance.h"
 #include "tools/pipeline/scenario_runs.h"
 
@@ -101,6 +103,7 @@ class ReportWriter {
     CreateDirectories(f_.out + "/work");
   }
 
+  void Model();
   void SimulatedRun(const std::string& run_dir);
   void RealRun(const std::string& run_dir);
   void Stress(const std::string& dir);
@@ -314,6 +317,38 @@ void ReportWriter::Upsampling(const std::string& dir) {
               dir + "/polar_scores.json");
 }
 
+void ReportWriter::Model() {
+  const models::ModelSidecar m =
+      config::LoadModelSidecar(f_.model, models::ModelKind::kReconstruction);
+  page_.Heading("Reconstruction model " + f_.model);
+  page_.Paragraph("Trained on " + m.dataset.path + " (" + std::to_string(m.dataset.train_pairs) +
+                  " training pairs, " + std::to_string(m.dataset.test_pairs) + " test pairs): " +
+                  std::to_string(m.progress.step) + " steps of " + std::to_string(m.options.batch) +
+                  " in " + FormatFixed(m.progress.elapsed_s / 60.0, 1) + " minutes" +
+                  (m.progress.finished ? "" : ", not finished") + ", code " + m.code_version + ".");
+  figures::LinePlot plot;
+  plot.title = "validation after each epoch";
+  plot.x_label = "training step";
+  plot.y_label = "occupied IoU on the test pairs";
+  plot.y_from_zero = true;
+  figures::PlotSeries pooled{"pooled", {}, {}}, per_patch{"mean per patch", {}, {}};
+  for (const models::EpochMetrics& e : m.metrics) {
+    pooled.x.push_back(static_cast<double>(e.step));
+    pooled.y.push_back(e.val_iou_occupied);
+    per_patch.x.push_back(static_cast<double>(e.step));
+    per_patch.y.push_back(e.val_patch_iou);
+  }
+  pooled.markers = per_patch.markers = m.metrics.size() <= 40;
+  plot.series = {pooled, per_patch};
+  page_.Figures({{Save(figures::DrawLinePlot(plot), Name(f_.model) + "_training"),
+                  "the training curve of " + f_.model +
+                      ": occupied IoU of its generator on the "
+                      "dataset's test pairs, against the target it was trained for (" +
+                      (m.options.target == models::TrainTarget::kTruth ? "the floor-plan truth"
+                                                                       : "the lidar map") +
+                      ")"}});
+}
+
 void ReportWriter::Write() {
   Provenance provenance;
   provenance.settings = "report poses=" + f_.poses + " model=" + f_.model;
@@ -334,6 +369,7 @@ void WriteReport(const ReportOptions& f) {
     throw InputError("report: a model (" + f.model + ") needs a reconstructor to run it");
   }
   ReportWriter report(f);
+  if (!f.model.empty()) report.Model();
   for (const std::string& r : f.runs) report.SimulatedRun(r);
   for (const std::string& p : f.semantic) report.Semantic(p);
   for (const std::string& d : f.localize) report.Localize(d);

@@ -1,6 +1,8 @@
 #pragma once
 // The report (`millimap report`): one HTML page a person can read (DIR/index.html, its
 // figures in DIR/figures/), gathered from runs and from what the other commands wrote:
+//   - with --model: the model's training (its sidecar: data, steps, time) and its training
+//     curve, the validation IoU after each epoch;
 //   - each simulated --run: its truth, lidar map, raw radar map and (with --model) the
 //     reconstruction side by side on the truth's grid, each with a legend and a scale bar, and
 //     their scores over the region each sensor observed (mapping/map_evaluation.h);

@@ -1,6 +1,6 @@
 // The report page (tools/pipeline/report_page.h) from a stress test's output folder made by
-// hand: its table with numbers rounded for people, its figure copied, its provenance; and a
-// failed report leaves the previous page whole.
+// hand: its table with numbers rounded for people, its figure copied, its provenance; the
+// shipped model's training curve; and a failed report leaves the previous page whole.
 
 #include "tools/pipeline/report_page.h"
 
@@ -61,6 +61,26 @@ TEST(WriteReport, GathersAStressTestsTableFigureAndProvenance) {
   // The figure is copied beside the page, and the page names it relative to itself.
   EXPECT_NE(html.find("figures/01_stress_stress.png"), std::string::npos);
   EXPECT_EQ(ReadImage(o.out + "/figures/01_stress_stress.png").size(), cv::Size(30, 20));
+}
+
+TEST(WriteReport, AModelBringsItsTrainingCurve) {
+  const std::string dir = testing::TestFolder();
+  ReportOptions o;
+  o.out = dir + "/report";
+  o.stress = {StressFolder(dir + "/stress")};
+  o.model = std::string(MILLIMAP_SOURCE_DIR) + "/models/pretrained/reconstruction";
+  o.reconstruct = [](const std::string&, const std::string&, mapping::PoseSource,
+                     const std::string&) -> RosMap {
+    ADD_FAILURE() << "no run to reconstruct";
+    return {};
+  };
+  WriteReport(o);
+  const std::string html = ReadText(o.out + "/index.html");
+  EXPECT_NE(html.find("Reconstruction model " + o.model), std::string::npos);
+  EXPECT_NE(html.find("training pairs"), std::string::npos);
+  // The curve comes first, drawn from the sidecar's epochs.
+  ASSERT_NE(html.find("figures/01_reconstruction_training.png"), std::string::npos);
+  EXPECT_GT(ReadImage(o.out + "/figures/01_reconstruction_training.png").cols, 0);
 }
 
 TEST(WriteReport, AFailedReportLeavesThePreviousPageWhole) {
