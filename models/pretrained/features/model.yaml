@@ -13,6 +13,7 @@ config:
   epochs: 2
   max_steps: 0
   drop_fraction: 0.5
+  balance_occupied: false
   seed: 1
   threads: 2
 progress: {epoch: 2, step: 676, total_steps: 676, elapsed_s: 121.459559202, finished: true}
