@@ -35,18 +35,13 @@ done
 mm="${MILLIMAP:-$here/build/tools/millimap}"
 randomise="$here/configs/randomisation/radarhd.yaml"
 mkdir -p "$out/scenes" "$out/runs"
+# shellcheck source=tools/generated-scene.sh
+. "$here/tools/generated-scene.sh"
 
 scene() {  # NAME: the scene file of office_s<seed>_f<floor>, rooms_..., small_house or willow
   local name=$1
   case "$name" in
-    office*|rooms*)
-      local style=${name%%_*} rest
-      rest=${name#*_s}
-      local seed=${rest%%_*} floor=${rest#*_f}
-      [ -d "$out/scenes/${style}_s$seed" ] ||
-        "$mm" -q scene generate --style "$style" --floors 3 --seed "$seed" \
-          --out "$out/scenes/${style}_s$seed"
-      echo "$out/scenes/${style}_s$seed/floor_$floor.yaml" ;;
+    office*|rooms*) generated_scene "$name" 3 ;;
     small_house)
       [ -f "$out/scenes/small_house.yaml" ] ||
         "$mm" -q scene import --map "$here/scenes/maps/small_house.yaml" \

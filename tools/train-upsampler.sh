@@ -24,20 +24,15 @@ done
 mm="${MILLIMAP:-$here/build/tools/millimap}"
 configs="$here/configs"
 mkdir -p "$out/scenes" "$out/runs"
+# shellcheck source=tools/generated-scene.sh
+. "$here/tools/generated-scene.sh"
 
 # Buildings: generated offices and rooms (several seeds, two floors of each office) and the two
 # real plans, the Willow Garage office with plasterboard and with block walls.
 scene() {  # NAME: the scene file of a named building floor, made on first use
   local name=$1 file
   case "$name" in
-    office*|rooms*)
-      local style=${name%%_*} rest
-      rest=${name#*_s}
-      local seed=${rest%%_*} floor=${rest#*_f}
-      [ -d "$out/scenes/${style}_s$seed" ] ||
-        "$mm" -q scene generate --style "$style" --floors 2 --seed "$seed" \
-          --out "$out/scenes/${style}_s$seed"
-      file="$out/scenes/${style}_s$seed/floor_$floor.yaml" ;;
+    office*|rooms*) file=$(generated_scene "$name" 2) ;;
     willow_stud) file="$out/scenes/willow_stud.yaml"
       [ -f "$file" ] || "$mm" -q scene import --map "$here/scenes/maps/willow-full.yaml" \
         --construction stud_wall --out "$file" ;;
