@@ -35,7 +35,7 @@ double ScheduledRate(const TrainOptions& o, double progress) {
   return o.learning_rate * std::clamp((1.0 - progress) / decay, 0.0, 1.0);
 }
 
-// Wall seconds since the last Lap, added to the stage `*seconds` (none: not timed).
+// Adds the wall seconds since its last lap to one stage of `*times` (nothing when not timing).
 class StageClock {
  public:
   explicit StageClock(bool on) : on_(on), last_(Now()) {}
@@ -53,6 +53,7 @@ class StageClock {
   Clock::time_point last_;
 };
 
+// Turns the gradients of every parameter of `module` on or off.
 void RequireGradients(torch::nn::Module& module, bool on) {
   for (auto& p : module.parameters()) p.requires_grad_(on);
 }
