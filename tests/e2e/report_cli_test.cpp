@@ -103,13 +103,14 @@ TEST(MainJob, QuickRunEndsWithAReportOfEveryStep) {
   EXPECT_NE(r.output.find("Open " + dir + "/demo/report/index.html"), std::string::npos)
       << r.output;
   const std::string html = ReadWholeFile(dir + "/demo/report/index.html");
-  // Truth, lidar, radar and the shipped model's reconstruction, the semantic map, the
-  // localisation CDFs, the stress curves.
+  // The shipped model's training curve; truth, lidar, radar and its reconstruction, the
+  // semantic map, the localisation CDFs, the stress curves.
   size_t images = 0;
   for (size_t at = html.find("<img "); at != std::string::npos; at = html.find("<img ", at + 1)) {
     ++images;
   }
-  EXPECT_EQ(images, 7u) << html;
+  EXPECT_EQ(images, 8u) << html;
+  EXPECT_NE(html.find("_reconstruction_training.png"), std::string::npos) << html;
   EXPECT_NE(html.find("_run_reconstruction.png"), std::string::npos) << html;
   for (const char* section : {"Semantic map", "Localisation on", "Smoke stress test"}) {
     EXPECT_NE(html.find(section), std::string::npos) << section;
