@@ -35,21 +35,20 @@ double ScheduledRate(const TrainOptions& o, double progress) {
   return o.learning_rate * std::clamp((1.0 - progress) / decay, 0.0, 1.0);
 }
 
-// Adds the wall seconds since its last lap to one stage of `*times` (nothing when not timing).
+// Adds the wall seconds since its last lap to one stage of `*times` (nothing when it is null).
 class StageClock {
  public:
-  explicit StageClock(bool on) : on_(on), last_(Now()) {}
-  void Lap(double TrainingStepTimes::*stage, TrainingStepTimes* times) {
-    if (!on_ || times == nullptr) return;
-    const Clock::time_point now = Now();
-    times->*stage += std::chrono::duration<double>(now - last_).count();
+  explicit StageClock(TrainingStepTimes* times) : times_(times), last_(Clock::now()) {}
+  void Lap(double TrainingStepTimes::*stage) {
+    if (times_ == nullptr) return;
+    const Clock::time_point now = Clock::now();
+    times_->*stage += std::chrono::duration<double>(now - last_).count();
     last_ = now;
   }
 
  private:
   using Clock = std::chrono::steady_clock;
-  static Clock::time_point Now() { return Clock::now(); }
-  bool on_;
+  TrainingStepTimes* times_;
   Clock::time_point last_;
 };
 
@@ -148,14 +147,14 @@ class ReconstructionTrainer {
   void Step(const std::vector<int64_t>& indices, double rate, double* loss_g, double* loss_d,
             TrainingStepTimes* times = nullptr) {
     using T = TrainingStepTimes;
-    StageClock clock(times != nullptr);
+    StageClock clock(times);
     SetLearningRate(*g_optimizer_, rate);
     const bool truth = o_.target == TrainTarget::kTruth;
     const torch::Tensor s = InputBatch(data_.train, indices);
     const torch::Tensor x = TargetBatch(data_.train, indices, truth);
-    clock.Lap(&T::batch_s, times);
+    clock.Lap(&T::batch_s);
     const torch::Tensor fake = generator_->forward(s);
-    clock.Lap(&T::generator_s, times);
+    clock.Lap(&T::generator_s);
     const LossOptions& w = o_.loss;
     torch::Tensor g_loss = torch::zeros({});
     MultiscaleFeatures real;
@@ -170,22 +169,22 @@ class ReconstructionTrainer {
         g_loss = g_loss + w.feature_matching *
                               FeatureMatchingLoss(judged, real, o_.discriminator.layers);
       }
-      clock.Lap(&T::gan_s, times);
+      clock.Lap(&T::gan_s);
     }
     if (w.perceptual > 0) {
       g_loss = g_loss + w.perceptual * PerceptualLoss(features_, fake, x);
-      clock.Lap(&T::perceptual_s, times);
+      clock.Lap(&T::perceptual_s);
     }
     if (w.prior > 0) g_loss = g_loss + w.prior * KernelPriorLoss(fake, x, prior_kernels_);
     if (w.l1 > 0) g_loss = g_loss + w.l1 * torch::l1_loss(fake, x);
-    clock.Lap(&T::prior_s, times);
+    clock.Lap(&T::prior_s);
     g_optimizer_->zero_grad();
     g_loss.backward();
     if (w.gan > 0) RequireGradients(*discriminator_, true);
     group_.AverageGradients(generator_->parameters());
     g_optimizer_->step();
     *loss_g = g_loss.item<double>();
-    clock.Lap(&T::generator_update_s, times);
+    clock.Lap(&T::generator_update_s);
     if (w.gan <= 0) return;
     SetLearningRate(*d_optimizer_, rate);
     const MultiscaleFeatures judged = discriminator_->forward(torch::cat({s, fake.detach()}, 1));
@@ -196,7 +195,7 @@ class ReconstructionTrainer {
     group_.AverageGradients(discriminator_->parameters());
     d_optimizer_->step();
     *loss_d = d_loss.item<double>();
-    clock.Lap(&T::discriminator_update_s, times);
+    clock.Lap(&T::discriminator_update_s);
   }
 
   // The epoch's mean losses over its `steps` steps (the validation says how many pairs).
