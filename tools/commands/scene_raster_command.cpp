@@ -44,8 +44,8 @@ void AddSceneRasterCommand(CLI::App& app, CommandContext& /*context*/) {
     std::string error;
     if (!flags->options.IsValid(&error))
       ThrowInputError("--" + error.substr(0, error.find(':')), error);
-    const TriangleMesh mesh =
-        LoadSceneMesh(flags->scene, config::LoadConstructionLibraryOrBundled(flags->constructions));
+    const TriangleMesh mesh = LoadSceneMesh(
+        flags->scene, config::LoadSceneConstructionLibrary(flags->scene, flags->constructions));
     const GroundTruth truth = RasteriseGroundTruth(mesh, flags->options);
     SaveRosMap(flags->out, truth.occupancy);
     const std::string labels = LabelImagePath(flags->out);

@@ -38,8 +38,8 @@ void AddSceneShowCommand(CLI::App& app, CommandContext& /*context*/) {
   cmd->add_option("--constructions", flags->constructions,
                   "Construction library YAML (default: the bundled configs/constructions.yaml)");
   cmd->callback([flags] {
-    const TriangleMesh mesh =
-        LoadSceneMesh(flags->scene, config::LoadConstructionLibraryOrBundled(flags->constructions));
+    const TriangleMesh mesh = LoadSceneMesh(
+        flags->scene, config::LoadSceneConstructionLibrary(flags->scene, flags->constructions));
     const cv::Mat picture = RenderTopView(RasteriseGroundTruth(mesh, flags->options), flags->scale);
     WriteImage(flags->out, picture);
     MM_LOG_INFO("{}: top view {} x {} px -> {}", flags->scene, picture.cols, picture.rows,

@@ -26,4 +26,13 @@ ConstructionLibrary LoadBundledConstructionLibrary();
 // The library at `path`, or the bundled one when `path` is empty (a command's --constructions).
 ConstructionLibrary LoadConstructionLibraryOrBundled(const std::string& path);
 
+// The library a scene is built of: the one at `path` (a command's --constructions) when given,
+// else the scene's own (a floor plan's `constructions` key), else the bundled one.
+ConstructionLibrary LoadSceneConstructionLibrary(const std::string& scene_path,
+                                                 const std::string& path = "");
+
+// The library as YAML that LoadConstructionLibrary reads back (spreads left out: what a
+// generated building writes beside its floors).
+std::string ConstructionLibraryToYaml(const ConstructionLibrary& library);
+
 }  // namespace millimap::config

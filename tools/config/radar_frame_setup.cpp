@@ -11,8 +11,7 @@ std::unique_ptr<TracedScene> TracedScene::Load(const std::string& path,
                                                const std::string& constructions) {
   auto scene = std::make_unique<TracedScene>();
   scene->path = path;
-  scene->library = constructions.empty() ? LoadBundledConstructionLibrary()
-                                         : LoadConstructionLibrary(constructions);
+  scene->library = LoadSceneConstructionLibrary(path, constructions);
   scene->embree = EmbreeScene::Create(LoadSceneMesh(path, scene->library));
   return scene;
 }

@@ -25,7 +25,7 @@ std::optional<RosMap> RasteriseRunScene(const RecordingReader& run,
                 run.header().scene, DataDir());
     return std::nullopt;
   }
-  const ConstructionLibrary library = LoadBundledConstructionLibrary();
+  const ConstructionLibrary library = LoadSceneConstructionLibrary(*scene);
   return RasteriseGroundTruth(LoadSceneMesh(*scene, library), options).occupancy;
 }
 
@@ -51,7 +51,7 @@ ScoringTruth SceneScoringTruth(const std::string& scene, double resolution, doub
   options.band_min_z = z_min;
   options.band_max_z = z_max;
   const GroundTruth truth =
-      RasteriseGroundTruth(LoadSceneMesh(scene, LoadBundledConstructionLibrary()), options);
+      RasteriseGroundTruth(LoadSceneMesh(scene, LoadSceneConstructionLibrary(scene)), options);
   ScoringTruth out;
   out.scene_path = scene;
   out.occupancy = truth.occupancy;
@@ -77,9 +77,12 @@ mapping::SceneTruthFunction DatasetSceneTruth() {
     GroundTruthOptions options;
     options.band_min_z = z_min;
     options.band_max_z = z_max;
-    truth.image =
-        RasteriseGroundTruth(LoadSceneMesh(*scene, *library), OptionsOnGridOf(grid, options))
-            .occupancy.image;
+    // A generated building with drawn constructions names its own library.
+    const bool own = !SceneConstructionsFile(*scene).empty();
+    truth.image = RasteriseGroundTruth(
+                      LoadSceneMesh(*scene, own ? LoadSceneConstructionLibrary(*scene) : *library),
+                      OptionsOnGridOf(grid, options))
+                      .occupancy.image;
     return truth;
   };
 }

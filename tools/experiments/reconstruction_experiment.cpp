@@ -63,7 +63,7 @@ std::string Simulate(const std::string& scene, const std::string& out, uint64_t 
   options.seed = seed;
   options.duration_s = duration_s;
   options.threads = threads;
-  const ConstructionLibrary library = config::LoadBundledConstructionLibrary();
+  const ConstructionLibrary library = config::LoadSceneConstructionLibrary(scene);
   const TriangleMesh mesh = LoadSceneMesh(scene, library);
   fs::remove_all(out);
   Progress progress("experiment: simulate " + out, 0);

@@ -90,7 +90,8 @@ SimulationSummary RunSimulationJob(const SimulationJobOptions& flags) {
   options.threads = flags.threads;
   options.seed = flags.seed;
 
-  ConstructionLibrary library = config::LoadConstructionLibraryOrBundled(flags.constructions);
+  ConstructionLibrary library =
+      config::LoadSceneConstructionLibrary(flags.scene, flags.constructions);
   const Json provenance = SimulateProvenance(
       flags, flags.constructions.empty() ? config::BundledConfig("constructions.yaml")
                                          : flags.constructions);

@@ -100,7 +100,7 @@ StressResult RunStressTest(const StressOptions& o) {
     throw InputError("stress: a model (" + o.model + ") needs a reconstructor to run it");
   }
   const auto start = std::chrono::steady_clock::now();
-  const ConstructionLibrary library = config::LoadBundledConstructionLibrary();
+  const ConstructionLibrary library = config::LoadSceneConstructionLibrary(o.scenario.scene_path);
   const TriangleMesh mesh = LoadSceneMesh(o.scenario.scene_path, library);
   const auto scene = EmbreeScene::Create(mesh);
   const config::ScoringTruth truth = ScenarioTruth(o.scenario.scene_path);

@@ -9,7 +9,11 @@ namespace millimap {
 
 std::vector<std::string> SaveGeneratedBuilding(const GeneratorOptions& options,
                                                const std::string& dir) {
-  const std::vector<FloorPlan> plans = GenerateBuilding(options);
+  return SaveBuildingFloors(GenerateBuilding(options), dir);
+}
+
+std::vector<std::string> SaveBuildingFloors(const std::vector<FloorPlan>& plans,
+                                            const std::string& dir) {
   CreateDirectories(dir);
   std::vector<std::string> paths;
   for (const FloorPlan& plan : plans) {

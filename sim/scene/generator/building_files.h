@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "sim/scene/generator/generator_options.h"
+#include "sim/scene/model/floor_plan.h"
 
 namespace millimap {
 
@@ -14,5 +15,9 @@ namespace millimap {
 // InputError when the options are not valid, IoError when a file cannot be written.
 std::vector<std::string> SaveGeneratedBuilding(const GeneratorOptions& options,
                                                const std::string& dir);
+
+// Saves `plans` the same way: dir/floor_<level>.yaml each, atomically, `dir` created.
+std::vector<std::string> SaveBuildingFloors(const std::vector<FloorPlan>& plans,
+                                            const std::string& dir);
 
 }  // namespace millimap

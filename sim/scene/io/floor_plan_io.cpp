@@ -218,7 +218,7 @@ FloorPlan ParseFloorPlan(const std::string& yaml_text, const std::string& name,
                          FloorPlanLines* lines) {
   const ConfigNode root = ConfigNode::FromString(yaml_text, name);
   root.RequireMap();
-  root.RejectUnknownKeys({"name", "level", "ceiling_height", "floor_construction",
+  root.RejectUnknownKeys({"name", "level", "ceiling_height", "constructions", "floor_construction",
                           "ceiling_construction", "walls", "openings", "objects"});
   FloorPlanLines local;
   FloorPlanLines* l = lines != nullptr ? lines : &local;
@@ -228,6 +228,7 @@ FloorPlan ParseFloorPlan(const std::string& yaml_text, const std::string& name,
   plan.name = root.Require<std::string>("name");
   plan.level = root.Get("level", plan.level);
   plan.ceiling_height = root.Get("ceiling_height", plan.ceiling_height);
+  plan.constructions = root.Get("constructions", plan.constructions);
   plan.floor_construction = root.Get("floor_construction", plan.floor_construction);
   plan.ceiling_construction = root.Get("ceiling_construction", plan.ceiling_construction);
   plan.walls =
@@ -293,6 +294,7 @@ std::string FloorPlanToYaml(const FloorPlan& plan) {
   s << "name: " << Str(plan.name) << "\n";
   s << "level: " << plan.level << "\n";
   s << "ceiling_height: " << Num(plan.ceiling_height) << "\n";
+  if (!plan.constructions.empty()) s << "constructions: " << Str(plan.constructions) << "\n";
   s << "floor_construction: " << Str(plan.floor_construction) << "\n";
   s << "ceiling_construction: " << Str(plan.ceiling_construction) << "\n";
   s << "walls:" << (plan.walls.empty() ? " []" : "") << "\n";

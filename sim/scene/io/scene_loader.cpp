@@ -1,5 +1,7 @@
 #include "sim/scene/io/scene_loader.h"
 
+#include <filesystem>
+
 #include "sim/core/config_node.h"
 #include "sim/core/ros_map_io.h"
 #include "sim/scene/io/floor_plan_io.h"
@@ -28,6 +30,14 @@ TriangleMesh LoadSceneMesh(const std::string& path, const ConstructionLibrary& l
     return ExtrudeFloorPlan(plan, library);
   }
   return ExtrudeFloorPlan(LoadValidFloorPlan(path, library), library);
+}
+
+std::string SceneConstructionsFile(const std::string& path) {
+  const ConfigNode root = ConfigNode::LoadFile(path);
+  if (!root.IsMap() || IsMeshScene(root) || !root.Has("constructions")) return "";
+  const std::filesystem::path own = root.Require<std::string>("constructions");
+  return own.is_absolute() ? own.string()
+                           : (std::filesystem::path(path).parent_path() / own).string();
 }
 
 }  // namespace millimap

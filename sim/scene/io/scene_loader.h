@@ -18,4 +18,8 @@ namespace millimap {
 // `library` lacks.
 TriangleMesh LoadSceneMesh(const std::string& path, const ConstructionLibrary& library);
 
+// The construction library a floor plan names for itself (its `constructions` key), resolved
+// against the plan's folder; empty for a plan without one, a mesh scene or a ROS map.
+std::string SceneConstructionsFile(const std::string& path);
+
 }  // namespace millimap

@@ -84,6 +84,15 @@ const Construction& ConstructionLibrary::Require(const std::string& name,
   ThrowInputError(where, "unknown construction '" + name + "' (known: " + known + ")");
 }
 
+void ConstructionLibrary::SetSpread(const std::string& name, ConstructionSpread spread) {
+  spreads_[name] = std::move(spread);
+}
+
+const ConstructionSpread* ConstructionLibrary::FindSpread(const std::string& name) const {
+  const auto it = spreads_.find(name);
+  return it == spreads_.end() ? nullptr : &it->second;
+}
+
 std::vector<std::string> ConstructionLibrary::Names() const {
   std::vector<std::string> names;
   for (const auto& [n, c] : by_name_) names.push_back(n);

@@ -9,6 +9,7 @@
 
 #include "sim/core/field_table.h"
 #include "sim/core/semantic_class.h"
+#include "sim/scene/model/construction_spread.h"
 
 namespace millimap {
 
@@ -47,11 +48,16 @@ struct Construction {
 // roughness_rms_mm (mm, the member is in m) are read by the config layer.
 const FieldTable<Construction>& ConstructionFields();
 
-// Constructions by name.
+// Constructions by name, with the spread each may be drawn from and the band their materials
+// were checked over.
 class ConstructionLibrary {
  public:
   // Adds or replaces the construction of that name.
   void Add(Construction construction);
+  // Sets the spread of the construction `name` (construction_spread.h).
+  void SetSpread(const std::string& name, ConstructionSpread spread);
+  // Its spread, or nullptr when it has none.
+  const ConstructionSpread* FindSpread(const std::string& name) const;
   // The construction named `name`, or nullptr.
   const Construction* Find(const std::string& name) const;
   // The construction named `name`; throws InputError "<where>: unknown construction 'x'
@@ -60,8 +66,12 @@ class ConstructionLibrary {
   std::vector<std::string> Names() const;
   size_t size() const { return by_name_.size(); }
 
+  // [min, max] GHz over which every layer's material is defined (0, 0: not checked).
+  double band_min_ghz = 0, band_max_ghz = 0;
+
  private:
   std::map<std::string, Construction> by_name_;
+  std::map<std::string, ConstructionSpread> spreads_;
 };
 
 }  // namespace millimap

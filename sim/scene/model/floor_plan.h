@@ -57,6 +57,11 @@ struct FloorPlan {
   std::string name;          // e.g. "office_s7_floor_2"
   int level = 0;             // floor number within the building
   double ceiling_height = 2.7;  // m; the floor and the ceiling slabs span the walls' bounds
+  // A construction library file (tools/config/construction_config.h) that this plan's elements
+  // come from, relative to the plan's folder; empty: the command's (--constructions, else the
+  // bundled configs/constructions.yaml). A building generated with drawn constructions names
+  // its own (building_constructions.h).
+  std::string constructions;
   std::string floor_construction = "concrete_slab";
   std::string ceiling_construction = "concrete_slab";
   std::vector<Wall> walls;
