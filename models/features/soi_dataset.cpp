@@ -7,6 +7,7 @@
 #include "models/features/soi.h"
 #include "sim/core/error.h"
 #include "sim/recording/recording_reader.h"
+#include "sim/recording/survey_stops.h"
 
 namespace millimap {
 
@@ -67,6 +68,8 @@ void AddRunSois(const std::string& run_dir, SoiDataset* dataset, IncompleteRuns 
   const int end = static_cast<int>(std::ceil(o.search_max_m / dataset->bin_m)) + 1;
   const int run = static_cast<int>(dataset->runs.size());
   dataset->runs.push_back(run_dir);
+  const std::vector<SurveyStopRecord> stops = ReadSurveyStops(run_dir);
+  size_t stop = 0;  // profiles come in time order, and so do the stops
   double last_time = -1e300;
   SemanticClass last_label = SemanticClass::kOther;
   for (size_t i = 0; i < reader.num_profiles(); ++i) {
@@ -92,6 +95,10 @@ void AddRunSois(const std::string& run_dir, SoiDataset* dataset, IncompleteRuns 
     sample.peak_bin =
         start + static_cast<int>(std::max_element(sample.soi.begin(), sample.soi.end()) -
                                  sample.soi.begin());
+    while (stop < stops.size() && stops[stop].dwell_end_s < profile.time - 1e-9) ++stop;
+    if (stop < stops.size() && stops[stop].dwell_start_s <= profile.time + 1e-9) {
+      sample.kind = stops[stop].construction;
+    }
     dataset->samples.push_back(std::move(sample));
   }
 }

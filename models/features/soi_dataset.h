@@ -2,6 +2,9 @@
 // The surface classifier's samples: the SOI (soi.h) of every labelled range profile of one or
 // more Recordings, simulated or imported, with the stop each profile belongs to.
 //
+// Kinds: a simulated survey says which construction each stop faced (survey_stops.csv), so
+// out-of-set samples can be split by kind (a table's, a fridge's).
+//
 // Stops: a survey records a burst of profiles at 10 Hz in front of each surface (milliMap,
 // Lu et al. 2020, section 5); profiles closer in time than `group_gap_s` and of the same label
 // are one stop. A stop's profiles are near-duplicates, so cross-validation splits by stop
@@ -39,6 +42,9 @@ struct SoiSample {
   double time = 0;     // s
   int start_bin = 0;   // the SOI's first bin
   int peak_bin = 0;    // the profile's largest bin inside the SOI
+  // The construction the stop faced (the run's survey_stops.csv, sim/recording/survey_stops.h):
+  // an out-of-set sample's kind. Empty where the run does not say (imported runs).
+  std::string kind;
 };
 
 struct SoiDataset {

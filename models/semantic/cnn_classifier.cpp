@@ -80,7 +80,8 @@ struct CnnClassifier::Net {
 };
 
 CnnClassifier::CnnClassifier(const Json& hyperparameters)
-    : hyperparameters_({{"epochs", 40}, {"lr", 3e-3}, {"batch", 64}, {"kernel", 3}}),
+    : hyperparameters_(
+          {{"epochs", 40}, {"lr", 3e-3}, {"batch", 64}, {"kernel", 3}, {"outlier_weight", 0.5}}),
       net_(std::make_unique<Net>()) {
   for (const auto& [key, value] : hyperparameters.items()) {
     if (!hyperparameters_.contains(key)) {
@@ -100,6 +101,7 @@ void CnnClassifier::Train(const FeatureMatrix& x, const std::vector<int>& labels
   const int epochs = hyperparameters_["epochs"].get<int>();
   const int batch = std::max(1, hyperparameters_["batch"].get<int>());
   const double lr = hyperparameters_["lr"].get<double>();
+  const double outlier_weight = hyperparameters_["outlier_weight"].get<double>();
   OneThread([&] {
     torch::manual_seed(seed);
     net_->width = x.cols;
@@ -109,12 +111,18 @@ void CnnClassifier::Train(const FeatureMatrix& x, const std::vector<int>& labels
     const torch::Tensor inputs = Inputs(x).clone();
     const torch::Tensor targets =
         torch::tensor(std::vector<int64_t>(labels.begin(), labels.end()), torch::kInt64);
-    // Inverse class frequency: N / (K n_c).
+    const torch::Tensor outlier = targets == kOutlierLabel;
+    // Inverse class frequency over the known samples: N / (K n_c).
     std::vector<float> counts(static_cast<size_t>(num_classes), 0.0f);
-    for (int label : labels) counts[label] += 1;
+    float known = 0;
+    for (int label : labels) {
+      if (label == kOutlierLabel) continue;
+      counts[static_cast<size_t>(label)] += 1;
+      known += 1;
+    }
     std::vector<float> weights(counts.size());
     for (size_t c = 0; c < counts.size(); ++c) {
-      weights[c] = counts[c] > 0 ? x.rows / (num_classes * counts[c]) : 0.0f;
+      weights[c] = counts[c] > 0 ? known / (num_classes * counts[c]) : 0.0f;
     }
     const torch::Tensor class_weights = torch::tensor(weights);
     torch::optim::Adam optimiser(net_->module->parameters(), torch::optim::AdamOptions(lr));
@@ -130,9 +138,23 @@ void CnnClassifier::Train(const FeatureMatrix& x, const std::vector<int>& labels
         const torch::Tensor index = torch::tensor(
             std::vector<int64_t>(order.begin() + begin, order.begin() + end), torch::kInt64);
         optimiser.zero_grad();
-        const torch::Tensor loss = torch::nn::functional::cross_entropy(
-            net_->module->forward(inputs.index_select(0, index)), targets.index_select(0, index),
-            torch::nn::functional::CrossEntropyFuncOptions().weight(class_weights));
+        const torch::Tensor logits = net_->module->forward(inputs.index_select(0, index));
+        const torch::Tensor batch_targets = targets.index_select(0, index);
+        const torch::Tensor batch_outlier = outlier.index_select(0, index);
+        const torch::Tensor in_set = batch_outlier.logical_not().nonzero().flatten();
+        const torch::Tensor out_set = batch_outlier.nonzero().flatten();
+        torch::Tensor loss = torch::zeros({});
+        if (in_set.numel() > 0) {
+          loss = loss + torch::nn::functional::cross_entropy(
+                            logits.index_select(0, in_set), batch_targets.index_select(0, in_set),
+                            torch::nn::functional::CrossEntropyFuncOptions().weight(class_weights));
+        }
+        if (out_set.numel() > 0 && outlier_weight > 0) {
+          // Cross-entropy from the uniform distribution: -mean_c log softmax_c.
+          loss =
+              loss - outlier_weight * torch::log_softmax(logits.index_select(0, out_set), 1).mean();
+        }
+        if (!loss.requires_grad()) continue;
         loss.backward();
         optimiser.step();
       }

@@ -6,12 +6,14 @@
 // dense layer sees 32 W values (hyperparameter `kernel`, odd, padding (kernel - 1) / 2).
 //
 // Training: Adam, cross-entropy weighted by inverse class frequency (walls dominate survey
-// sets), mini-batches of `batch` drawn from a permutation seeded per epoch, `epochs` passes,
-// learning rate `lr`; torch::manual_seed(seed) for the initial weights and one intra-op thread,
-// so a seed gives the same weights whatever the machine's thread count.
-// Inference: the trained weights run through cnn_inference.h's plain forward pass (one SOI in
-// a few microseconds); PredictLibtorch runs the same through libtorch, for tests.
-// Torch-free header.
+// sets), plus, on outlier-exposure samples (kOutlierLabel), `outlier_weight` times the
+// cross-entropy from the uniform distribution to the softmax (Hendrycks et al., ICLR 2019, eq. 1
+// with their lambda = 0.5), which teaches low confidence off the known classes; mini-batches of
+// `batch` drawn from a permutation seeded per epoch, `epochs` passes, learning rate `lr`;
+// torch::manual_seed(seed) for the initial weights and one intra-op thread, so a seed gives the
+// same weights whatever the machine's thread count. Inference: the trained weights run through
+// cnn_inference.h's plain forward pass (one SOI in a few microseconds); PredictLibtorch runs the
+// same through libtorch, for tests. Torch-free header.
 
 #include <memory>
 #include <string>
@@ -23,11 +25,12 @@ namespace millimap::models {
 
 class CnnClassifier : public SurfaceClassifier {
  public:
-  // Hyperparameters {epochs, lr, batch, kernel}; InputError naming an unknown key.
+  // Hyperparameters {epochs, lr, batch, kernel, outlier_weight}; InputError naming an unknown key.
   explicit CnnClassifier(const Json& hyperparameters);
   ~CnnClassifier() override;
 
   ClassifierKind kind() const override { return ClassifierKind::kCnn; }
+  bool uses_outliers() const override { return true; }
   void Train(const FeatureMatrix& x, const std::vector<int>& labels, int num_classes,
              uint64_t seed) override;
   std::vector<float> Predict(const FeatureMatrix& x) const override;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "mapping/recording_mapper.h"
+#include "models/semantic/stop_probabilities.h"
 #include "sim/core/class_colour.h"
 #include "sim/core/legend_strip.h"
 #include "sim/core/number_text.h"
@@ -31,26 +32,20 @@ std::string SemanticSurface::ClassName() const {
 
 std::vector<SemanticSurface> ClassifyStops(const SurfaceModel& model, const SoiDataset& data) {
   const size_t k = KnownSurfaceClasses().size();
-  const std::vector<float> p = model.Probabilities(SoiFeatures(data));
-  std::map<int, std::vector<size_t>> rows_of_stop;
-  for (size_t i = 0; i < data.samples.size(); ++i) rows_of_stop[data.samples[i].group].push_back(i);
   std::vector<SemanticSurface> out;
-  for (const auto& [stop, rows] : rows_of_stop) {
+  for (const StopProbabilities& stop :
+       CombineStops(data, model.Probabilities(SoiFeatures(data)), k)) {
     SemanticSurface s;
-    s.stop = stop;
-    s.profiles = static_cast<int>(rows.size());
-    s.t_begin = data.samples[rows.front()].time;
-    s.t_end = data.samples[rows.back()].time;
-    s.truth = data.samples[rows.front()].label;
-    std::vector<double> mean(k, 0.0);
-    for (size_t r : rows) {
-      for (size_t c = 0; c < k; ++c) mean[c] += p[r * k + c] / rows.size();
-      s.range_m += data.samples[r].peak_bin * data.bin_m / rows.size();
-    }
-    const size_t best = std::max_element(mean.begin(), mean.end()) - mean.begin();
-    s.confidence = mean[best];
+    s.stop = stop.stop;
+    s.profiles = static_cast<int>(stop.rows.size());
+    s.t_begin = data.samples[stop.rows.front()].time;
+    s.t_end = data.samples[stop.rows.back()].time;
+    s.truth = data.samples[stop.rows.front()].label;
+    for (size_t r : stop.rows)
+      s.range_m += data.samples[r].peak_bin * data.bin_m / stop.rows.size();
+    s.confidence = stop.confidence;
     s.label =
-        s.confidence < model.info().unknown_threshold ? kUnknownLabel : static_cast<int>(best);
+        s.confidence < model.info().unknown_threshold ? kUnknownLabel : static_cast<int>(stop.best);
     out.push_back(s);
   }
   return out;

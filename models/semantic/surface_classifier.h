@@ -16,6 +16,9 @@ namespace millimap::models {
 
 enum class ClassifierKind { kCnn, kRsa, kKnn, kSvm, kRf, kMlp };
 
+// The training label of an outlier-exposure sample (SurfaceClassifier::Train).
+constexpr int kOutlierLabel = -2;
+
 // "cnn", "rsa", "knn", "svm", "rf", "mlp".
 const char* ToString(ClassifierKind kind);
 // False for any other name.
@@ -38,8 +41,12 @@ class SurfaceClassifier {
   // Whether Train and Predict want standardised features (zero mean, unit variance per bin);
   // RSA reads the raw peak in dB.
   virtual bool standardised() const { return true; }
-  // Trains on labels 0 .. num_classes - 1 (each present at least once). Deterministic for a
-  // seed, whatever the thread count.
+  // Whether Train learns from outliers (kOutlierLabel rows); the others never see them.
+  virtual bool uses_outliers() const { return false; }
+  // Trains on labels 0 .. num_classes - 1 (each present at least once). A label of
+  // kOutlierLabel marks an out-of-set sample for outlier exposure (Hendrycks et al., ICLR 2019):
+  // only classifiers whose uses_outliers() is true receive them. Deterministic for a seed,
+  // whatever the thread count.
   virtual void Train(const FeatureMatrix& x, const std::vector<int>& labels, int num_classes,
                      uint64_t seed) = 0;
   // Class probabilities, rows x num_classes row-major. Where the method has no probability

@@ -13,6 +13,7 @@ struct KnownRows {
   std::vector<size_t> index;  // into data.samples
   std::vector<int> label;     // KnownClassIndex
   std::vector<int> group;
+  std::vector<size_t> outliers;  // out-of-set samples, into data.samples
 };
 
 KnownRows SelectKnown(const SoiDataset& data, size_t* out_of_set) {
@@ -22,6 +23,7 @@ KnownRows SelectKnown(const SoiDataset& data, size_t* out_of_set) {
     const int label = KnownClassIndex(data.samples[i].label);
     if (label < 0) {
       ++*out_of_set;
+      rows.outliers.push_back(i);
       continue;
     }
     rows.index.push_back(i);
@@ -31,10 +33,11 @@ KnownRows SelectKnown(const SoiDataset& data, size_t* out_of_set) {
   return rows;
 }
 
-// A model of `kind` trained on `rows` of `data`.
+// A model of `kind` trained on `rows` of `data`, and on its `outliers` where the classifier
+// learns from them (outlier exposure). The standardiser sees the known rows only.
 SurfaceModel Fit(const SoiDataset& data, const std::vector<size_t>& rows,
-                 const std::vector<int>& labels, ClassifierKind kind, const Json& hyper,
-                 uint64_t seed, double threshold) {
+                 const std::vector<int>& labels, const std::vector<size_t>& outliers,
+                 ClassifierKind kind, const Json& hyper, uint64_t seed, double threshold) {
   SurfaceModelInfo info;
   info.kind = kind;
   info.soi = data.options;
@@ -43,11 +46,16 @@ SurfaceModel Fit(const SoiDataset& data, const std::vector<size_t>& rows,
   info.unknown_threshold = threshold;
   auto classifier = MakeClassifier(kind, hyper);
   FeatureMatrix x = SoiFeatures(data, rows);
-  if (classifier->standardised()) {
-    FitStandardiser(x, &info.mean, &info.stddev);
-    x = ApplyStandardiser(x, info.mean, info.stddev);
+  if (classifier->standardised()) FitStandardiser(x, &info.mean, &info.stddev);
+  std::vector<int> all_labels = labels;
+  if (classifier->uses_outliers() && !outliers.empty()) {
+    const FeatureMatrix o = SoiFeatures(data, outliers);
+    x.values.insert(x.values.end(), o.values.begin(), o.values.end());
+    x.rows += o.rows;
+    all_labels.insert(all_labels.end(), outliers.size(), kOutlierLabel);
   }
-  classifier->Train(x, labels, static_cast<int>(KnownSurfaceClasses().size()), seed);
+  if (classifier->standardised()) x = ApplyStandardiser(x, info.mean, info.stddev);
+  classifier->Train(x, all_labels, static_cast<int>(KnownSurfaceClasses().size()), seed);
   return SurfaceModel(std::move(info), std::move(classifier));
 }
 
@@ -96,6 +104,8 @@ SurfaceTrainingResult TrainSurfaceModel(const SoiDataset& data,
       options.grid.empty() ? HyperparameterGrid(options.kind, options.quick) : options.grid;
   const std::vector<int> fold = GroupedFolds(rows.group, rows.label, options.folds, options.seed);
   const size_t k = KnownSurfaceClasses().size();
+  const std::vector<size_t> outliers =
+      options.outlier_exposure ? rows.outliers : std::vector<size_t>{};
 
   std::vector<CandidateScore> scores;
   std::vector<std::vector<float>> oof_probabilities;
@@ -115,7 +125,7 @@ SurfaceTrainingResult TrainSurfaceModel(const SoiDataset& data,
         }
       }
       const SurfaceModel model =
-          Fit(data, train, train_labels, options.kind, grid[c],
+          Fit(data, train, train_labels, outliers, options.kind, grid[c],
               options.seed + 1000 * c + static_cast<uint64_t>(f), options.unknown_threshold);
       const std::vector<float> p = model.Probabilities(SoiFeatures(data, held));
       for (size_t r = 0; r < held_rows.size(); ++r) {
@@ -143,7 +153,7 @@ SurfaceTrainingResult TrainSurfaceModel(const SoiDataset& data,
   }
 
   SurfaceModel model =
-      Fit(data, rows.index, rows.label, options.kind, grid[static_cast<size_t>(chosen)],
+      Fit(data, rows.index, rows.label, outliers, options.kind, grid[static_cast<size_t>(chosen)],
           options.seed, options.unknown_threshold);
   const std::vector<float>& oof = oof_probabilities[static_cast<size_t>(chosen)];
   std::vector<int> predicted(rows.index.size());
@@ -173,6 +183,7 @@ SurfaceTrainingResult TrainSurfaceModel(const SoiDataset& data,
   result.model.info().training = {{"runs", data.runs},
                                   {"seed", options.seed},
                                   {"folds", options.folds},
+                                  {"outlier_exposure", outliers.size()},
                                   {"samples", counts},
                                   {"stops", data.num_groups},
                                   {"candidates", candidates},
@@ -185,11 +196,12 @@ SurfaceTrainingResult TrainSurfaceModel(const SoiDataset& data,
 
 SurfaceModel TrainFixedSurfaceModel(const SoiDataset& data, ClassifierKind kind,
                                     const Json& hyperparameters, uint64_t seed,
-                                    double unknown_threshold) {
+                                    double unknown_threshold, bool outlier_exposure) {
   size_t out_of_set = 0;
   const KnownRows rows = SelectKnown(data, &out_of_set);
   RequireClasses(rows, 1);
-  return Fit(data, rows.index, rows.label, kind, hyperparameters, seed, unknown_threshold);
+  return Fit(data, rows.index, rows.label, outlier_exposure ? rows.outliers : std::vector<size_t>{},
+             kind, hyperparameters, seed, unknown_threshold);
 }
 
 }  // namespace millimap::models

@@ -2,8 +2,12 @@
 // Training a surface classifier: model selection by K-fold cross-validation grouped by stop
 // (models/features/grouped_folds.h), then the chosen candidate retrained on every sample.
 //
-//  1. Samples: the dataset's SOIs of the known classes (wall, door, glass, lift); "other"
-//     (out-of-set objects) is never trained on. Each known class needs at least `folds` stops.
+//  1. Samples: the dataset's SOIs of the known classes (wall, door, glass, lift). "Other"
+//     (out-of-set objects) is not trained on, unless `outlier_exposure` is set: then every
+//     out-of-set sample of the dataset joins each fold's training set and the final model's as
+//     an outlier (kOutlierLabel; Hendrycks et al., ICLR 2019), for the classifiers that learn
+//     from them (the CNN). Choose which kinds are in the dataset (FilterSamples) to keep others
+//     for the test. Each known class needs at least `folds` stops.
 //  2. Standardisation per SOI bin from the training rows of each fold (and of all rows for the
 //     final model), so no validation statistic leaks into training.
 //  3. Every candidate of the grid is trained on K-1 folds and predicts the held-out one; its
@@ -30,6 +34,7 @@ struct SurfaceTrainingOptions {
   uint64_t seed = 1;
   bool quick = false;               // the quick hyperparameter grid (surface_classifier.h)
   double unknown_threshold = 0.92;  // milliMap's
+  bool outlier_exposure = false;    // train on the dataset's out-of-set samples as outliers
   std::vector<Json> grid;           // candidates; empty: HyperparameterGrid(kind, quick)
 
   bool IsValid(std::string* error) const;
@@ -59,6 +64,6 @@ SurfaceTrainingResult TrainSurfaceModel(const SoiDataset& data,
 // selection (the SOI-width sweep of `experiment semantic`).
 SurfaceModel TrainFixedSurfaceModel(const SoiDataset& data, ClassifierKind kind,
                                     const Json& hyperparameters, uint64_t seed,
-                                    double unknown_threshold);
+                                    double unknown_threshold, bool outlier_exposure = false);
 
 }  // namespace millimap::models

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <vector>
 
+#include "sim/core/atomic_file.h"
 #include "sim/core/error.h"
 #include "sim/core/log.h"
 #include "sim/core/parallel_for.h"
@@ -11,6 +12,7 @@
 #include "sim/radar/synthesis/survey_profiles.h"
 #include "sim/recording/range_profile_unit.h"
 #include "sim/recording/recording_writer.h"
+#include "sim/recording/survey_stops.h"
 #include "sim/scene/truth/ground_truth.h"
 #include "sim/simulation/simulation_internal.h"
 #include "sim/trajectory/survey_targets.h"
@@ -87,6 +89,12 @@ SimulationSummary RunSurveySimulation(const EmbreeScene& scene, const Constructi
   header.profiles.unit = kRangeProfileUnit;
   header.profiles.bin_size_m = simulator.range_bin_m();
   RecordingWriter writer(out_dir, header, {}, options.start);
+  std::vector<SurveyStopRecord> stops;
+  for (const SurveyStop& stop : run.stops) {
+    stops.push_back(
+        {stop.label, targets.targets[stop.target].construction, stop.dwell_start, stop.dwell_end});
+  }
+  WriteFileAtomic(out_dir + "/" + kSurveyStopsFile, FormatSurveyStops(stops));
   AddTrajectoryPoses(run.trajectory, odom, config.pose_rate_hz, &writer);
   writer.Checkpoint();
 

@@ -26,6 +26,7 @@ struct SurveyTarget {
   Eigen::Vector3d point{0, 0, 0};   // a point on the surface, world frame, m
   Eigen::Vector3d normal{1, 0, 0};  // surface normal pointing into the free space the robot is in
   SemanticClass label = SemanticClass::kOther;
+  std::string construction;  // of the surface (TriangleMesh::construction_names)
 };
 
 struct SurveyOptions {

@@ -28,6 +28,7 @@ constexpr uint64_t kCapStream = 0x5a7e0000;     // + class value
 struct Face {
   uint32_t element = 0;
   SemanticClass label = SemanticClass::kOther;
+  std::string construction;
   Eigen::Vector2d normal{1, 0};
   double offset = 0;
   std::vector<std::pair<double, double>> cuts;
@@ -83,7 +84,12 @@ std::vector<Face> CollectFaces(const TriangleMesh& mesh, const SurveyTargetOptio
     }
     if (face == nullptr) {
       faces_of_element[tag.element].push_back(faces.size());
-      faces.push_back({tag.element, tag.semantic_class, normal, offset, {}});
+      faces.push_back({tag.element,
+                       tag.semantic_class,
+                       mesh.construction_names[tag.construction],
+                       normal,
+                       offset,
+                       {}});
       face = &faces.back();
     }
     const double s0 = face->tangent().dot(p), s1 = face->tangent().dot(q);
@@ -112,7 +118,10 @@ void AddCandidates(const Face& face, const SurveyTargetOptions& options, double 
     for (int k = 0; k < n; ++k) {
       const double s = s0 + (k + 0.5) * width / n;
       const Eigen::Vector2d p = face.offset * face.normal + s * face.tangent();
-      out->push_back({{p.x(), p.y(), h}, {face.normal.x(), face.normal.y(), 0}, face.label});
+      out->push_back({{p.x(), p.y(), h},
+                      {face.normal.x(), face.normal.y(), 0},
+                      face.label,
+                      face.construction});
       elements->push_back(face.element);
     }
   }

@@ -7,9 +7,12 @@
 #include <set>
 #include <string>
 
+#include "models/features/soi_dataset.h"
 #include "sim/recording/recording_reader.h"
+#include "sim/recording/survey_stops.h"
 #include "tests/e2e/cli_runner.h"
 #include "tests/support/test_folder.h"
+#include "tools/config/construction_config.h"
 
 namespace millimap {
 namespace {
@@ -42,6 +45,19 @@ TEST(SurveyCli, RecordsLabelledProfilesAndTheRadarToolsRefuseClearly) {
   for (size_t i = 0; i < reader.num_profiles(); ++i) labels.insert(reader.ReadProfile(i).label);
   EXPECT_EQ(labels, (std::set<SemanticClass>{SemanticClass::kWall, SemanticClass::kDoor,
                                              SemanticClass::kLift}));
+  // Beside it, the stops and the constructions they faced, which the SOI dataset reads.
+  const std::vector<SurveyStopRecord> stops = ReadSurveyStops(run);
+  ASSERT_EQ(stops.size(), 3u);
+  const ConstructionLibrary library = config::LoadBundledConstructionLibrary();
+  for (const SurveyStopRecord& stop : stops) {
+    ASSERT_NE(library.Find(stop.construction), nullptr) << stop.construction;
+    EXPECT_EQ(library.Find(stop.construction)->semantic_class, stop.label) << stop.construction;
+  }
+  const SoiDataset sois = LoadSoiDataset({run}, SoiOptions{});
+  ASSERT_EQ(sois.samples.size(), 9u);
+  for (const SoiSample& sample : sois.samples) {
+    EXPECT_EQ(library.Find(sample.kind)->semantic_class, sample.label) << sample.kind;
+  }
 
   r = RunMillimap("-q radar stats --no-truth --run " + run);
   EXPECT_EQ(r.exit_code, 2) << r.output;

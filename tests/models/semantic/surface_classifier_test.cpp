@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "models/semantic/rsa_classifier.h"
+#include "models/semantic/stop_probabilities.h"
 #include "models/semantic/surface_evaluation.h"
 #include "models/semantic/surface_training.h"
 #include "sim/core/error.h"
@@ -129,6 +130,69 @@ TEST(SurfaceClassifier, AnEmptyClassOrTooFewStopsIsBadInput) {
 TEST(SurfaceClassifier, UnknownHyperparameterIsBadInput) {
   EXPECT_THROW(MakeClassifier(ClassifierKind::kKnn, {{"neighbours", 3}}), InputError);
   EXPECT_THROW(MakeClassifier(ClassifierKind::kCnn, {{"kernel", 4}}), InputError);
+}
+
+}  // namespace
+}  // namespace millimap::models
+
+namespace millimap::models {
+namespace {
+
+TEST(SurfaceStops, AStopIsTheMeanOfItsProfilesProbabilities) {
+  SoiDataset data;
+  for (int group : {0, 0, 1, 0}) {
+    SoiSample s;
+    s.group = group;
+    data.samples.push_back(s);
+  }
+  const std::vector<float> p = {0.9f, 0.1f, 0.0f, 0.0f,   // stop 0
+                                0.5f, 0.5f, 0.0f, 0.0f,   // stop 0
+                                0.0f, 0.0f, 0.2f, 0.8f,   // stop 1
+                                0.1f, 0.9f, 0.0f, 0.0f};  // stop 0
+  const std::vector<StopProbabilities> stops = CombineStops(data, p, 4);
+  ASSERT_EQ(stops.size(), 2u);
+  EXPECT_EQ(stops[0].rows, (std::vector<size_t>{0, 1, 3}));
+  EXPECT_NEAR(stops[0].mean[0], 0.5, 1e-6);
+  EXPECT_NEAR(stops[0].mean[1], 0.5, 1e-6);
+  EXPECT_EQ(stops[0].best, 0u);  // the first of a tie
+  EXPECT_NEAR(stops[0].confidence, 0.5, 1e-6);
+  EXPECT_EQ(stops[1].best, 3u);
+  EXPECT_NEAR(stops[1].confidence, 0.8, 1e-6);
+}
+
+TEST(SurfaceStops, EvaluationReportsStopsBesideSamples) {
+  const SoiDataset train = testing::SyntheticSois(6, 10, 6, 0.5);
+  const SoiDataset test = testing::SyntheticSois(3, 10, 7, 0.5, true);
+  const SurfaceModel model =
+      TrainFixedSurfaceModel(train, ClassifierKind::kKnn, {{"k", 5}}, 1, 0.92);
+  const SurfaceEvaluation e = EvaluateSurfaceModel(model, test);
+  EXPECT_EQ(e.stops.closed_set.samples, 12);  // 3 known stops of each of 4 classes
+  EXPECT_EQ(e.stops.out_of_set, 3);
+  EXPECT_GE(e.stops.closed_set.accuracy, e.closed_set.accuracy - 1e-9);  // votes help
+  EXPECT_GE(e.stops.auroc, 0.0);
+  EXPECT_LE(e.stops.auroc, 1.0);
+  const Json j = e.ToJson();
+  EXPECT_EQ(j["stops"]["out_of_set"], 3);
+  EXPECT_TRUE(j["stops"].contains("detection_at_5pct_rejected"));
+}
+
+TEST(SurfaceStops, OutlierExposureTeachesTheCnnToDoubtOutOfSetSamples) {
+  // Trained with outliers of the "other" shape (a flat slope), the CNN's confidence on new
+  // stops of that shape falls under the threshold; without them, it calls them something.
+  const SoiDataset train = testing::SyntheticSois(8, 10, 11, 1.0, true);
+  const SoiDataset test = testing::SyntheticSois(4, 10, 12, 1.0, true);
+  const Json hyper = {{"epochs", 30}};
+  const SurfaceModel plain =
+      TrainFixedSurfaceModel(train, ClassifierKind::kCnn, hyper, 3, 0.92, false);
+  const SurfaceModel exposed =
+      TrainFixedSurfaceModel(train, ClassifierKind::kCnn, hyper, 3, 0.92, true);
+  const SurfaceEvaluation a = EvaluateSurfaceModel(plain, test);
+  const SurfaceEvaluation b = EvaluateSurfaceModel(exposed, test);
+  EXPECT_EQ(b.stops.out_of_set, 4);
+  EXPECT_GT(b.stops.detection_rate, a.stops.detection_rate);
+  EXPECT_GE(b.stops.detection_rate, 0.75);
+  EXPECT_GT(b.auroc, a.auroc);
+  EXPECT_GT(b.closed_set.accuracy, 0.9);  // the known classes are still told apart
 }
 
 }  // namespace

@@ -15,9 +15,9 @@ namespace {
 // Targets in the office map: the left wall of room 0 (normal +x), the glass-labelled top wall
 // of room 1 (normal -y), and the corridor's bottom wall (normal +y).
 std::vector<SurveyTarget> Targets() {
-  return {{{0.5, 5.0, 1.0}, {1, 0, 0}, SemanticClass::kWall},
-          {{6.75, 8.5, 1.0}, {0, -1, 0}, SemanticClass::kGlass},
-          {{10.0, 0.5, 1.0}, {0, 1, 0}, SemanticClass::kDoor}};
+  return {{{0.5, 5.0, 1.0}, {1, 0, 0}, SemanticClass::kWall, ""},
+          {{6.75, 8.5, 1.0}, {0, -1, 0}, SemanticClass::kGlass, ""},
+          {{10.0, 0.5, 1.0}, {0, 1, 0}, SemanticClass::kDoor, ""}};
 }
 
 TEST(SurveyRouteTest, StopsFacingEachTargetAtTheStandoff) {
@@ -66,7 +66,7 @@ TEST(SurveyRouteTest, JitterIsSeededAndRealistic) {
 TEST(SurveyRouteTest, UnreachableTargetIsAnInputErrorNamingIt) {
   const auto office = testing_util::MakeOfficeMap();
   std::vector<SurveyTarget> targets = Targets();
-  targets.push_back({{4.5, 5.0, 1.0}, {1, 0, 0}, SemanticClass::kWall});  // inside a wall
+  targets.push_back({{4.5, 5.0, 1.0}, {1, 0, 0}, SemanticClass::kWall, ""});  // inside a wall
   targets.back().point = {-3, 5, 1};                                      // outside the map
   try {
     PlanSurvey(office.map, Pose2D{6, 1.5, 0}, targets, SurveyOptions{}, 1);
