@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 #include <sstream>
 
 #include "models/features/soi.h"
@@ -101,6 +102,26 @@ void AddRunSois(const std::string& run_dir, SoiDataset* dataset, IncompleteRuns 
     }
     dataset->samples.push_back(std::move(sample));
   }
+}
+
+SoiDataset KeepOutOfSetKinds(const SoiDataset& data, const std::vector<std::string>& kinds) {
+  SoiDataset kept = data;
+  kept.samples.clear();
+  for (const SoiSample& s : data.samples) {
+    if (s.label != SemanticClass::kOther ||
+        std::find(kinds.begin(), kinds.end(), s.kind) != kinds.end()) {
+      kept.samples.push_back(s);
+    }
+  }
+  return kept;
+}
+
+std::vector<std::string> OutOfSetKindsIn(const SoiDataset& data) {
+  std::set<std::string> kinds;
+  for (const SoiSample& s : data.samples) {
+    if (s.label == SemanticClass::kOther) kinds.insert(s.kind);
+  }
+  return {kinds.begin(), kinds.end()};
 }
 
 SoiDataset LoadSoiDataset(const std::vector<std::string>& runs, const SoiOptions& options,

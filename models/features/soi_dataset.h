@@ -68,6 +68,13 @@ struct SoiDataset {
 void AddRunSois(const std::string& run_dir, SoiDataset* dataset,
                 IncompleteRuns incomplete = IncompleteRuns::kRefuse);
 
+// `data` with all its known samples (wall, door, glass, lift) and those out-of-set samples whose
+// kind is one of `kinds`; stop numbers are kept.
+SoiDataset KeepOutOfSetKinds(const SoiDataset& data, const std::vector<std::string>& kinds);
+
+// The kinds of `data`'s out-of-set samples, sorted, each once.
+std::vector<std::string> OutOfSetKindsIn(const SoiDataset& data);
+
 // A dataset of `runs` (at least one). Same errors; InputError on invalid options.
 SoiDataset LoadSoiDataset(const std::vector<std::string>& runs, const SoiOptions& options,
                           IncompleteRuns incomplete = IncompleteRuns::kRefuse);

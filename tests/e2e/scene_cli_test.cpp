@@ -67,6 +67,26 @@ TEST_F(SceneCli, GenerateIsDeterministicAndValid) {
   EXPECT_FALSE(plan.walls.empty());
 }
 
+TEST_F(SceneCli, GenerateWithDrawnConstructionsWritesALibraryTheFloorsName) {
+  ASSERT_EQ(RunMillimap("-q scene generate --style office --floors 2 --seed 3 "
+                        "--draw-constructions 2 --out " +
+                        Path("d"))
+                .exit_code,
+            0);
+  const std::string yaml = ReadBytes(dir_ / "d" / "floor_1.yaml");
+  EXPECT_NE(yaml.find("constructions: constructions.yaml\n"), std::string::npos);
+  EXPECT_NE(yaml.find("stud_wall_d"), std::string::npos);
+  const ConstructionLibrary own = config::LoadConstructionLibrary(Path("d/constructions.yaml"));
+  ASSERT_NE(own.Find("hollow_wood_door_d2"), nullptr);
+  EXPECT_EQ(own.Find("hollow_wood_door_d3"), nullptr);
+  // Every command that loads the floor reads the building's library.
+  const auto r =
+      RunMillimap("-q scene show --scene " + Path("d/floor_1.yaml") + " --out " + Path("top.png"));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  ExpectOneLineError(RunMillimap("-q scene generate --draw-constructions -1 --out " + Path("y")),
+                     "--draw-constructions");
+}
+
 TEST_F(SceneCli, GenerateRejectsAnUnknownStyle) {
   ExpectOneLineError(RunMillimap("-q scene generate --style castle --out " + Path("x")), "--style");
   EXPECT_FALSE(std::filesystem::exists(dir_ / "x" / "floor_0.yaml"));

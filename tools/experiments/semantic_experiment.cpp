@@ -22,6 +22,7 @@
 #include "tools/config/radar_config_loader.h"
 #include "tools/config/trajectory_config.h"
 #include "tools/experiments/semantic_tables.h"
+#include "tools/pipeline/generated_building.h"
 
 namespace millimap::experiments {
 namespace {
@@ -33,14 +34,16 @@ struct Plan {
   int office_floors, rooms_floors;
   std::vector<int> train_floors;  // of the office building
   int test_floor;                 // of the office building
-  double dwell_s;
+  double train_dwell_s, test_dwell_s;
   int train_cap, test_cap;  // stops per class
   int folds;
+  int variants;             // drawn constructions of each kind per building
+  std::vector<int> widths;  // of the SOI window, bins
 };
 
 Plan MakePlan(bool quick) {
-  if (quick) return {2, 1, {0}, 1, 0.5, 12, 8, 2};
-  return {4, 2, {0, 1, 2}, 3, 1.0, 50, 30, 5};
+  if (quick) return {2, 1, {0}, 1, 0.5, 0.5, 12, 8, 2, 3, {6, 12}};
+  return {4, 2, {0, 1, 2}, 3, 1.0, 3.0, 50, 30, 5, 4, {3, 6, 9, 12, 16}};
 }
 
 struct SavedFloor {
@@ -50,10 +53,15 @@ struct SavedFloor {
   Eigen::Vector2d start;
 };
 
+struct Building {
+  std::vector<SavedFloor> floors;
+  ConstructionLibrary library;  // the bundled one and the building's drawn constructions
+};
+
 // A survey of one floor (reused when a complete one is there), starting in its corridor so that
 // the doors, lift doors and glazing along it are reached whichever doors stand open.
-std::string Survey(const SavedFloor& floor, const std::string& run_dir, bool out_of_set, int cap,
-                   double dwell_s, uint64_t seed, int threads, const ConstructionLibrary& library) {
+std::string Survey(const SavedFloor& floor, const std::string& run_dir, int cap, double dwell_s,
+                   uint64_t seed, int threads, const ConstructionLibrary& library) {
   const std::string& floor_yaml = floor.path;
   if (fs::exists(fs::path(run_dir) / kRecordingHeaderFile)) {
     try {
@@ -73,7 +81,7 @@ std::string Survey(const SavedFloor& floor, const std::string& run_dir, bool out
   options.trajectory.survey.dwell_s = dwell_s;
   options.trajectory.survey.route.start_near = floor.start;
   options.trajectory.survey_targets.max_per_class = cap;
-  if (out_of_set) options.trajectory.survey_targets.classes.push_back(SemanticClass::kOther);
+  options.trajectory.survey_targets.classes.push_back(SemanticClass::kOther);
   const std::string radar = config::BundledConfig("radar/awr1443.yaml");
   options.radar = config::LoadRadarConfig(radar);
   options.radar_simulator = config::LoadRadarSimulatorOptions(radar);
@@ -98,82 +106,119 @@ struct Splits {
   Split train{"train", {}}, cross_floor{"cross_floor", {}}, cross_building{"cross_building", {}};
 };
 
-// 1. A building of `style` saved as out/scenes/<style>_s<seed>/floor_<level>.yaml, each floor
-// with its survey's start in its first corridor.
-std::vector<SavedFloor> SaveBuilding(const std::string& out, BuildingStyle style, int floors,
-                                     uint64_t seed) {
+// 1. A building of `style` saved as out/scenes/<style>_s<seed>/floor_<level>.yaml with its own
+// drawn constructions (constructions.yaml beside), each floor with its survey's start in its
+// first corridor.
+Building MakeBuilding(const std::string& out, BuildingStyle style, int floors, int variants,
+                      uint64_t seed) {
   GeneratorOptions g;
   g.style = style;
   g.floors = floors;
   g.seed = seed;
   const std::string dir = out + "/scenes/" + ToString(style) + "_s" + std::to_string(seed);
-  CreateDirectories(dir);
-  std::vector<SavedFloor> saved;
-  for (const GeneratedFloor& floor : GenerateBuildingFloors(g)) {
+  std::vector<FloorPlan> plans;
+  Building building;
+  for (GeneratedFloor& floor : GenerateBuildingFloors(g)) {
     const CmRect& corridor = floor.layout.spaces.front().rect;
-    saved.push_back({dir + "/floor_" + std::to_string(floor.plan.level) + ".yaml",
-                     Eigen::Vector2d(Metres(corridor.x0 + corridor.x1) / 2,
-                                     Metres(corridor.y0 + corridor.y1) / 2)});
-    SaveFloorPlan(saved.back().path, floor.plan);
+    building.floors.push_back({"", Eigen::Vector2d(Metres(corridor.x0 + corridor.x1) / 2,
+                                                   Metres(corridor.y0 + corridor.y1) / 2)});
+    plans.push_back(std::move(floor.plan));
   }
-  return saved;
+  SavedBuilding saved =
+      SaveBuilding(std::move(plans), dir, config::LoadBundledConstructionLibrary(), variants, seed);
+  for (size_t i = 0; i < saved.floors.size(); ++i) building.floors[i].path = saved.floors[i];
+  building.library = std::move(saved.library);
+  return building;
 }
 
-// 2. The surveys: A's training floors at the four classes; A's held-out floor and B's floors
-// also at the out-of-set objects.
+// 2. The surveys, at the four classes and the out-of-set objects: A's training floors with
+// short dwells (more stops matter more than more profiles of one), A's held-out floor and B's
+// floors with the survey's 3 s (30 profiles a stop), which the per-stop figures read.
 Splits SurveyFloors(const Plan& plan, const SemanticExperimentOptions& options,
-                    const std::vector<SavedFloor>& office, const std::vector<SavedFloor>& rooms,
-                    const ConstructionLibrary& library) {
-  const auto survey = [&](const SavedFloor& floor, const std::string& name, bool out_of_set,
-                          int cap, uint64_t seed) {
-    return Survey(floor, options.out + "/runs/" + name, out_of_set, cap, plan.dwell_s, seed,
-                  options.threads, library);
+                    const Building& office, const Building& rooms) {
+  const auto survey = [&](const Building& building, size_t floor, const std::string& name,
+                          bool test, uint64_t seed) {
+    return Survey(building.floors[floor], options.out + "/runs/" + name,
+                  test ? plan.test_cap : plan.train_cap,
+                  test ? plan.test_dwell_s : plan.train_dwell_s, seed, options.threads,
+                  building.library);
   };
   Splits splits;
   for (int f : plan.train_floors) {
-    splits.train.runs.push_back(survey(office[f], "office_floor_" + std::to_string(f), false,
-                                       plan.train_cap, options.seed + f));
+    splits.train.runs.push_back(survey(office, static_cast<size_t>(f),
+                                       "office_floor_" + std::to_string(f), false,
+                                       options.seed + f));
   }
-  splits.cross_floor.runs.push_back(survey(office[plan.test_floor],
+  splits.cross_floor.runs.push_back(survey(office, static_cast<size_t>(plan.test_floor),
                                            "office_floor_" + std::to_string(plan.test_floor), true,
-                                           plan.test_cap, options.seed + plan.test_floor));
-  for (size_t f = 0; f < rooms.size(); ++f) {
-    splits.cross_building.runs.push_back(survey(rooms[f], "rooms_floor_" + std::to_string(f), true,
-                                                plan.test_cap, options.seed + 100 + f));
+                                           options.seed + plan.test_floor));
+  for (size_t f = 0; f < rooms.floors.size(); ++f) {
+    splits.cross_building.runs.push_back(
+        survey(rooms, f, "rooms_floor_" + std::to_string(f), true, options.seed + 100 + f));
   }
   return splits;
 }
 
+// 3. The SOIs of each split at SOI width `width`: the training floors with the out-of-set kinds
+// outlier exposure may train on; each test split twice, with the held-out kinds (the out-of-set
+// figures) and with the trained kinds (how much exposure to a kind helps on new objects of it).
+struct Datasets {
+  SoiDataset train, floor, building, floor_seen, building_seen;
+};
+
+Datasets LoadDatasets(const Splits& splits, int width) {
+  SoiOptions soi;
+  soi.width = width;
+  const OutOfSetKinds& kinds = ExperimentOutOfSetKinds();
+  const SoiDataset floor = LoadSoiDataset(splits.cross_floor.runs, soi);
+  const SoiDataset building = LoadSoiDataset(splits.cross_building.runs, soi);
+  return {KeepOutOfSetKinds(LoadSoiDataset(splits.train.runs, soi), kinds.trained),
+          KeepOutOfSetKinds(floor, kinds.held_out), KeepOutOfSetKinds(building, kinds.held_out),
+          KeepOutOfSetKinds(floor, kinds.trained), KeepOutOfSetKinds(building, kinds.trained)};
+}
+
 struct TrainedClassifiers {
   std::vector<ClassifierRow> rows;   // per classifier: cross-floor, then cross-building
+  std::vector<ClassifierRow> seen;   // the CNN without and with exposure on the trained kinds
   Json selections = Json::object();  // each classifier's cross-validated choice
   Json cnn_hyperparameters;
 };
 
-// 3. Every classifier trained with its hyperparameters chosen by grouped cross-validation,
-// saved under out/models/<classifier>, and evaluated on both test splits.
+// 4. Every classifier trained with its hyperparameters chosen by grouped cross-validation, and
+// the CNN once more with outlier exposure; saved under out/models/<name>, evaluated on both
+// test splits.
 TrainedClassifiers TrainEveryClassifier(const Plan& plan, const SemanticExperimentOptions& options,
-                                        const SoiDataset& train, const SoiDataset& cross_floor,
-                                        const SoiDataset& cross_building) {
+                                        const Datasets& data) {
   TrainedClassifiers trained;
-  for (ClassifierKind kind : models::AllClassifierKinds()) {
+  std::vector<std::pair<ClassifierKind, bool>> runs;
+  for (ClassifierKind kind : models::AllClassifierKinds()) runs.emplace_back(kind, false);
+  runs.emplace_back(ClassifierKind::kCnn, true);
+  for (const auto& [kind, exposure] : runs) {
+    const std::string name = std::string(models::ToString(kind)) + (exposure ? "_oe" : "");
     models::SurfaceTrainingOptions t;
     t.kind = kind;
     t.folds = plan.folds;
     t.seed = options.seed;
     t.quick = options.quick;
-    MM_LOG_INFO("training {}", models::ToString(kind));
-    const models::SurfaceTrainingResult result = models::TrainSurfaceModel(train, t);
-    result.model.Save(options.out + "/models/" + models::ToString(kind));
-    trained.selections[models::ToString(kind)] = result.model.info().training;
-    if (kind == ClassifierKind::kCnn) {
+    t.outlier_exposure = exposure;
+    MM_LOG_INFO("training {}", name);
+    const models::SurfaceTrainingResult result = models::TrainSurfaceModel(data.train, t);
+    result.model.Save(options.out + "/models/" + name);
+    trained.selections[name] = result.model.info().training;
+    if (kind == ClassifierKind::kCnn && !exposure) {
       trained.cnn_hyperparameters =
           result.candidates[static_cast<size_t>(result.chosen)].hyperparameters;
     }
-    trained.rows.push_back(
-        {kind, "cross_floor", models::EvaluateSurfaceModel(result.model, cross_floor)});
-    trained.rows.push_back(
-        {kind, "cross_building", models::EvaluateSurfaceModel(result.model, cross_building)});
+    const auto row = [&](const std::string& split, const SoiDataset& test) {
+      return ClassifierRow{kind, split, models::EvaluateSurfaceModel(result.model, test), name,
+                           !exposure};
+    };
+    trained.rows.push_back(row("cross_floor", data.floor));
+    trained.rows.push_back(row("cross_building", data.building));
+    if (kind == ClassifierKind::kCnn) {
+      trained.seen.push_back(row("cross_floor", data.floor_seen));
+      trained.seen.push_back(row("cross_building", data.building_seen));
+    }
   }
   return trained;
 }
@@ -183,37 +228,48 @@ struct WidthSweep {
   Json json = Json::array();
 };
 
-// 4. The SOI-width sweep: the CNN with the chosen hyperparameters at widths 1 to 9.
-WidthSweep SweepSoiWidth(const Splits& splits, const Json& cnn_hyperparameters, uint64_t seed) {
+// 5. The SOI window: the CNN with outlier exposure and the chosen hyperparameters at each width,
+// scored by grouped cross-validation on the training floors (macro-F1), and on both test splits
+// (accuracy, macro-F1, the per-stop out-of-set AUROC on the held-out kinds). Wider windows hold
+// more of the profile behind the surface: its internal layers and their decay.
+WidthSweep SweepSoiWidth(const Plan& plan, const Splits& splits, const Json& cnn_hyperparameters,
+                         uint64_t seed) {
   WidthSweep sweep;
   sweep.csv =
-      "width,cross_floor_accuracy,cross_floor_macro_f1,cross_building_accuracy,"
-      "cross_building_macro_f1\n";
+      "width,cv_macro_f1,cross_floor_accuracy,cross_floor_macro_f1,cross_floor_stop_auroc,"
+      "cross_building_accuracy,cross_building_macro_f1,cross_building_stop_auroc\n";
   sweep.markdown =
-      "| SOI width | cross-floor accuracy | macro-F1 | cross-building "
-      "accuracy | macro-F1 |\n|---|---|---|---|---|\n";
-  for (int w = 1; w <= 9; ++w) {
-    SoiOptions o;
-    o.width = w;
-    const SoiDataset train = LoadSoiDataset(splits.train.runs, o);
-    const models::SurfaceModel model = models::TrainFixedSurfaceModel(
-        train, ClassifierKind::kCnn, cnn_hyperparameters, seed, 0.92);
-    const auto a = models::EvaluateSurfaceModel(model, LoadSoiDataset(splits.cross_floor.runs, o));
-    const auto b =
-        models::EvaluateSurfaceModel(model, LoadSoiDataset(splits.cross_building.runs, o));
-    const std::string cells[] = {std::to_string(w), FormatFixed(a.closed_set.accuracy, 3),
+      "| SOI width | grouped CV macro-F1 | cross-floor accuracy | macro-F1 | stop AUROC | "
+      "cross-building accuracy | macro-F1 | stop AUROC |\n|---|---|---|---|---|---|---|---|\n";
+  for (const int w : plan.widths) {
+    const Datasets data = LoadDatasets(splits, w);
+    models::SurfaceTrainingOptions t;
+    t.kind = ClassifierKind::kCnn;
+    t.folds = plan.folds;
+    t.seed = seed;
+    t.outlier_exposure = true;
+    t.grid = {cnn_hyperparameters};
+    const models::SurfaceTrainingResult result = models::TrainSurfaceModel(data.train, t);
+    const auto a = models::EvaluateSurfaceModel(result.model, data.floor);
+    const auto b = models::EvaluateSurfaceModel(result.model, data.building);
+    const std::string cells[] = {std::to_string(w),
+                                 FormatFixed(result.validation.macro_f1, 3),
+                                 FormatFixed(a.closed_set.accuracy, 3),
                                  FormatFixed(a.closed_set.macro_f1, 3),
+                                 FormatFixed(a.stops.auroc, 3),
                                  FormatFixed(b.closed_set.accuracy, 3),
-                                 FormatFixed(b.closed_set.macro_f1, 3)};
-    for (size_t i = 0; i < 5; ++i) {
+                                 FormatFixed(b.closed_set.macro_f1, 3),
+                                 FormatFixed(b.stops.auroc, 3)};
+    for (size_t i = 0; i < std::size(cells); ++i) {
       sweep.csv += (i ? "," : "") + cells[i];
       sweep.markdown += (i ? " | " : "| ") + cells[i];
     }
     sweep.csv += "\n";
     sweep.markdown += " |\n";
     sweep.json.push_back({{"width", w},
-                          {"cross_floor", a.closed_set.ToJson()},
-                          {"cross_building", b.closed_set.ToJson()}});
+                          {"cv_macro_f1", result.validation.macro_f1},
+                          {"cross_floor", a.ToJson()},
+                          {"cross_building", b.ToJson()}});
   }
   return sweep;
 }
@@ -232,64 +288,96 @@ bool SemanticExperimentOptions::IsValid(std::string* error) const {
   return true;
 }
 
+const OutOfSetKinds& ExperimentOutOfSetKinds() {
+  // Each half spans wood, board, metal and a shell or a solid: exposure never sees a kind it is
+  // tested on (tests/e2e/semantic_experiment_cli_test.cpp checks the surveys' kinds).
+  static const OutOfSetKinds kinds = {
+      {"chipboard_furniture", "ceramic_basin", "metal_cabinet", "wood_chair"},
+      {"concrete_pillar", "fridge", "upholstered_sofa", "wood_table"}};
+  return kinds;
+}
+
 Json RunSemanticExperiment(const SemanticExperimentOptions& options) {
   std::string error;
   if (!options.IsValid(&error)) throw InputError(error);
   const Plan plan = MakePlan(options.quick);
   const std::string& out = options.out;
   CreateDirectories(out);
-  const ConstructionLibrary library = config::LoadBundledConstructionLibrary();
 
   const uint64_t office_seed = options.seed, rooms_seed = options.seed + 10;
-  const auto office = SaveBuilding(out, BuildingStyle::kOffice, plan.office_floors, office_seed);
-  const auto rooms = SaveBuilding(out, BuildingStyle::kRooms, plan.rooms_floors, rooms_seed);
-  const Splits splits = SurveyFloors(plan, options, office, rooms, library);
+  const Building office =
+      MakeBuilding(out, BuildingStyle::kOffice, plan.office_floors, plan.variants, office_seed);
+  const Building rooms =
+      MakeBuilding(out, BuildingStyle::kRooms, plan.rooms_floors, plan.variants, rooms_seed);
+  const Splits splits = SurveyFloors(plan, options, office, rooms);
 
-  SoiOptions soi;  // W = 6
-  const SoiDataset train_data = LoadSoiDataset(splits.train.runs, soi);
-  const SoiDataset floor_data = LoadSoiDataset(splits.cross_floor.runs, soi);
-  const SoiDataset building_data = LoadSoiDataset(splits.cross_building.runs, soi);
-  WriteFileAtomic(out + "/datasets.csv", "split,sois,stops,wall,door,glass,lift,other\n" +
-                                             DatasetCsvRow("train", train_data) +
-                                             DatasetCsvRow("cross_floor", floor_data) +
-                                             DatasetCsvRow("cross_building", building_data));
-  MM_LOG_INFO("train {}; cross-floor {}; cross-building {}", train_data.ToString(),
-              floor_data.ToString(), building_data.ToString());
+  const Datasets data = LoadDatasets(splits, SoiOptions{}.width);  // W = 6
+  WriteFileAtomic(out + "/datasets.csv",
+                  "split,sois,stops,wall,door,glass,lift,other\n" +
+                      DatasetCsvRow("train", data.train) +
+                      DatasetCsvRow("cross_floor", data.floor) +
+                      DatasetCsvRow("cross_building", data.building) +
+                      DatasetCsvRow("cross_floor_trained_kinds", data.floor_seen) +
+                      DatasetCsvRow("cross_building_trained_kinds", data.building_seen));
+  MM_LOG_INFO("train {}; cross-floor {}; cross-building {}", data.train.ToString(),
+              data.floor.ToString(), data.building.ToString());
 
-  const TrainedClassifiers trained =
-      TrainEveryClassifier(plan, options, train_data, floor_data, building_data);
-  const WidthSweep sweep = SweepSoiWidth(splits, trained.cnn_hyperparameters, options.seed);
+  const TrainedClassifiers trained = TrainEveryClassifier(plan, options, data);
+  const WidthSweep sweep = SweepSoiWidth(plan, splits, trained.cnn_hyperparameters, options.seed);
   WriteFileAtomic(out + "/width_sweep.csv", sweep.csv);
 
-  // 5. The tables.
+  // 6. The tables.
   const ClassifierTables tables = TabulateClassifiers(trained.rows);
+  const ClassifierTables seen = TabulateClassifiers(trained.seen);
   const models::SurfaceEvaluation& cnn_floor = trained.rows[0].evaluation;
   const models::SurfaceEvaluation& cnn_building = trained.rows[1].evaluation;
   WriteFileAtomic(out + "/confusion_cross_floor.csv", ConfusionCsv(cnn_floor.closed_set));
   WriteFileAtomic(out + "/confusion_cross_building.csv", ConfusionCsv(cnn_building.closed_set));
   WriteFileAtomic(out + "/table.csv", tables.csv);
+  const OutOfSetKinds& kinds = ExperimentOutOfSetKinds();
+  const auto join = [](const std::vector<std::string>& v) {
+    std::string s;
+    for (const std::string& x : v) s += (s.empty() ? "" : ", ") + x;
+    return s;
+  };
   std::ostringstream md;
   md << "# Surface classification" << (options.quick ? " (quick)" : "") << "\n\n"
-     << "Seed " << options.seed << ". Training: office building s" << office_seed << " floors";
+     << "Seed " << options.seed << ". Each building draws " << plan.variants
+     << " variants of each construction from its spread (configs/constructions.yaml). "
+     << "Training: office building s" << office_seed << " floors";
   for (int f : plan.train_floors) md << " " << f;
-  md << " (" << train_data.ToString() << "). Cross-floor: its floor " << plan.test_floor << " ("
-     << floor_data.ToString() << "). Cross-building: rooms building s" << rooms_seed << " ("
-     << building_data.ToString() << ").\n\n"
-     << "Accuracy and macro-F1 on the known classes (most probable class):\n\n"
-     << tables.accuracy_md << "\nOut-of-set objects (class other, never trained on) at the "
-     << "unknown threshold 0.92 (milliMap: over 96 % detected, under 2.2 % false negatives; RSA "
-     << "and SVM give one-hot outputs and never say unknown):\n\n"
-     << tables.unknown_md << "\nCNN confusion, cross-floor:\n\n"
+  md << " (" << data.train.ToString() << "). Cross-floor: its floor " << plan.test_floor << " ("
+     << data.floor.ToString() << "). Cross-building: rooms building s" << rooms_seed << " ("
+     << data.building.ToString()
+     << "). Out-of-set kinds trained on by outlier exposure (cnn_oe): " << join(kinds.trained)
+     << "; held out, and the only ones in the out-of-set figures: " << join(kinds.held_out)
+     << ".\n\n"
+     << "Accuracy and macro-F1 on the known classes (most probable class), per sample and per "
+     << "stop (the mean of its profiles' probabilities):\n\n"
+     << tables.accuracy_md << "\nOut-of-set objects of the held-out kinds, never trained on, at "
+     << "the unknown threshold 0.92 (milliMap: over 96 % detected, under 2.2 % false negatives; "
+     << "RSA and SVM give one-hot outputs and never say unknown); AUROC of 1 - top probability; "
+     << "and the share of out-of-set stops detected where 5 % of the known stops are rejected:\n\n"
+     << tables.unknown_md << "\nThe same for the CNN on new objects of the kinds exposure trained "
+     << "on:\n\n"
+     << seen.unknown_md << "\nCNN confusion, cross-floor:\n\n"
      << ConfusionMarkdown(cnn_floor.closed_set) << "\nCNN confusion, cross-building:\n\n"
-     << ConfusionMarkdown(cnn_building.closed_set) << "\nSOI-width sweep (CNN, "
-     << trained.cnn_hyperparameters.dump() << "):\n\n"
+     << ConfusionMarkdown(cnn_building.closed_set) << "\nSOI-width sweep (CNN with outlier "
+     << "exposure, " << trained.cnn_hyperparameters.dump() << "):\n\n"
      << sweep.markdown;
   WriteFileAtomic(out + "/table.md", md.str());
-  const Json summary = {{"quick", options.quick},
-                        {"seed", options.seed},
-                        {"results", tables.results},
-                        {"width_sweep", sweep.json},
-                        {"selection", trained.selections}};
+  const Json summary = {
+      {"quick", options.quick},
+      {"seed", options.seed},
+      {"results", tables.results},
+      {"trained_kinds_results", seen.results},
+      {"width_sweep", sweep.json},
+      {"selection", trained.selections},
+      {"out_of_set_kinds", {{"trained", kinds.trained}, {"held_out", kinds.held_out}}},
+      {"kinds_present",
+       {{"train", OutOfSetKindsIn(data.train)},
+        {"cross_floor", OutOfSetKindsIn(data.floor)},
+        {"cross_building", OutOfSetKindsIn(data.building)}}}};
   WriteFileAtomic(out + "/summary.json", summary.dump(2) + "\n");
   return summary;
 }

@@ -27,6 +27,9 @@ struct ClassifierRow {
   models::ClassifierKind kind;
   std::string split;
   models::SurfaceEvaluation evaluation;
+  std::string name;   // in the tables; empty: the kind's ("cnn_oe": the CNN with exposure)
+  bool paper = true;  // the paper has this row (trained as the paper trains it)
+  std::string Name() const { return name.empty() ? models::ToString(kind) : name; }
 };
 
 // datasets.csv's line of a split: name, SOIs, stops, then the count of each class.
@@ -42,8 +45,10 @@ std::string Percent(double fraction);
 
 struct ClassifierTables {
   std::string csv;          // table.csv: one line per classifier and split, the paper's beside
-  std::string accuracy_md;  // accuracy and macro-F1, cross-floor and cross-building, the paper's
-  std::string unknown_md;   // known samples called unknown, out-of-set detected
+  std::string accuracy_md;  // accuracy and macro-F1 per sample and per stop, cross-floor and
+                            // cross-building, the paper's
+  std::string unknown_md;   // per split: known called unknown, out-of-set detected and AUROC,
+                            // per sample and per stop; stops detected at 5 % rejected
   Json results;             // [{classifier, split, evaluation}]
 };
 

@@ -1,5 +1,6 @@
 // `millimap classify train --runs SURVEY_RUN... --out MODEL_DIR [--classifier cnn|rsa|knn|svm|
-// rf|mlp] [--soi-width 6] [--folds 5] [--seed 1] [--unknown-threshold 0.92] [--quick] [--json]`:
+// rf|mlp] [--soi-width 6] [--folds 5] [--seed 1] [--unknown-threshold 0.92]
+// [--outlier-exposure] [--quick] [--json]`:
 // a surface classifier trained on the SOIs of survey runs' labelled range profiles, its
 // hyperparameters chosen by cross-validation grouped by stop (models/semantic/
 // surface_training.h), written as a model folder (model.json + weights).
@@ -27,7 +28,7 @@ void AddClassifyTrainCommand(CLI::App& app, CommandContext& context) {
     int soi_width = 6, folds = 5;
     uint64_t seed = 1;
     double unknown_threshold = 0.92;
-    bool quick = false, json = false, allow_incomplete = false;
+    bool quick = false, json = false, allow_incomplete = false, outlier_exposure = false;
   };
   auto flags = std::make_shared<Flags>();
   cmd->add_option("--runs", flags->runs, "Survey Recordings (labelled range profiles)")->required();
@@ -48,6 +49,9 @@ void AddClassifyTrainCommand(CLI::App& app, CommandContext& context) {
                   "Top probability under which a sample is unknown (milliMap: 0.92)")
       ->check(Between(0, 1))
       ->capture_default_str();
+  cmd->add_flag("--outlier-exposure", flags->outlier_exposure,
+                "Train the CNN on the runs' out-of-set stops (class other) as outliers, with a "
+                "uniform-output loss (Hendrycks et al., ICLR 2019); other classifiers ignore them");
   cmd->add_flag("--quick", flags->quick, "Smaller hyperparameter grid and fewer epochs");
   cmd->add_flag("--json", flags->json, "Print the result as JSON");
   AddAllowIncompleteFlag(cmd, &flags->allow_incomplete);
@@ -58,6 +62,7 @@ void AddClassifyTrainCommand(CLI::App& app, CommandContext& context) {
     options.seed = flags->seed;
     options.unknown_threshold = flags->unknown_threshold;
     options.quick = flags->quick;
+    options.outlier_exposure = flags->outlier_exposure;
     SoiOptions soi;
     soi.width = flags->soi_width;
     const SoiDataset data =

@@ -25,6 +25,13 @@ models::SurfaceEvaluation Evaluation(double accuracy, double detection) {
   e.known_rejected_rate = 0.025;
   e.out_of_set = 40;
   e.detection_rate = detection;
+  e.auroc = 0.7;
+  e.stops.closed_set.accuracy = accuracy + 0.01;
+  e.stops.closed_set.macro_f1 = accuracy - 0.05;
+  e.stops.known_rejected_rate = 0.05;
+  e.stops.detection_rate = detection + 0.25;
+  e.stops.auroc = 0.8;
+  e.stops.detection_at_5pct = 0.6;
   return e;
 }
 
@@ -36,31 +43,48 @@ TEST(ConfusionTables, CountTruthAgainstPredictionWithAnUnknownColumn) {
 }
 
 TEST(TabulateClassifiers, PutsEachFigureInItsColumnBesideThePapers) {
-  const ClassifierTables t =
-      TabulateClassifiers({{ClassifierKind::kCnn, "cross_floor", Evaluation(0.95, 0.5)},
-                           {ClassifierKind::kCnn, "cross_building", Evaluation(0.85, 0.25)}});
-  EXPECT_EQ(t.csv,
+  const ClassifierTables t = TabulateClassifiers(
+      {{ClassifierKind::kCnn, "cross_floor", Evaluation(0.95, 0.5), "", true},
+       {ClassifierKind::kCnn, "cross_building", Evaluation(0.85, 0.25), "", true},
+       {ClassifierKind::kCnn, "cross_floor", Evaluation(0.9, 0.5), "cnn_oe", false},
+       {ClassifierKind::kCnn, "cross_building", Evaluation(0.8, 0.5), "cnn_oe", false}});
+  EXPECT_EQ(t.csv.substr(0, t.csv.find('\n')),
             "classifier,split,accuracy,macro_f1,open_set_accuracy,known_called_unknown,"
-            "out_of_set,out_of_set_detected,paper_accuracy\n"
-            "cnn,cross_floor,0.950,0.850,0.750,0.025,40,0.500,0.920\n"
-            "cnn,cross_building,0.850,0.750,0.650,0.025,40,0.250,0.800\n");
-  EXPECT_NE(t.accuracy_md.find("| cnn | 0.950 | 0.850 | 0.850 | 0.750 | 0.920 / 0.800 |"),
+            "out_of_set,out_of_set_detected,auroc,stop_accuracy,stop_macro_f1,"
+            "stop_known_called_unknown,stop_out_of_set_detected,stop_auroc,"
+            "stop_detected_at_5pct_rejected,paper_accuracy");
+  EXPECT_NE(t.csv.find("\ncnn,cross_floor,0.950,0.850,0.750,0.025,40,0.500,0.700,0.960,0.900,"
+                       "0.050,0.750,0.800,0.600,0.920\n"),
             std::string::npos)
+      << t.csv;
+  EXPECT_NE(t.csv.find("\ncnn,cross_building,0.850,0.750,0.650,0.025,40,0.250,"), std::string::npos)
+      << t.csv;
+  EXPECT_NE(t.csv.find(",0.600,\n"), std::string::npos) << "no paper figure for cnn_oe";
+  EXPECT_NE(
+      t.accuracy_md.find("| cnn | 0.950 | 0.850 | 0.960 | 0.900 | 0.850 | 0.750 | 0.860 | 0.800 | "
+                         "0.920 / 0.800 |"),
+      std::string::npos)
       << t.accuracy_md;
-  EXPECT_NE(t.unknown_md.find("| cnn | 2.5 % | 50.0 % | 2.5 % | 25.0 % |"), std::string::npos)
+  EXPECT_NE(t.accuracy_md.find("| cnn_oe | 0.900 |"), std::string::npos) << t.accuracy_md;
+  EXPECT_NE(t.accuracy_md.find("not in the paper |"), std::string::npos) << t.accuracy_md;
+  EXPECT_NE(
+      t.unknown_md.find(
+          "| cnn | cross-building | 2.5 % | 25.0 % | 0.700 | 5.0 % | 50.0 % | 0.800 | 60.0 % |"),
+      std::string::npos)
       << t.unknown_md;
-  ASSERT_EQ(t.results.size(), 2u);
+  ASSERT_EQ(t.results.size(), 4u);
   EXPECT_EQ(t.results[1].at("split"), "cross_building");
+  EXPECT_EQ(t.results[2].at("classifier"), "cnn_oe");
 }
 
 TEST(TabulateClassifiers, RejectsRowsThatAreNotFloorThenBuildingPairs) {
-  EXPECT_THROW(TabulateClassifiers({{ClassifierKind::kCnn, "cross_floor", {}}}),
+  EXPECT_THROW(TabulateClassifiers({{ClassifierKind::kCnn, "cross_floor", {}, "", true}}),
                std::invalid_argument);
-  EXPECT_THROW(TabulateClassifiers({{ClassifierKind::kCnn, "cross_building", {}},
-                                    {ClassifierKind::kCnn, "cross_floor", {}}}),
+  EXPECT_THROW(TabulateClassifiers({{ClassifierKind::kCnn, "cross_building", {}, "", true},
+                                    {ClassifierKind::kCnn, "cross_floor", {}, "", true}}),
                std::invalid_argument);
-  EXPECT_THROW(TabulateClassifiers({{ClassifierKind::kCnn, "cross_floor", {}},
-                                    {ClassifierKind::kMlp, "cross_building", {}}}),
+  EXPECT_THROW(TabulateClassifiers({{ClassifierKind::kCnn, "cross_floor", {}, "", true},
+                                    {ClassifierKind::kMlp, "cross_building", {}, "", true}}),
                std::invalid_argument);
 }
 
