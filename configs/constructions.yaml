@@ -41,7 +41,10 @@
 #     timber_stud_wall, block_wall_wet_plaster, cavity_block_wall, hollow_panel_door,
 #     solid_pine_door, fire_door_fd30, glass_4mm, double_glazing_4_16_4 and
 #     painted_steel_lift_door. The two share no construction of the four surveyed classes, so a
-#     building of the other style is an unseen building for the surface classifier too.
+#     building of the other style is an unseen building for the surface classifier too. Drawn
+#     per building (`spread`), they share the standards' ranges where one range covers both
+#     (door leaves, panes, insulating units, blockwork, lift door sheet): then only the draws
+#     differ.
 #   - Fire doors: EN 1634-1 rated leaves are 44 mm (FD30) or 54 mm (FD60) thick, a particle or
 #     flaxboard core (chipboard here) between hardwood facings (typical manufacturers' data).
 #   - Mineral wool and polyurethane foam (cavity insulation, upholstery) are ~95 % air; their

@@ -38,12 +38,13 @@ struct Plan {
   int train_cap, test_cap;  // stops per class
   int folds;
   int variants;             // drawn constructions of each kind per building
+  int training_buildings;   // office buildings
   std::vector<int> widths;  // of the SOI window, bins
 };
 
 Plan MakePlan(bool quick) {
-  if (quick) return {2, 1, {0}, 1, 0.5, 0.5, 12, 8, 2, 3, {6, 12}};
-  return {4, 2, {0, 1, 2}, 3, 1.0, 3.0, 50, 30, 5, 4, {3, 6, 9, 12, 16}};
+  if (quick) return {2, 1, {0}, 1, 0.5, 0.5, 12, 8, 2, 3, 1, {6, 12}};
+  return {4, 4, {0, 1, 2}, 3, 1.0, 3.0, 50, 30, 5, 4, 3, {3, 6, 9, 12, 16}};
 }
 
 struct SavedFloor {
@@ -135,7 +136,7 @@ Building MakeBuilding(const std::string& out, BuildingStyle style, int floors, i
 // short dwells (more stops matter more than more profiles of one), A's held-out floor and B's
 // floors with the survey's 3 s (30 profiles a stop), which the per-stop figures read.
 Splits SurveyFloors(const Plan& plan, const SemanticExperimentOptions& options,
-                    const Building& office, const Building& rooms) {
+                    const std::vector<Building>& offices, const Building& rooms) {
   const auto survey = [&](const Building& building, size_t floor, const std::string& name,
                           bool test, uint64_t seed) {
     return Survey(building.floors[floor], options.out + "/runs/" + name,
@@ -144,14 +145,18 @@ Splits SurveyFloors(const Plan& plan, const SemanticExperimentOptions& options,
                   building.library);
   };
   Splits splits;
-  for (int f : plan.train_floors) {
-    splits.train.runs.push_back(survey(office, static_cast<size_t>(f),
-                                       "office_floor_" + std::to_string(f), false,
-                                       options.seed + f));
+  for (size_t b = 0; b < offices.size(); ++b) {
+    // The first building's runs keep their names, so that one-building runs are reused.
+    const std::string prefix = b == 0 ? "office_floor_" : "office" + std::to_string(b) + "_floor_";
+    const uint64_t seed = options.seed + 1000 * b;
+    for (int f : plan.train_floors) {
+      splits.train.runs.push_back(
+          survey(offices[b], static_cast<size_t>(f), prefix + std::to_string(f), false, seed + f));
+    }
+    splits.cross_floor.runs.push_back(survey(offices[b], static_cast<size_t>(plan.test_floor),
+                                             prefix + std::to_string(plan.test_floor), true,
+                                             seed + plan.test_floor));
   }
-  splits.cross_floor.runs.push_back(survey(office, static_cast<size_t>(plan.test_floor),
-                                           "office_floor_" + std::to_string(plan.test_floor), true,
-                                           options.seed + plan.test_floor));
   for (size_t f = 0; f < rooms.floors.size(); ++f) {
     splits.cross_building.runs.push_back(
         survey(rooms, f, "rooms_floor_" + std::to_string(f), true, options.seed + 100 + f));
@@ -226,51 +231,62 @@ TrainedClassifiers TrainEveryClassifier(const Plan& plan, const SemanticExperime
 struct WidthSweep {
   std::string csv, markdown;
   Json json = Json::array();
+  int chosen = 0;  // the width of the best grouped cross-validation macro-F1
 };
 
 // 5. The SOI window: the CNN with outlier exposure and the chosen hyperparameters at each width,
-// scored by grouped cross-validation on the training floors (macro-F1), and on both test splits
-// (accuracy, macro-F1, the per-stop out-of-set AUROC on the held-out kinds). Wider windows hold
-// more of the profile behind the surface: its internal layers and their decay.
+// scored by grouped cross-validation on the training floors (macro-F1), which chooses the width,
+// and on both test splits: accuracy and macro-F1 per sample, and per stop on the held-out
+// out-of-set kinds the AUROC and the share detected where 5 % of the known stops are rejected.
+// Wider windows hold more of the profile behind the surface: its internal layers and their
+// decay. Each model is saved as out/models/cnn_oe_w<width>.
 WidthSweep SweepSoiWidth(const Plan& plan, const Splits& splits, const Json& cnn_hyperparameters,
-                         uint64_t seed) {
+                         const SemanticExperimentOptions& options) {
   WidthSweep sweep;
   sweep.csv =
       "width,cv_macro_f1,cross_floor_accuracy,cross_floor_macro_f1,cross_floor_stop_auroc,"
-      "cross_building_accuracy,cross_building_macro_f1,cross_building_stop_auroc\n";
-  sweep.markdown =
-      "| SOI width | grouped CV macro-F1 | cross-floor accuracy | macro-F1 | stop AUROC | "
-      "cross-building accuracy | macro-F1 | stop AUROC |\n|---|---|---|---|---|---|---|---|\n";
+      "cross_floor_stop_detected_at_5pct,cross_building_accuracy,cross_building_macro_f1,"
+      "cross_building_stop_auroc,cross_building_stop_detected_at_5pct\n";
+  std::string rows;
+  double best = -1;
   for (const int w : plan.widths) {
     const Datasets data = LoadDatasets(splits, w);
     models::SurfaceTrainingOptions t;
     t.kind = ClassifierKind::kCnn;
     t.folds = plan.folds;
-    t.seed = seed;
+    t.seed = options.seed;
     t.outlier_exposure = true;
     t.grid = {cnn_hyperparameters};
     const models::SurfaceTrainingResult result = models::TrainSurfaceModel(data.train, t);
+    result.model.Save(options.out + "/models/cnn_oe_w" + std::to_string(w));
     const auto a = models::EvaluateSurfaceModel(result.model, data.floor);
     const auto b = models::EvaluateSurfaceModel(result.model, data.building);
-    const std::string cells[] = {std::to_string(w),
-                                 FormatFixed(result.validation.macro_f1, 3),
-                                 FormatFixed(a.closed_set.accuracy, 3),
-                                 FormatFixed(a.closed_set.macro_f1, 3),
-                                 FormatFixed(a.stops.auroc, 3),
-                                 FormatFixed(b.closed_set.accuracy, 3),
-                                 FormatFixed(b.closed_set.macro_f1, 3),
-                                 FormatFixed(b.stops.auroc, 3)};
-    for (size_t i = 0; i < std::size(cells); ++i) {
-      sweep.csv += (i ? "," : "") + cells[i];
-      sweep.markdown += (i ? " | " : "| ") + cells[i];
+    if (result.validation.macro_f1 > best) {
+      best = result.validation.macro_f1;
+      sweep.chosen = w;
+    }
+    const std::vector<double> figures = {
+        result.validation.macro_f1, a.closed_set.accuracy, a.closed_set.macro_f1, a.stops.auroc,
+        a.stops.detection_at_5pct,  b.closed_set.accuracy, b.closed_set.macro_f1, b.stops.auroc,
+        b.stops.detection_at_5pct};
+    sweep.csv += std::to_string(w);
+    rows += "| " + std::to_string(w);
+    for (size_t i = 0; i < figures.size(); ++i) {
+      sweep.csv += "," + FormatFixed(figures[i], 3);
+      rows += " | " + (i == 4 || i == 8 ? Percent(figures[i]) : FormatFixed(figures[i], 3));
     }
     sweep.csv += "\n";
-    sweep.markdown += " |\n";
+    rows += " |\n";
     sweep.json.push_back({{"width", w},
                           {"cv_macro_f1", result.validation.macro_f1},
                           {"cross_floor", a.ToJson()},
                           {"cross_building", b.ToJson()}});
   }
+  sweep.markdown =
+      "| SOI width | grouped CV macro-F1 | cross-floor accuracy | macro-F1 | out-of-set stop "
+      "AUROC | detected at 5 % rejected | cross-building accuracy | macro-F1 | out-of-set stop "
+      "AUROC | detected at 5 % rejected |\n|---|---|---|---|---|---|---|---|---|---|\n" +
+      rows + "\nGrouped cross-validation chooses width " + std::to_string(sweep.chosen) + ".\n";
   return sweep;
 }
 
@@ -283,6 +299,14 @@ bool SemanticExperimentOptions::IsValid(std::string* error) const {
   }
   if (threads < 1) {
     if (error != nullptr) *error = "--threads: expected at least 1";
+    return false;
+  }
+  if (construction_variants < -1) {
+    if (error != nullptr) *error = "--construction-variants: expected 0 or more";
+    return false;
+  }
+  if (training_buildings < 0 || training_buildings > 10) {
+    if (error != nullptr) *error = "--training-buildings: expected 1 to 10 (0: the plan's)";
     return false;
   }
   return true;
@@ -305,11 +329,18 @@ Json RunSemanticExperiment(const SemanticExperimentOptions& options) {
   CreateDirectories(out);
 
   const uint64_t office_seed = options.seed, rooms_seed = options.seed + 10;
-  const Building office =
-      MakeBuilding(out, BuildingStyle::kOffice, plan.office_floors, plan.variants, office_seed);
+  const int variants =
+      options.construction_variants >= 0 ? options.construction_variants : plan.variants;
+  const int buildings =
+      options.training_buildings > 0 ? options.training_buildings : plan.training_buildings;
+  std::vector<Building> offices;
+  for (int b = 0; b < buildings; ++b) {
+    offices.push_back(MakeBuilding(out, BuildingStyle::kOffice, plan.office_floors, variants,
+                                   office_seed + 20 * static_cast<uint64_t>(b)));
+  }
   const Building rooms =
-      MakeBuilding(out, BuildingStyle::kRooms, plan.rooms_floors, plan.variants, rooms_seed);
-  const Splits splits = SurveyFloors(plan, options, office, rooms);
+      MakeBuilding(out, BuildingStyle::kRooms, plan.rooms_floors, variants, rooms_seed);
+  const Splits splits = SurveyFloors(plan, options, offices, rooms);
 
   const Datasets data = LoadDatasets(splits, SoiOptions{}.width);  // W = 6
   WriteFileAtomic(out + "/datasets.csv",
@@ -323,7 +354,7 @@ Json RunSemanticExperiment(const SemanticExperimentOptions& options) {
               data.floor.ToString(), data.building.ToString());
 
   const TrainedClassifiers trained = TrainEveryClassifier(plan, options, data);
-  const WidthSweep sweep = SweepSoiWidth(plan, splits, trained.cnn_hyperparameters, options.seed);
+  const WidthSweep sweep = SweepSoiWidth(plan, splits, trained.cnn_hyperparameters, options);
   WriteFileAtomic(out + "/width_sweep.csv", sweep.csv);
 
   // 6. The tables.
@@ -342,11 +373,15 @@ Json RunSemanticExperiment(const SemanticExperimentOptions& options) {
   };
   std::ostringstream md;
   md << "# Surface classification" << (options.quick ? " (quick)" : "") << "\n\n"
-     << "Seed " << options.seed << ". Each building draws " << plan.variants
-     << " variants of each construction from its spread (configs/constructions.yaml). "
-     << "Training: office building s" << office_seed << " floors";
+     << "Seed " << options.seed << ". Each building draws " << variants
+     << " variants of each construction from its spread (configs/constructions.yaml; 0: the "
+     << "library's fixed constructions). Training: office building";
+  for (int b = 0; b < buildings; ++b) {
+    md << (b ? ", " : "s ") << "s" << office_seed + 20 * static_cast<uint64_t>(b);
+  }
+  md << ", floors";
   for (int f : plan.train_floors) md << " " << f;
-  md << " (" << data.train.ToString() << "). Cross-floor: its floor " << plan.test_floor << " ("
+  md << " (" << data.train.ToString() << "). Cross-floor: their floor " << plan.test_floor << " ("
      << data.floor.ToString() << "). Cross-building: rooms building s" << rooms_seed << " ("
      << data.building.ToString()
      << "). Out-of-set kinds trained on by outlier exposure (cnn_oe): " << join(kinds.trained)
@@ -369,9 +404,12 @@ Json RunSemanticExperiment(const SemanticExperimentOptions& options) {
   const Json summary = {
       {"quick", options.quick},
       {"seed", options.seed},
+      {"construction_variants", variants},
+      {"training_buildings", buildings},
       {"results", tables.results},
       {"trained_kinds_results", seen.results},
       {"width_sweep", sweep.json},
+      {"chosen_width", sweep.chosen},
       {"selection", trained.selections},
       {"out_of_set_kinds", {{"trained", kinds.trained}, {"held_out", kinds.held_out}}},
       {"kinds_present",

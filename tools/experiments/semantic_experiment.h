@@ -45,6 +45,9 @@ struct SemanticExperimentOptions {
   bool quick = false;
   uint64_t seed = 1;  // buildings, surveys, folds and training
   int threads = 2;    // profiles simulated at once (the output does not depend on it)
+  int construction_variants = -1;  // per construction and building; -1: the plan's (4, quick 3)
+  int training_buildings = 0;      // office buildings whose floors 0-2 train; 0: the plan's (3,
+                                   // quick 1)
   bool IsValid(std::string* error) const;
 };
 

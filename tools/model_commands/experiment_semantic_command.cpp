@@ -24,6 +24,12 @@ void AddExperimentSemanticCommand(CLI::App& app, CommandContext& context) {
   cmd->add_option("--out", options->out, "Output folder (scenes, runs, models, tables)")
       ->required();
   cmd->add_flag("--quick", options->quick, "Small buildings and surveys, quick grids (CI)");
+  cmd->add_option("--construction-variants", options->construction_variants,
+                  "Variants drawn of each construction per building (0: the library's fixed "
+                  "constructions; default 4, --quick 3)");
+  cmd->add_option("--training-buildings", options->training_buildings,
+                  "Office buildings whose floors 0-2 train (seeds seed, seed + 20, ...) and whose "
+                  "floor 3 is the cross-floor test (default 3, --quick 1)");
   cmd->add_option("--seed", options->seed, "Seed of the buildings, surveys and training")
       ->capture_default_str();
   AddThreadsFlag(cmd, &options->threads, "Profiles simulated at once (same output)");
