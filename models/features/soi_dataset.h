@@ -25,7 +25,10 @@
 namespace millimap {
 
 struct SoiOptions {
-  int width = 6;               // W, bins (milliMap: 6, about 24 cm at 4.1 cm a bin)
+  // W, bins: 12, about 49 cm at 4.1 cm a bin, where milliMap takes 6 (24 cm): the wider
+  // window, which holds a surface's layers and what lies behind them, won leave-one-building-
+  // out cross-validation over widths 3 to 16 in `experiment semantic` (README, surface table).
+  int width = 12;
   double search_min_m = 0.15;  // range window of the steepest-rise search, m
   double search_max_m = 1.5;
   double group_gap_s = 0.5;  // profiles further apart than this start a new stop, s

@@ -101,23 +101,31 @@ Json SurfaceEvaluation::ToJson() const {
 }
 
 std::string SurfaceEvaluation::ToText() const {
-  char line[200];
+  char line[400];
+  std::string text = "closed set (most probable class):\n" + closed_set.ToText();
   std::snprintf(line, sizeof line,
-                "out-of-set threshold %.2f: %ld of %ld known samples called unknown (%.1f %%); "
-                "%ld of %ld out-of-set samples detected (%.1f %%)\n",
-                unknown_threshold, known_rejected, closed_set.samples, 100 * known_rejected_rate,
-                out_of_set_detected, out_of_set, 100 * detection_rate);
-  char stop_line[300];
-  std::snprintf(stop_line, sizeof stop_line,
-                "per stop (mean of its profiles' probabilities): accuracy %.3f, macro-F1 %.3f "
-                "over %ld known stops; %ld called unknown (%.1f %%); %ld of %ld out-of-set "
-                "stops detected (%.1f %%), %.1f %% where 5 %% of known stops are rejected\n"
-                "out-of-set AUROC (score 1 - top probability): %.3f per sample, %.3f per stop\n",
+                "out-of-set threshold %.2f: %ld of %ld known samples called unknown (%.1f %%)",
+                unknown_threshold, known_rejected, closed_set.samples, 100 * known_rejected_rate);
+  text += line;
+  if (out_of_set > 0) {
+    std::snprintf(line, sizeof line, "; %ld of %ld out-of-set samples detected (%.1f %%)",
+                  out_of_set_detected, out_of_set, 100 * detection_rate);
+    text += line;
+  }
+  std::snprintf(line, sizeof line,
+                "\nper stop (mean of its profiles' probabilities): accuracy %.3f, macro-F1 %.3f "
+                "over %ld known stops; %ld called unknown (%.1f %%)",
                 stops.closed_set.accuracy, stops.closed_set.macro_f1, stops.closed_set.samples,
-                stops.known_rejected, 100 * stops.known_rejected_rate, stops.out_of_set_detected,
-                stops.out_of_set, 100 * stops.detection_rate, 100 * stops.detection_at_5pct, auroc,
-                stops.auroc);
-  return "closed set (most probable class):\n" + closed_set.ToText() + line + stop_line;
+                stops.known_rejected, 100 * stops.known_rejected_rate);
+  text += line;
+  if (out_of_set == 0) return text + "\nno out-of-set samples (class other) to detect\n";
+  std::snprintf(line, sizeof line,
+                "; %ld of %ld out-of-set stops detected (%.1f %%), %.1f %% where 5 %% of known "
+                "stops are rejected\nout-of-set AUROC (score 1 - top probability): %.3f per "
+                "sample, %.3f per stop\n",
+                stops.out_of_set_detected, stops.out_of_set, 100 * stops.detection_rate,
+                100 * stops.detection_at_5pct, auroc, stops.auroc);
+  return text + line;
 }
 
 }  // namespace millimap::models

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <stdexcept>
 
 #include "sim/core/atomic_file.h"
 #include "sim/core/error.h"
@@ -60,6 +61,10 @@ FeatureMatrix SoiFeatures(const SoiDataset& data, const std::vector<size_t>& ind
   x.values.reserve(n * static_cast<size_t>(x.cols));
   for (size_t k = 0; k < n; ++k) {
     const SoiSample& s = data.samples[indices.empty() ? k : indices[k]];
+    if (static_cast<int>(s.soi.size()) != x.cols) {
+      throw std::invalid_argument("SoiFeatures: a SOI of " + std::to_string(s.soi.size()) +
+                                  " bins in a dataset of width " + std::to_string(x.cols));
+    }
     x.values.insert(x.values.end(), s.soi.begin(), s.soi.end());
   }
   return x;

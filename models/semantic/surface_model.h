@@ -41,7 +41,8 @@ struct SurfaceModelInfo {
   Json training = Json::object();
 };
 
-// Rows of the dataset's samples `indices` (all when empty), raw dB.
+// Rows of the dataset's samples `indices` (all when empty), raw dB. std::invalid_argument when a
+// sample's SOI is not the dataset's width.
 FeatureMatrix SoiFeatures(const SoiDataset& data, const std::vector<size_t>& indices = {});
 
 class SurfaceModel {

@@ -86,6 +86,12 @@ bool SurfaceTrainingOptions::IsValid(std::string* error) const {
     if (error != nullptr) *error = "--folds: expected 2 to 20";
     return false;
   }
+  for (int f : fold_of_run) {
+    if (f < 0 || f >= folds) {
+      if (error != nullptr) *error = "fold of a run: expected 0 to folds - 1";
+      return false;
+    }
+  }
   if (!(unknown_threshold >= 0 && unknown_threshold <= 1)) {
     if (error != nullptr) *error = "--unknown-threshold: expected a probability in [0, 1]";
     return false;
@@ -102,7 +108,14 @@ SurfaceTrainingResult TrainSurfaceModel(const SoiDataset& data,
   RequireClasses(rows, options.folds);
   const std::vector<Json> grid =
       options.grid.empty() ? HyperparameterGrid(options.kind, options.quick) : options.grid;
-  const std::vector<int> fold = GroupedFolds(rows.group, rows.label, options.folds, options.seed);
+  std::vector<int> fold;
+  if (options.fold_of_run.empty()) {
+    fold = GroupedFolds(rows.group, rows.label, options.folds, options.seed);
+  } else {
+    for (size_t i : rows.index) {
+      fold.push_back(options.fold_of_run.at(static_cast<size_t>(data.samples[i].run)));
+    }
+  }
   const size_t k = KnownSurfaceClasses().size();
   const std::vector<size_t> outliers =
       options.outlier_exposure ? rows.outliers : std::vector<size_t>{};

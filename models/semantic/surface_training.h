@@ -1,6 +1,7 @@
 #pragma once
 // Training a surface classifier: model selection by K-fold cross-validation grouped by stop
-// (models/features/grouped_folds.h), then the chosen candidate retrained on every sample.
+// (models/features/grouped_folds.h), or with folds given per run (one building a fold: how a
+// model does on a building it never saw), then the chosen candidate retrained on every sample.
 //
 //  1. Samples: the dataset's SOIs of the known classes (wall, door, glass, lift). "Other"
 //     (out-of-set objects) is not trained on, unless `outlier_exposure` is set: then every
@@ -35,6 +36,9 @@ struct SurfaceTrainingOptions {
   bool quick = false;               // the quick hyperparameter grid (surface_classifier.h)
   double unknown_threshold = 0.92;  // milliMap's
   bool outlier_exposure = false;    // train on the dataset's out-of-set samples as outliers
+  // The fold of each of the dataset's runs (SoiDataset::runs), for folds by building (every
+  // run of one building in one fold); empty: folds grouped by stop and stratified by class.
+  std::vector<int> fold_of_run;
   std::vector<Json> grid;           // candidates; empty: HyperparameterGrid(kind, quick)
 
   bool IsValid(std::string* error) const;

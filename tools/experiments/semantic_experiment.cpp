@@ -30,6 +30,8 @@ namespace {
 namespace fs = std::filesystem;
 using models::ClassifierKind;
 
+constexpr int kPaperSoiWidth = 6;  // milliMap's SOI, for the paper's table
+
 struct Plan {
   int office_floors, rooms_floors;
   std::vector<int> train_floors;  // of the office building
@@ -231,20 +233,28 @@ TrainedClassifiers TrainEveryClassifier(const Plan& plan, const SemanticExperime
 struct WidthSweep {
   std::string csv, markdown;
   Json json = Json::array();
-  int chosen = 0;  // the width of the best grouped cross-validation macro-F1
+  int chosen = 0;  // the width of the best cross-validation macro-F1 (by building where it can)
 };
 
 // 5. The SOI window: the CNN with outlier exposure and the chosen hyperparameters at each width,
-// scored by grouped cross-validation on the training floors (macro-F1), which chooses the width,
-// and on both test splits: accuracy and macro-F1 per sample, and per stop on the held-out
-// out-of-set kinds the AUROC and the share detected where 5 % of the known stops are rejected.
+// scored by cross-validation on the training floors (macro-F1): grouped by stop, and with one
+// training building a fold, which asks what the goal asks (a building never seen) and chooses
+// the width (by stop with one training building); and on both test splits: accuracy and
+// macro-F1 per sample, and per stop on the held-out out-of-set kinds the AUROC and the share
+// detected where 5 % of the known stops are rejected.
 // Wider windows hold more of the profile behind the surface: its internal layers and their
 // decay. Each model is saved as out/models/cnn_oe_w<width>.
 WidthSweep SweepSoiWidth(const Plan& plan, const Splits& splits, const Json& cnn_hyperparameters,
                          const SemanticExperimentOptions& options) {
   WidthSweep sweep;
+  const int buildings = static_cast<int>(splits.train.runs.size() / plan.train_floors.size());
+  std::vector<int> building_of_run;
+  for (size_t r = 0; r < splits.train.runs.size(); ++r) {
+    building_of_run.push_back(static_cast<int>(r / plan.train_floors.size()));
+  }
   sweep.csv =
-      "width,cv_macro_f1,cross_floor_accuracy,cross_floor_macro_f1,cross_floor_stop_auroc,"
+      "width,cv_macro_f1,cv_by_building_macro_f1,cross_floor_accuracy,cross_floor_macro_f1,cross_"
+      "floor_stop_auroc,"
       "cross_floor_stop_detected_at_5pct,cross_building_accuracy,cross_building_macro_f1,"
       "cross_building_stop_auroc,cross_building_stop_detected_at_5pct\n";
   std::string rows;
@@ -261,32 +271,43 @@ WidthSweep SweepSoiWidth(const Plan& plan, const Splits& splits, const Json& cnn
     result.model.Save(options.out + "/models/cnn_oe_w" + std::to_string(w));
     const auto a = models::EvaluateSurfaceModel(result.model, data.floor);
     const auto b = models::EvaluateSurfaceModel(result.model, data.building);
-    if (result.validation.macro_f1 > best) {
-      best = result.validation.macro_f1;
+    double by_building = 0;
+    if (buildings >= 2) {
+      t.folds = buildings;
+      t.fold_of_run = building_of_run;
+      by_building = models::TrainSurfaceModel(data.train, t).validation.macro_f1;
+    }
+    const double score = buildings >= 2 ? by_building : result.validation.macro_f1;
+    if (score > best) {
+      best = score;
       sweep.chosen = w;
     }
     const std::vector<double> figures = {
-        result.validation.macro_f1, a.closed_set.accuracy, a.closed_set.macro_f1, a.stops.auroc,
-        a.stops.detection_at_5pct,  b.closed_set.accuracy, b.closed_set.macro_f1, b.stops.auroc,
+        result.validation.macro_f1, by_building,           a.closed_set.accuracy,
+        a.closed_set.macro_f1,      a.stops.auroc,         a.stops.detection_at_5pct,
+        b.closed_set.accuracy,      b.closed_set.macro_f1, b.stops.auroc,
         b.stops.detection_at_5pct};
     sweep.csv += std::to_string(w);
     rows += "| " + std::to_string(w);
     for (size_t i = 0; i < figures.size(); ++i) {
       sweep.csv += "," + FormatFixed(figures[i], 3);
-      rows += " | " + (i == 4 || i == 8 ? Percent(figures[i]) : FormatFixed(figures[i], 3));
+      rows += " | " + (i == 5 || i == 9 ? Percent(figures[i]) : FormatFixed(figures[i], 3));
     }
     sweep.csv += "\n";
     rows += " |\n";
     sweep.json.push_back({{"width", w},
                           {"cv_macro_f1", result.validation.macro_f1},
+                          {"cv_by_building_macro_f1", by_building},
                           {"cross_floor", a.ToJson()},
                           {"cross_building", b.ToJson()}});
   }
   sweep.markdown =
-      "| SOI width | grouped CV macro-F1 | cross-floor accuracy | macro-F1 | out-of-set stop "
-      "AUROC | detected at 5 % rejected | cross-building accuracy | macro-F1 | out-of-set stop "
-      "AUROC | detected at 5 % rejected |\n|---|---|---|---|---|---|---|---|---|---|\n" +
-      rows + "\nGrouped cross-validation chooses width " + std::to_string(sweep.chosen) + ".\n";
+      "| SOI width | CV macro-F1, by stop | by building | cross-floor accuracy | macro-F1 | "
+      "out-of-set stop AUROC | detected at 5 % rejected | cross-building accuracy | macro-F1 | "
+      "out-of-set stop AUROC | detected at 5 % rejected |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|\n" +
+      rows + "\nCross-validation " + (buildings >= 2 ? "by building" : "by stop") +
+      " chooses width " + std::to_string(sweep.chosen) + ".\n";
   return sweep;
 }
 
@@ -313,11 +334,13 @@ bool SemanticExperimentOptions::IsValid(std::string* error) const {
 }
 
 const OutOfSetKinds& ExperimentOutOfSetKinds() {
-  // Each half spans wood, board, metal and a shell or a solid: exposure never sees a kind it is
-  // tested on (tests/e2e/semantic_experiment_cli_test.cpp checks the surveys' kinds).
+  // Held out: the rooms style's furniture (chipboard desks and shelves, metal cabinets, the
+  // only out-of-set objects most rooms floors have) with tables and sofas; exposure trains on
+  // pillars, basins, fridges and chairs. tests/e2e/semantic_experiment_cli_test.cpp checks that
+  // no trained kind reaches a test split.
   static const OutOfSetKinds kinds = {
-      {"chipboard_furniture", "ceramic_basin", "metal_cabinet", "wood_chair"},
-      {"concrete_pillar", "fridge", "upholstered_sofa", "wood_table"}};
+      {"ceramic_basin", "concrete_pillar", "fridge", "wood_chair"},
+      {"chipboard_furniture", "metal_cabinet", "upholstered_sofa", "wood_table"}};
   return kinds;
 }
 
@@ -342,7 +365,7 @@ Json RunSemanticExperiment(const SemanticExperimentOptions& options) {
       MakeBuilding(out, BuildingStyle::kRooms, plan.rooms_floors, variants, rooms_seed);
   const Splits splits = SurveyFloors(plan, options, offices, rooms);
 
-  const Datasets data = LoadDatasets(splits, SoiOptions{}.width);  // W = 6
+  const Datasets data = LoadDatasets(splits, kPaperSoiWidth);
   WriteFileAtomic(out + "/datasets.csv",
                   "split,sois,stops,wall,door,glass,lift,other\n" +
                       DatasetCsvRow("train", data.train) +
@@ -387,8 +410,8 @@ Json RunSemanticExperiment(const SemanticExperimentOptions& options) {
      << "). Out-of-set kinds trained on by outlier exposure (cnn_oe): " << join(kinds.trained)
      << "; held out, and the only ones in the out-of-set figures: " << join(kinds.held_out)
      << ".\n\n"
-     << "Accuracy and macro-F1 on the known classes (most probable class), per sample and per "
-     << "stop (the mean of its profiles' probabilities):\n\n"
+     << "At milliMap's SOI (6 bins): accuracy and macro-F1 on the known classes (most probable "
+     << "class), per sample and per stop (the mean of its profiles' probabilities):\n\n"
      << tables.accuracy_md << "\nOut-of-set objects of the held-out kinds, never trained on, at "
      << "the unknown threshold 0.92 (milliMap: over 96 % detected, under 2.2 % false negatives; "
      << "RSA and SVM give one-hot outputs and never say unknown); AUROC of 1 - top probability; "

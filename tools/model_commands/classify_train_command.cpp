@@ -1,5 +1,5 @@
 // `millimap classify train --runs SURVEY_RUN... --out MODEL_DIR [--classifier cnn|rsa|knn|svm|
-// rf|mlp] [--soi-width 6] [--folds 5] [--seed 1] [--unknown-threshold 0.92]
+// rf|mlp] [--soi-width 12] [--folds 5] [--seed 1] [--unknown-threshold 0.92]
 // [--outlier-exposure] [--quick] [--json]`:
 // a surface classifier trained on the SOIs of survey runs' labelled range profiles, its
 // hyperparameters chosen by cross-validation grouped by stop (models/semantic/
@@ -25,7 +25,7 @@ void AddClassifyTrainCommand(CLI::App& app, CommandContext& context) {
   struct Flags {
     std::vector<std::string> runs;
     std::string out, classifier = "cnn";
-    int soi_width = 6, folds = 5;
+    int soi_width = SoiOptions{}.width, folds = 5;
     uint64_t seed = 1;
     double unknown_threshold = 0.92;
     bool quick = false, json = false, allow_incomplete = false, outlier_exposure = false;
@@ -37,7 +37,8 @@ void AddClassifyTrainCommand(CLI::App& app, CommandContext& context) {
                   "cnn (milliMap's 1-D CNN), rsa (peak thresholds), knn, svm, rf, mlp")
       ->check(CLI::IsMember({"cnn", "rsa", "knn", "svm", "rf", "mlp"}))
       ->capture_default_str();
-  cmd->add_option("--soi-width", flags->soi_width, "SOI width W, bins (milliMap: 6)")
+  cmd->add_option("--soi-width", flags->soi_width,
+                  "SOI width W, bins (milliMap: 6; ours chosen by cross-validation)")
       ->check(Between(1, 64))
       ->capture_default_str();
   cmd->add_option("--folds", flags->folds, "Cross-validation folds, grouped by stop")

@@ -52,7 +52,7 @@ TEST(SoiDataset, OneSoiPerProfileGroupedByStop) {
     EXPECT_EQ(s.group, static_cast<int>(i / 5));
     EXPECT_EQ(s.start_bin, 12);  // the bin before the steepest rise 12 -> 13, not the far one
     EXPECT_EQ(s.peak_bin, 13);
-    ASSERT_EQ(s.soi.size(), 6u);
+    ASSERT_EQ(s.soi.size(), static_cast<size_t>(SoiOptions{}.width));
     EXPECT_EQ(s.soi[1], 60.0f + s.group);
   }
   EXPECT_EQ(data.CountByClass()[0], 10u);

@@ -42,6 +42,7 @@ TEST(SemanticLayer, ASurfacePlacedOnTheMapLandsWithinOneCellOfItsTruePosition) {
     const Eigen::Isometry3d world_T_body =
         Eigen::Translation3d(body) * Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ());
     SoiDataset data;
+    data.options.width = 6;
     data.bin_m = simulator.range_bin_m();
     std::vector<PoseStamped> poses;
     const Eigen::Quaterniond q(world_T_body.linear());

@@ -197,3 +197,26 @@ TEST(SurfaceStops, OutlierExposureTeachesTheCnnToDoubtOutOfSetSamples) {
 
 }  // namespace
 }  // namespace millimap::models
+
+namespace millimap::models {
+namespace {
+
+TEST(SurfaceTraining, FoldsGivenPerRunHoldEachRunOutWhole) {
+  // Two "buildings": even stops in run 0, odd ones in run 1; one fold each.
+  SoiDataset data = testing::SyntheticSois(6, 5, 21, 0.5);
+  data.runs = {"a", "b"};
+  for (SoiSample& s : data.samples) s.run = s.group % 2;
+  SurfaceTrainingOptions options;
+  options.kind = ClassifierKind::kKnn;
+  options.folds = 2;
+  options.quick = true;
+  options.fold_of_run = {0, 1};
+  const SurfaceTrainingResult result = TrainSurfaceModel(data, options);
+  EXPECT_EQ(result.validation.samples, 120);  // every sample predicted out of its own fold
+  EXPECT_GT(result.validation.accuracy, 0.8);
+  options.fold_of_run = {0, 2};
+  EXPECT_THROW(TrainSurfaceModel(data, options), InputError);
+}
+
+}  // namespace
+}  // namespace millimap::models

@@ -25,6 +25,7 @@ inline SoiDataset SyntheticSois(int stops_per_class, int per_stop, uint64_t seed
   data.bin_m = 0.0409;
   data.unit = "dB";
   data.runs = {"synthetic"};
+  data.options.width = 6;
   Random random(seed);
   const int classes = with_other ? 5 : 4;
   for (int c = 0; c < classes; ++c) {
