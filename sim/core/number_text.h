@@ -37,4 +37,7 @@ void ForEachLine(std::string_view text, LineFn&& line_fn) {
 // Splits a line at spaces and tabs, dropping empty tokens.
 std::vector<std::string_view> SplitWhitespace(std::string_view line);
 
+// Splits a line at commas, keeping empty fields ("a,,b" -> "a", "", "b"; "" -> one "").
+std::vector<std::string_view> SplitCommas(std::string_view line);
+
 }  // namespace millimap

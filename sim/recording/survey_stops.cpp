@@ -12,18 +12,6 @@ namespace {
 
 constexpr const char* kHeader = "stop,label,construction,dwell_start_s,dwell_end_s";
 
-std::vector<std::string> SplitCommas(std::string_view line) {
-  std::vector<std::string> fields;
-  size_t start = 0;
-  while (true) {
-    const size_t comma = line.find(',', start);
-    fields.emplace_back(
-        line.substr(start, comma == std::string_view::npos ? comma : comma - start));
-    if (comma == std::string_view::npos) return fields;
-    start = comma + 1;
-  }
-}
-
 }  // namespace
 
 std::string FormatSurveyStops(const std::vector<SurveyStopRecord>& stops) {
@@ -46,7 +34,8 @@ std::vector<SurveyStopRecord> ParseSurveyStops(const std::string& text, const st
       return;
     }
     if (line.empty()) return;
-    const std::vector<std::string> f = SplitCommas(line);
+    const std::vector<std::string_view> fields = SplitCommas(line);
+    const std::vector<std::string> f(fields.begin(), fields.end());
     RequireInput(f.size() == 5, where,
                  "expected 5 comma-separated fields, got " + std::to_string(f.size()));
     SurveyStopRecord r;

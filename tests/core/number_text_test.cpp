@@ -40,3 +40,16 @@ TEST(NumberText, SplitWhitespaceDropsEmptyTokens) {
 
 }  // namespace
 }  // namespace millimap
+
+namespace millimap {
+namespace {
+
+TEST(SplitCommas, KeepsEmptyFields) {
+  using V = std::vector<std::string_view>;
+  EXPECT_EQ(SplitCommas("a,,b"), (V{"a", "", "b"}));
+  EXPECT_EQ(SplitCommas("a, b,"), (V{"a", " b", ""}));
+  EXPECT_EQ(SplitCommas(""), (V{""}));
+}
+
+}  // namespace
+}  // namespace millimap

@@ -22,14 +22,7 @@ std::string Trim(std::string_view s) {
 
 std::vector<std::string> SplitCells(std::string_view line) {
   std::vector<std::string> cells;
-  size_t start = 0;
-  while (true) {
-    const size_t comma = line.find(',', start);
-    cells.push_back(
-        Trim(line.substr(start, comma == std::string_view::npos ? line.npos : comma - start)));
-    if (comma == std::string_view::npos) break;
-    start = comma + 1;
-  }
+  for (std::string_view field : SplitCommas(line)) cells.push_back(Trim(field));
   return cells;
 }
 
