@@ -134,9 +134,10 @@ Building MakeBuilding(const std::string& out, BuildingStyle style, int floors, i
   return building;
 }
 
-// 2. The surveys, at the four classes and the out-of-set objects: A's training floors with
-// short dwells (more stops matter more than more profiles of one), A's held-out floor and B's
-// floors with the survey's 3 s (30 profiles a stop), which the per-stop figures read.
+// 2. The surveys, at the four classes and the out-of-set objects: the office buildings' training
+// floors with short dwells (more stops matter more than more profiles of one), each one's held-out
+// floor and B's floors with the survey's 3 s (30 profiles a stop), which the per-stop figures
+// read.
 Splits SurveyFloors(const Plan& plan, const SemanticExperimentOptions& options,
                     const std::vector<Building>& offices, const Building& rooms) {
   const auto survey = [&](const Building& building, size_t floor, const std::string& name,

@@ -2,7 +2,7 @@
 // `millimap experiment semantic`: milliMap's surface-classification table (Lu et al., MobiSys
 // 2020, section 7) in our setting, end to end and deterministic for a seed.
 //
-//  1. Buildings: an office building (the training building, "building A") and a rooms building
+//  1. Buildings: office buildings (the training buildings, "building A") and a rooms building
 //     (the unseen building, "building B"), each drawing its own variants of its constructions
 //     from their spreads (`scene generate --draw-constructions`), so the training floors see a
 //     spread of build-ups and building B's draws are never seen. The styles build with different
@@ -16,19 +16,21 @@
 //     kinds outlier exposure may train on, the test splits only the others.
 //  4. Every classifier (CNN, RSA, KNN, SVM, RF, MLP) trained on A's training floors as the paper
 //     trains them, with hyperparameters chosen by 5-fold cross-validation grouped by stop, and
-//     the CNN once more with outlier exposure (cnn_oe; Hendrycks et al., ICLR 2019); evaluated
-//     on A's held-out floor (cross-floor) and on B (cross-building): accuracy and macro-F1 per
+//     the CNN once more with outlier exposure (cnn_oe; Hendrycks et al., ICLR 2019), at
+//     milliMap's 6-bin SOI; evaluated on A's held-out floors (cross-floor) and on B
+//     (cross-building): accuracy and macro-F1 per
 //     sample and per stop, the CNN's confusion matrices, and the out-of-set figures on the
 //     held-out kinds (at the 0.92 threshold, AUROC, detection where 5 % of known stops are
 //     rejected), and for the CNNs on new objects of the trained kinds too.
-//  5. The SOI window: the CNN with outlier exposure at several widths, by grouped
-//     cross-validation and on both tests.
+//  5. The SOI window: the CNN with outlier exposure at several widths, by cross-validation
+//     grouped by stop and by building (which chooses the width), and on both tests.
 //  6. Outputs in the folder: table.md (all tables, beside the paper's figures), table.csv,
 //     width_sweep.csv, confusion_<split>.csv, datasets.csv, summary.json (with the kinds each
 //     split holds), and the trained models under models/<classifier>.
-// Full: office floors 0-2 train, floor 3 cross-floor, two rooms floors cross-building; four
-// variants a construction; 1 s dwells (11 profiles a stop) on training floors, 3 s (30) on test
-// floors; at most 50 stops a class on training floors and 30 on test floors; widths 3 to 16.
+// Full: three office buildings (seeds seed, seed + 20, seed + 40), floors 0-2 train, each one's
+// floor 3 cross-floor, four rooms floors cross-building; four variants a construction; 1 s dwells
+// (11 profiles a stop) on training floors, 3 s (30) on test floors; at most 50 stops a class on
+// training floors and 30 on test floors; widths 3 to 16.
 // --quick: office floor 0 trains, floor 1 tests, one rooms floor; 0.5 s dwells, at most 12 and 8
 // stops a class, 2 folds, the quick grids and widths 6 and 12: for CI, under a minute.
 
