@@ -15,8 +15,16 @@ constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
 
 std::string TickText(double v) {
   char text[32];
-  std::snprintf(text, sizeof(text), "%.3g", v);
+  std::snprintf(text, sizeof(text), "%.6g", std::abs(v) < 1e-12 ? 0.0 : v);
   return text;
+}
+
+// `text` drawn centred on x (clamped inside the image) with its baseline at y.
+void CentredText(cv::Mat& image, const std::string& text, int x, int y, const cv::Scalar& colour) {
+  int baseline = 0;
+  const cv::Size size = cv::getTextSize(text, kFont, 0.45, 1, &baseline);
+  const int left = std::clamp(x - size.width / 2, 2, std::max(2, image.cols - size.width - 2));
+  cv::putText(image, text, cv::Point(left, y), kFont, 0.45, colour, 1, cv::LINE_AA);
 }
 
 void Range(const LinePlot& plot, bool x_axis, double* lo, double* hi) {
@@ -81,18 +89,14 @@ cv::Mat DrawLinePlot(const LinePlot& plot, int width, int height) {
   // Ticks and grid lines.
   std::vector<std::pair<double, std::string>> x_ticks = plot.x_ticks;
   if (x_ticks.empty()) {
-    for (int i = 0; i <= 4; ++i) {
-      const double v = x_lo + (x_hi - x_lo) * i / 4;
-      x_ticks.emplace_back(v, TickText(v));
-    }
+    for (const double v : NiceTicks(x_lo, x_hi)) x_ticks.emplace_back(v, TickText(v));
   }
   for (const auto& [v, text] : x_ticks) {
     const cv::Point p = to_pixel(v, y_lo);
     cv::line(image, p, cv::Point(p.x, area.y), grey, 1);
-    cv::putText(image, text, cv::Point(p.x - 12, p.y + 18), kFont, 0.45, black, 1, cv::LINE_AA);
+    CentredText(image, text, p.x, p.y + 18, black);
   }
-  for (int i = 0; i <= 4; ++i) {
-    const double v = y_lo + (y_hi - y_lo) * i / 4;
+  for (const double v : NiceTicks(y_lo, y_hi)) {
     const cv::Point p = to_pixel(x_lo, v);
     cv::line(image, p, cv::Point(area.x + area.width, p.y), grey, 1);
     cv::putText(image, TickText(v), cv::Point(8, p.y + 5), kFont, 0.45, black, 1, cv::LINE_AA);
@@ -147,6 +151,26 @@ cv::Mat DrawLinePlot(const LinePlot& plot, int width, int height) {
                 cv::LINE_AA);
   }
   return image;
+}
+
+std::vector<double> NiceTicks(double lo, double hi, int max_ticks) {
+  if (!(hi > lo) || max_ticks < 2) return {lo};
+  const auto ticks_of = [&](double step) {
+    std::vector<double> ticks;
+    for (double k = std::ceil(lo / step - 1e-9); k * step <= hi + 1e-9 * step; k += 1) {
+      ticks.push_back(k * step);
+    }
+    return ticks;
+  };
+  // From a tenth of the power of ten below the range's share of a tick, up: the first step
+  // whose multiples inside [lo, hi] number at most max_ticks.
+  const double base = std::pow(10.0, std::floor(std::log10((hi - lo) / (max_ticks - 1))) - 1);
+  for (double decade = base;; decade *= 10) {
+    for (const double factor : {1.0, 2.0, 5.0}) {
+      std::vector<double> ticks = ticks_of(factor * decade);
+      if (static_cast<int>(ticks.size()) <= max_ticks) return ticks;
+    }
+  }
 }
 
 PlotSeries CdfSeries(const std::string& label, std::vector<double> values) {

@@ -73,3 +73,25 @@ TEST(DrawLinePlot, LegendAvoidsTheData) {
 
 }  // namespace
 }  // namespace millimap::figures
+
+namespace millimap::figures {
+namespace {
+
+TEST(NiceTicks, StepsOfOneTwoOrFiveTimesAPowerOfTen) {
+  using V = std::vector<double>;
+  EXPECT_EQ(NiceTicks(0, 3150), (V{0, 1000, 2000, 3000}));  // training steps, not 3.15e+03
+  const V unit = NiceTicks(0, 1);
+  ASSERT_EQ(unit.size(), 6u);
+  EXPECT_NEAR(unit[3], 0.6, 1e-12);
+  EXPECT_EQ(NiceTicks(-2.5, 7.1), (V{-2, 0, 2, 4, 6}));
+  EXPECT_EQ(NiceTicks(0.2, 0.2), (V{0.2}));
+  for (const double hi : {0.37, 12.0, 977.0, 5e6}) {
+    const V t = NiceTicks(0, hi);
+    EXPECT_GE(t.size(), 3u) << hi;
+    EXPECT_LE(t.size(), 6u) << hi;
+    EXPECT_LE(t.back(), hi) << hi;
+  }
+}
+
+}  // namespace
+}  // namespace millimap::figures
