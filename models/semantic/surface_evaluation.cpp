@@ -46,14 +46,16 @@ SurfaceEvaluation EvaluateSurfaceModel(const SurfaceModel& model, const SoiDatas
   std::vector<int> truth, closed, open;
   SurfaceEvaluation e;
   e.unknown_threshold = model.info().unknown_threshold;
+  std::vector<double> known_scores, other_scores;  // 1 - top probability
   for (size_t i = 0; i < data.samples.size(); ++i) {
     const int label = KnownClassIndex(data.samples[i].label);
+    const float* row = p.data() + i * k;
+    (label < 0 ? other_scores : known_scores).push_back(1.0 - *std::max_element(row, row + k));
     if (label < 0) {
       ++e.out_of_set;
       e.out_of_set_detected += decided[i] == kUnknownLabel ? 1 : 0;
       continue;
     }
-    const float* row = p.data() + i * k;
     truth.push_back(label);
     closed.push_back(static_cast<int>(std::max_element(row, row + k) - row));
     open.push_back(decided[i]);
@@ -68,12 +70,6 @@ SurfaceEvaluation EvaluateSurfaceModel(const SurfaceModel& model, const SoiDatas
   e.known_rejected_rate = static_cast<double>(e.known_rejected) / truth.size();
   e.detection_rate =
       e.out_of_set > 0 ? static_cast<double>(e.out_of_set_detected) / e.out_of_set : 0.0;
-  std::vector<double> known_scores, other_scores;
-  for (size_t i = 0; i < data.samples.size(); ++i) {
-    const float* row = p.data() + i * k;
-    const double score = 1.0 - *std::max_element(row, row + k);
-    (KnownClassIndex(data.samples[i].label) < 0 ? other_scores : known_scores).push_back(score);
-  }
   e.auroc = Auroc(other_scores, known_scores);
   EvaluateStops(data, p, e.unknown_threshold, &e.stops);
   return e;

@@ -77,12 +77,12 @@ mapping::SceneTruthFunction DatasetSceneTruth() {
     GroundTruthOptions options;
     options.band_min_z = z_min;
     options.band_max_z = z_max;
-    // A generated building with drawn constructions names its own library.
-    const bool own = !SceneConstructionsFile(*scene).empty();
-    truth.image = RasteriseGroundTruth(
-                      LoadSceneMesh(*scene, own ? LoadSceneConstructionLibrary(*scene) : *library),
-                      OptionsOnGridOf(grid, options))
-                      .occupancy.image;
+    // A generated building with drawn constructions names its own library; the others share
+    // the bundled one, uncopied.
+    const std::string own = SceneConstructionsFile(*scene);
+    const TriangleMesh mesh = own.empty() ? LoadSceneMesh(*scene, *library)
+                                          : LoadSceneMesh(*scene, LoadConstructionLibrary(own));
+    truth.image = RasteriseGroundTruth(mesh, OptionsOnGridOf(grid, options)).occupancy.image;
     return truth;
   };
 }
