@@ -46,6 +46,8 @@ millimap_configure_target(millimap_sim)
 set_source_files_properties(
   ${CMAKE_CURRENT_SOURCE_DIR}/radar/synthesis/range_domain_synthesis.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/radar/synthesis/range_doppler_synthesis.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/radar/synthesis/chirp_range_synthesis.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/radar/synthesis/layered_range_spectra.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/radar/synthesis/window_tone_spectrum.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/radar/synthesis/synthesis_planes.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/radar/synthesis/if_synthesis.cpp

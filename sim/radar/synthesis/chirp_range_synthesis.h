@@ -3,7 +3,10 @@
 // FFT, range_azimuth_image.h): each path's tone A z^n on channel v of loop l has the exact
 // spectrum base_v s^l G(c - k / K), G the Dirichlet kernel of N samples
 // (window_tone_spectrum.h with the rectangular window), added over the bins around its peak
-// that its envelope needs to stay under `tolerance` (all K where it must).
+// that its envelope needs to stay under `tolerance` (all K where it must). As the range-Doppler
+// pass (range_doppler_synthesis.h), each path adds real taps, its kernel's amplitudes, times one
+// complex coefficient per channel, and the bins' factor of the linear phase multiplies the sum once
+// per bin.
 
 #include <complex>
 #include <vector>

@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/core/complex_product.h"
 #include "sim/core/parallel_for.h"
 #include "sim/materials/construction_response.h"
 #include "sim/radar/detection/fft.h"
 #include "sim/radar/detection/range_doppler.h"
+#include "sim/radar/synthesis/window_tone_spectrum.h"
 
 namespace millimap {
 namespace {
@@ -71,12 +73,13 @@ LayeredRangeSpectra::LayeredRangeSpectra(const std::vector<std::string>& constru
         fft.Forward(line.data());  // U at nu = m / kStepsPerBin bins, periodic in K
         // Stored without the window's linear phase e^{-j pi (N - 1) nu / K} (its centre), which
         // turns by 0.37 rad per 1/8 bin: what is left varies slowly enough to interpolate.
-        std::complex<float>* out = &table[(i * 2 + pol) * kSamplesPerAngle];
+        std::complex<float>* out = &table[i * kSamplesPerAngle * 2 + pol];
         for (int s = 0; s < kSamplesPerAngle; ++s) {
           const int m = s - kBinsBelow * kStepsPerBin;
           const double nu = double(m) / kStepsPerBin;
-          out[s] = std::complex<float>(std::complex<double>(line[(m + fft.size()) % fft.size()]) *
-                                       std::polar(1.0, M_PI * (samples - 1) * nu / bins_));
+          out[2 * s] =
+              std::complex<float>(std::complex<double>(line[(m + fft.size()) % fft.size()]) *
+                                  std::polar(1.0, M_PI * (samples - 1) * nu / bins_));
         }
       }
     });
@@ -86,16 +89,18 @@ LayeredRangeSpectra::LayeredRangeSpectra(const std::vector<std::string>& constru
 
 std::vector<float> LayeredRangeSpectra::EnvelopeOf(
     const std::vector<std::complex<float>>& table) const {
-  // [angle][pol][nu sample] magnitudes, then each angle row's bound over what Evaluate mixes.
+  // [angle][nu sample][pol] magnitudes, then each angle row's bound over what Taps mixes.
   std::vector<float> magnitude(table.size());
   for (size_t i = 0; i < table.size(); ++i) magnitude[i] = std::abs(table[i]);
   std::vector<float> envelope(size_t(angles_) * kSamplesPerAngle, 0.0f);
   for (int i = 0; i + 1 < angles_; ++i) {
     for (int s = 0; s < kSamplesPerAngle; ++s) {
       float bound = 0;
-      for (int row = 2 * i; row < 2 * i + 4; ++row) {
-        const float* m = &magnitude[size_t(row) * kSamplesPerAngle];
-        bound = std::max({bound, m[s], m[std::min(s + 1, kSamplesPerAngle - 1)]});
+      for (int angle = i; angle < i + 2; ++angle) {
+        for (int sample : {s, std::min(s + 1, kSamplesPerAngle - 1)}) {
+          const float* m = &magnitude[(size_t(angle) * kSamplesPerAngle + sample) * 2];
+          bound = std::max({bound, m[0], m[1]});
+        }
       }
       envelope[size_t(i) * kSamplesPerAngle + s] = bound;
     }
@@ -141,41 +146,39 @@ int LayeredRangeSpectra::AngleRow(double incidence_rad) const {
   return std::min(static_cast<int>(a), angles_ - 2);
 }
 
-void LayeredRangeSpectra::Evaluate(const PathReflection& reflection, double cycles, int first,
-                                   int count, std::complex<double>* out) const {
+void LayeredRangeSpectra::Taps(const PathReflection& reflection, double cycles, int first,
+                               int count, std::complex<float>* out) const {
   const std::vector<std::complex<float>>& table = tables_[reflection.construction];
   const double a = std::clamp(reflection.incidence_rad / angle_step_, 0.0, angles_ - 1.0);
   const int i = AngleRow(reflection.incidence_rad);
-  const double wa = a - i;
-  const double te = reflection.te_share;
-  // Weights of the four tables (two angles x TE/TM), then 1 / conj(r(f_c)).
-  const double weight[4] = {(1 - wa) * te, (1 - wa) * (1 - te), wa * te, wa * (1 - te)};
-  const std::complex<float>* rows[4] = {&table[(size_t(i) * 2 + 0) * kSamplesPerAngle],
-                                        &table[(size_t(i) * 2 + 1) * kSamplesPerAngle],
-                                        &table[(size_t(i + 1) * 2 + 0) * kSamplesPerAngle],
-                                        &table[(size_t(i + 1) * 2 + 1) * kSamplesPerAngle]};
+  const float wa = static_cast<float>(a - i);
+  const float te = static_cast<float>(reflection.te_share);
+  // Weights of TE and TM at the two angles; the rows of angle i and i + 1, [sample][pol].
+  const float weight[4] = {(1 - wa) * te, (1 - wa) * (1 - te), wa * te, wa * (1 - te)};
+  const std::complex<float>* rows[2] = {&table[size_t(i) * kSamplesPerAngle * 2],
+                                        &table[size_t(i + 1) * kSamplesPerAngle * 2]};
+  // 1 / conj(r(f_c)), U's quotient.
+  const std::complex<float> quotient(1.0 / std::conj(reflection.coefficient));
   const double peak_bin = cycles * bins_;
-  // The window's linear phase back, e^{-j pi (N - 1) nu / K}, advanced bin by bin; and
-  // 1 / conj(r(f_c)).
-  std::complex<double> phase =
-      std::polar(1.0, -M_PI * (samples_ - 1) * std::remainder((first - peak_bin) / bins_, 2.0)) /
-      std::conj(reflection.coefficient);
-  const std::complex<double> step = std::polar(1.0, -M_PI * (samples_ - 1) / bins_);
-  for (int j = 0; j < count; ++j, phase *= step) {
-    const double nu = (first + j) - peak_bin;  // U(k - c K)
-    const double at = (nu + kBinsBelow) * kStepsPerBin;
+  WrapSigns sign(samples_, bins_, first);
+  for (int j = 0; j < count; ++j) {
+    const int bin = first + j;
+    const double at = (bin - peak_bin + kBinsBelow) * kStepsPerBin;  // U(k - c K)
+    const float bin_sign = sign.Next();
     if (!(at >= 0 && at < kSamplesPerAngle - 1)) {
       out[j] = 0;
       continue;
     }
     const int s = static_cast<int>(at);
-    const double ws = at - s;
-    std::complex<double> sum(0, 0);
-    for (int t = 0; t < 4; ++t) {
-      sum += weight[t] * ((1 - ws) * std::complex<double>(rows[t][s]) +
-                          ws * std::complex<double>(rows[t][s + 1]));
+    const float ws = static_cast<float>(at - s);
+    std::complex<float> sum(0, 0);
+    for (int row = 0; row < 2; ++row) {
+      const std::complex<float>* p = &rows[row][2 * s];  // TE, TM at s, then at s + 1
+      const float w_te = weight[2 * row], w_tm = weight[2 * row + 1];
+      sum += (1 - ws) * (w_te * p[0] + w_tm * p[1]) + ws * (w_te * p[2] + w_tm * p[3]);
     }
-    out[j] = sum * phase;
+    // With the linear phase's sign where the bins wrap.
+    out[j] = bin_sign * Times(sum, quotient);
   }
 }
 

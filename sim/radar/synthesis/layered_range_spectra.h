@@ -46,10 +46,13 @@ class LayeredRangeSpectra {
 
   // Whether `reflection` (a path's last) has a spectrum to apply.
   bool Applies(const PathReflection& reflection) const;
-  // Y(first + j) for j < count (bins not wrapped) of a path with last reflection `reflection` and
-  // `cycles` beat cycles per sample; zero outside the tabulated bins. Applies() must hold.
-  void Evaluate(const PathReflection& reflection, double cycles, int first, int count,
-                std::complex<double>* out) const;
+  // The taps of Y(first + j) for j < count (bins not wrapped) of a path with last reflection
+  // `reflection` and `cycles` beat cycles per sample: Y without the window's linear phase, as the
+  // range window's WindowToneSpectrum splits it (window_tone_spectrum.h),
+  //   Y((first + j) mod K) = TonePhase(cycles) BinPhases()[(first + j) mod K] out[j];
+  // zero outside the tabulated bins. Applies() must hold.
+  void Taps(const PathReflection& reflection, double cycles, int first, int count,
+            std::complex<float>* out) const;
 
   // Narrows the bins [*first, *first + *count) of such a path to the first and last bin whose
   // |Y| may reach `amplitude`, by a bound from the tables' envelope (a bin outside is below it;
@@ -63,9 +66,9 @@ class LayeredRangeSpectra {
   static constexpr int kStepsPerBin = 8;
   static constexpr int kSamplesPerAngle = (kBinsBelow + kBinsAbove) * kStepsPerBin + 1;
 
-  // The table row below `incidence_rad` (Evaluate interpolates it with the next).
+  // The table row below `incidence_rad` (Taps interpolates it with the next).
   int AngleRow(double incidence_rad) const;
-  // [angle][nu sample]: the largest |U| that Evaluate mixes at that angle row and sample (both
+  // [angle][nu sample]: the largest |U| that Taps mixes at that angle row and sample (both
   // angles, both polarisations, this sample and the next).
   std::vector<float> EnvelopeOf(const std::vector<std::complex<float>>& table) const;
 
@@ -73,7 +76,8 @@ class LayeredRangeSpectra {
   int samples_ = 0;        // N
   double angle_step_ = 0;  // rad
   int angles_ = 0;
-  // [construction] -> [angle][pol TE, TM][nu sample], empty for a non-layered construction.
+  // [construction] -> [angle][nu sample][pol TE, TM], empty for a non-layered construction: the
+  // order Taps reads them, both polarisations of a sample side by side.
   std::vector<std::vector<std::complex<float>>> tables_;
   std::vector<std::vector<float>> envelopes_;  // [construction] -> EnvelopeOf its table, or empty
 };

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <complex>
 
+#include "sim/core/complex_product.h"
 #include "sim/radar/synthesis/if_synthesis.h"
 #include "sim/radar/synthesis/synthesis_planes.h"
 #include "sim/radar/synthesis/window_tone_spectrum.h"
@@ -25,8 +26,11 @@ void AddPathRangeDopplerSpectra(const RadarConfig& config, const std::vector<Rad
   SynthesisPlanes& planes = SynthesisPlanes::ThreadLocal(size_t(num_k) * num_d * num_v);
   std::complex<double> base[PathPhasorModel::kMaxChannels], loop_step;
   const int spectral_width = LayeredRangeSpectra::kBinsBelow + LayeredRangeSpectra::kBinsAbove + 1;
-  std::vector<std::complex<double>> r(std::max(num_k, spectral_width)), q(num_d);
-  // base_v Q(d) for the path's Doppler bins, [d][v] from the window's first bin, split.
+  // A path's taps: its range bins' (real amplitudes, or a layered construction's complex
+  // spectrum) and its Doppler bins' (real amplitudes), all without the windows' linear phase.
+  std::vector<float> range_taps(std::max(num_k, spectral_width)), doppler_taps(num_d);
+  std::vector<std::complex<float>> layered_taps(spectral_width);
+  // base_v e^{j pi (N - 1) c} e^{j pi (L - 1) c_d} Q(d), [d][v] from the window's first bin, split.
   std::vector<float> bq_re(size_t(num_d) * num_v), bq_im(size_t(num_d) * num_v);
   for (const RadarPath& path : paths) {
     const double sample_cycles = model.ComputeChannels(path, base, &loop_step);
@@ -36,47 +40,54 @@ void AddPathRangeDopplerSpectra(const RadarConfig& config, const std::vector<Rad
     const double peak = std::abs(base[0]) * peak_gain;
     const int h_d = doppler.HalfWidth(peak, tolerance, num_d);
     int width_k, first_k;
+    bool complex_taps = false;
     const int center_k = static_cast<int>(std::lround(sample_cycles * num_k));
     if (layered.spectra != nullptr && peak >= layered.spectral_floor &&
         layered.spectra->Applies(path.last_reflection)) {
       // The construction's spectrum over its tabulated bins, trimmed at both ends to the
       // bins above the tolerance: first to those the tables' envelope says may reach it, then
       // by the values. When none does, the trim keeps the last tabulated bin.
+      complex_taps = true;
       const double scale = peak / range.window_sum();
       const PathReflection& reflection = path.last_reflection;
       first_k = center_k - LayeredRangeSpectra::kBinsBelow;
       width_k = spectral_width;
       layered.spectra->NarrowToBinsAbove(reflection, sample_cycles, tolerance / scale, &first_k,
                                          &width_k);
+      std::complex<float>* taps = layered_taps.data();
       if (width_k > 0) {
-        layered.spectra->Evaluate(reflection, sample_cycles, first_k, width_k, r.data());
+        layered.spectra->Taps(reflection, sample_cycles, first_k, width_k, taps);
         int lo = 0, hi = width_k - 1;
-        while (lo < hi && std::abs(r[lo]) * scale < tolerance) ++lo;
-        while (hi > lo && std::abs(r[hi]) * scale < tolerance) --hi;
-        std::copy(r.begin() + lo, r.begin() + hi + 1, r.begin());
+        while (lo < hi && std::abs(taps[lo]) * scale < tolerance) ++lo;
+        while (hi > lo && std::abs(taps[hi]) * scale < tolerance) --hi;
+        std::copy(taps + lo, taps + hi + 1, taps);
         first_k += lo;
         width_k = hi - lo + 1;
       }
-      if (width_k == 0 || (width_k == 1 && std::abs(r[0]) * scale < tolerance)) {
+      if (width_k == 0 || (width_k == 1 && std::abs(taps[0]) * scale < tolerance)) {
         first_k = center_k - LayeredRangeSpectra::kBinsBelow + spectral_width - 1;
         width_k = 1;
-        layered.spectra->Evaluate(reflection, sample_cycles, first_k, width_k, r.data());
+        layered.spectra->Taps(reflection, sample_cycles, first_k, width_k, taps);
       }
     } else {
       const int h_k = range.HalfWidth(peak, tolerance, max_range_half_width);
       width_k = std::min(2 * h_k + 1, num_k);
       first_k = width_k == num_k ? 0 : center_k - width_k / 2;
-      range.Evaluate(sample_cycles, first_k, width_k, r.data());
+      range.Amplitudes(sample_cycles, first_k, width_k, range_taps.data());
     }
     const int width_d = std::min(2 * h_d + 1, num_d);
     // Centred on the peak even when it spans all D bins (wrapped), so every offset is tabulated.
     const int first_d = static_cast<int>(std::lround(loop_cycles * num_d)) - width_d / 2;
-    doppler.Evaluate(loop_cycles, first_d, width_d, q.data());
-    for (int j = 0; j < width_d; ++j) {
-      for (int v = 0; v < num_v; ++v) {
-        const std::complex<double> value = base[v] * q[j];
-        bq_re[size_t(j) * num_v + v] = static_cast<float>(value.real());
-        bq_im[size_t(j) * num_v + v] = static_cast<float>(value.imag());
+    doppler.Amplitudes(loop_cycles, first_d, width_d, doppler_taps.data());
+    const std::complex<double> tone =
+        range.TonePhase(sample_cycles) * doppler.TonePhase(loop_cycles);
+    for (int v = 0; v < num_v; ++v) {
+      const std::complex<double> coefficient = Times(base[v], tone);
+      const float re = static_cast<float>(coefficient.real());
+      const float im = static_cast<float>(coefficient.imag());
+      for (int j = 0; j < width_d; ++j) {
+        bq_re[size_t(j) * num_v + v] = re * doppler_taps[j];
+        bq_im[size_t(j) * num_v + v] = im * doppler_taps[j];
       }
     }
     // The Doppler window as at most two runs of bins, split where it wraps.
@@ -84,20 +95,30 @@ void AddPathRangeDopplerSpectra(const RadarConfig& config, const std::vector<Rad
     const int run1 = std::min(width_d, num_d - d0), run2 = width_d - run1;
     for (int i = 0; i < width_k; ++i) {
       const int k = ((first_k + i) % num_k + num_k) % num_k;
-      const std::complex<float> rk(r[i]);
       const size_t row = size_t(k) * num_d;
-      planes.MultiplyAdd(bq_re.data(), bq_im.data(), rk, run1 * num_v, (row + d0) * num_v);
-      if (run2 > 0) {
-        planes.MultiplyAdd(&bq_re[size_t(run1) * num_v], &bq_im[size_t(run1) * num_v], rk,
-                           run2 * num_v, row * num_v);
+      const float* re2 = &bq_re[size_t(run1) * num_v];
+      const float* im2 = &bq_im[size_t(run1) * num_v];
+      if (complex_taps) {
+        const std::complex<float> tap = layered_taps[i];
+        planes.MultiplyAdd(bq_re.data(), bq_im.data(), tap, run1 * num_v, (row + d0) * num_v);
+        if (run2 > 0) planes.MultiplyAdd(re2, im2, tap, run2 * num_v, row * num_v);
+      } else {
+        const float tap = range_taps[i];
+        planes.ScaleAdd(bq_re.data(), bq_im.data(), tap, run1 * num_v, (row + d0) * num_v);
+        if (run2 > 0) planes.ScaleAdd(re2, im2, tap, run2 * num_v, row * num_v);
       }
     }
   }
+  // One multiply-add a cell: the bins' factors of both linear phases times the sum of the taps.
+  const std::vector<std::complex<float>>& range_phase = range.BinPhases();
+  const std::vector<std::complex<float>>& doppler_phase = doppler.BinPhases();
   for (int k = 0; k < num_k; ++k) {
     for (int d = 0; d < num_d; ++d) {
+      const std::complex<float> phase = Times(range_phase[k], doppler_phase[d]);
       const size_t at = (size_t(k) * num_d + d) * num_v;
       for (int v = 0; v < num_v; ++v) {
-        cube->at(v, d, k) += std::complex<float>(planes.re[at + v], planes.im[at + v]);
+        cube->at(v, d, k) +=
+            Times(std::complex<float>(planes.re[at + v], planes.im[at + v]), phase);
       }
     }
   }

@@ -26,6 +26,16 @@ struct SynthesisPlanes {
       out_im[i] += a_re[i] * s_im + a_im[i] * s_re;
     }
   }
+  // re/im[offset + i] += (a_re[i] + j a_im[i]) * s for i < count, s real.
+  void ScaleAdd(const float* __restrict a_re, const float* __restrict a_im, float s, int count,
+                size_t offset) {
+    float* __restrict out_re = &re[offset];
+    float* __restrict out_im = &im[offset];
+    for (int i = 0; i < count; ++i) {
+      out_re[i] += a_re[i] * s;
+      out_im[i] += a_im[i] * s;
+    }
+  }
 };
 
 }  // namespace millimap

@@ -22,6 +22,19 @@ Complexd GeometricSum(Complexd x, Complexd x_pow_n, int n) {
 
 }  // namespace
 
+float LinearPhaseWrapSign(int samples, int bins, int unwrapped_bin) {
+  // m = floor(unwrapped_bin / K); the sign flips per wrap when N - 1 is odd.
+  const int m = unwrapped_bin >= 0 ? unwrapped_bin / bins : -((bins - 1 - unwrapped_bin) / bins);
+  return (samples - 1) % 2 != 0 && m % 2 != 0 ? -1.0f : 1.0f;
+}
+
+WrapSigns::WrapSigns(int samples, int bins, int first)
+    : bins_(bins),
+      bin_(first),
+      next_wrap_(first - ((first % bins) + bins) % bins + bins),  // the next multiple of K
+      flips_((samples - 1) % 2 != 0),
+      sign_(LinearPhaseWrapSign(samples, bins, first)) {}
+
 WindowToneSpectrum::WindowToneSpectrum(const CosineWindow& window, int samples, int bins,
                                        int max_half_width)
     : samples_(samples), bins_(bins) {
@@ -50,6 +63,11 @@ WindowToneSpectrum::WindowToneSpectrum(const CosineWindow& window, int samples, 
   for (int i = half_period * kStepsPerBin; i >= 0; --i) {
     running = std::max(running, std::abs(amplitude_at(double(i) / kStepsPerBin)) / window_sum_);
     if (i % kStepsPerBin == 0) envelope_[i / kStepsPerBin] = running;
+  }
+  bin_phases_.resize(bins_);
+  for (int k = 0; k < bins_; ++k) {
+    bin_phases_[k] = std::complex<float>(
+        std::polar(1.0, -M_PI * (samples_ - 1) * std::remainder(double(k) / bins_, 2.0)));
   }
 }
 
@@ -96,6 +114,29 @@ void WindowToneSpectrum::Evaluate(double cycles, int first, int count, Complexd*
   }
 }
 
+void WindowToneSpectrum::Amplitudes(double cycles, int first, int count, float* out) const {
+  const double peak_bin = cycles * bins_;
+  WrapSigns sign(samples_, bins_, first);
+  for (int j = 0; j < count; ++j) {
+    const int bin = first + j;
+    const double at = (peak_bin - bin + reach_) * kStepsPerBin;
+    double a;
+    if (at >= 0 && at < amplitude_.size() - 1) {
+      const size_t i = static_cast<size_t>(at);
+      const double w = at - i;
+      a = (1 - w) * amplitude_[i] + w * amplitude_[i + 1];
+    } else {
+      const double f = cycles - double(bin) / bins_;
+      a = (ClosedForm(f) * std::polar(1.0, -M_PI * (samples_ - 1) * std::remainder(f, 2.0))).real();
+    }
+    out[j] = static_cast<float>(a) * sign.Next();
+  }
+}
+
+std::complex<double> WindowToneSpectrum::TonePhase(double cycles) const {
+  return std::polar(1.0, M_PI * (samples_ - 1) * std::remainder(cycles, 2.0));
+}
+
 double WindowToneSpectrum::Amplitude(double offset_bins) const {
   const double at = (offset_bins + reach_) * kStepsPerBin;
   if (at >= 0 && at < amplitude_.size() - 1) {
@@ -113,9 +154,19 @@ double WindowToneSpectrum::RelativeEnvelope(int h) const {
 
 int WindowToneSpectrum::HalfWidth(double peak, double tolerance, int max_half_width) const {
   if (!(tolerance > 0)) return max_half_width;
-  int h = 2;
-  while (h < max_half_width && peak * RelativeEnvelope(h) > tolerance) ++h;
-  return h;
+  // The envelope never rises with h (a running maximum from the far end), so the h that the
+  // scan h = 2, 3, ... would stop at is found by bisection: the first in [2, max_half_width)
+  // whose bound is within the tolerance, else max_half_width.
+  int lo = 2, hi = std::max(max_half_width, 2);
+  while (lo < hi) {
+    const int mid = lo + (hi - lo) / 2;
+    if (peak * RelativeEnvelope(mid) > tolerance) {
+      lo = mid + 1;
+    } else {
+      hi = mid;
+    }
+  }
+  return lo;
 }
 
 }  // namespace millimap

@@ -13,6 +13,10 @@
 // and interpolated linearly (error ~1e-5 of the peak), over the bins a tone may need.
 // How many bins a weak tone needs comes from the spectrum itself: envelope(h) = max |A(o)| over
 // |o| >= h bins, scanned over the whole period at construction.
+// The synthesis passes sum many tones' spectra. The linear phase splits into the tone's factor and
+// the bin's, e^{j pi (N - 1) (c - k / K)} = TonePhase(c) BinPhases()[k] (-1)^{(N - 1) m} for the
+// unwrapped bin k + m K: each tone then adds real taps (Amplitudes) times one complex coefficient,
+// and the bins' factor multiplies the sum once per bin.
 
 #include <complex>
 #include <vector>
@@ -20,6 +24,29 @@
 #include "sim/radar/detection/cosine_window.h"
 
 namespace millimap {
+
+// (-1)^{(N - 1) m} for `unwrapped_bin` = k + m K, k in [0, K): the sign that the linear phase of
+// a symmetric N-sample window's K-point spectrum takes on where its bins wrap (above).
+float LinearPhaseWrapSign(int samples, int bins, int unwrapped_bin);
+
+// The same signs for the bins first, first + 1, ... in turn, without a division per bin.
+class WrapSigns {
+ public:
+  WrapSigns(int samples, int bins, int first);
+  float Next() {  // the sign of the next bin
+    if (bin_ == next_wrap_) {
+      if (flips_) sign_ = -sign_;
+      next_wrap_ += bins_;
+    }
+    ++bin_;
+    return sign_;
+  }
+
+ private:
+  int bins_, bin_, next_wrap_;
+  bool flips_;
+  float sign_;
+};
 
 class WindowToneSpectrum {
  public:
@@ -34,6 +61,14 @@ class WindowToneSpectrum {
   // X[first + j] for j < count, for a unit tone of `cycles` per sample (bins not wrapped: the
   // caller takes them modulo bins()).
   void Evaluate(double cycles, int first, int count, std::complex<double>* out) const;
+  // The same split (above): X[(first + j) mod K] = TonePhase(cycles) BinPhases()[(first + j) mod K]
+  // out[j], out[j] = A(cycles K - first - j) with the wrap's sign folded in.
+  void Amplitudes(double cycles, int first, int count, float* out) const;
+  // e^{j pi (N - 1) c}, the tone's factor of the linear phase.
+  std::complex<double> TonePhase(double cycles) const;
+  // e^{-j pi (N - 1) k / K} for k = 0 .. K - 1, each bin's factor.
+  const std::vector<std::complex<float>>& BinPhases() const { return bin_phases_; }
+
   // H(f) in closed form (f in cycles per sample), for tests and the table.
   std::complex<double> ClosedForm(double f) const;
   // |X| of a unit tone `offset_bins` (K-point bins) from its peak.
@@ -62,6 +97,7 @@ class WindowToneSpectrum {
   double reach_ = 0;                          // bins tabulated either side of the peak
   std::vector<double> amplitude_;             // A at offsets -reach_ + i / kStepsPerBin bins
   std::vector<double> envelope_;              // [h] = max |A(o)| / sum w over |o| >= h
+  std::vector<std::complex<float>> bin_phases_;  // BinPhases()
 };
 
 }  // namespace millimap

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <map>
 
+#include "sim/core/complex_product.h"
 #include "sim/core/error.h"
 #include "sim/core/physical_constants.h"
 #include "sim/core/polynomial_acos.h"
@@ -42,12 +43,6 @@ struct Branch {
   // transmission coefficients of the thin constructions it has crossed.
   int32_t shadow_of = -1;
 };
-
-// a b, as std::complex's product gives it for finite values, without its NaN test (C99 Annex G
-// recovery of infinities, which no coefficient here needs).
-std::complex<double> Times(std::complex<double> a, std::complex<double> b) {
-  return {a.real() * b.real() - a.imag() * b.imag(), a.real() * b.imag() + a.imag() * b.real()};
-}
 
 // Nearest integer, halves away from zero, as std::lround, without the libm call.
 int64_t RoundToInt(double x) { return static_cast<int64_t>(x + (x >= 0 ? 0.5 : -0.5)); }

@@ -105,12 +105,12 @@ TEST(LayeredRangeSpectra, TablesBuiltOnThreeThreadsEqualThoseBuiltOnOne) {
   const ConstructionLibrary library = Library();
   const LayeredRangeSpectra one({"stud_wall", "wide_stud_wall"}, library, config, 1);
   const LayeredRangeSpectra three({"stud_wall", "wide_stud_wall"}, library, config, 3);
-  std::vector<std::complex<double>> a(33), b(33);
+  std::vector<std::complex<float>> a(33), b(33);
   for (int32_t construction : {0, 1}) {
     for (double incidence_deg : {0.0, 17.3, 44.95, 71.2, 89.9}) {
       const PathReflection reflection{construction, incidence_deg * M_PI / 180, 0.4, {0.3, -0.2}};
-      one.Evaluate(reflection, 0.1237, 20, 33, a.data());
-      three.Evaluate(reflection, 0.1237, 20, 33, b.data());
+      one.Taps(reflection, 0.1237, 20, 33, a.data());
+      three.Taps(reflection, 0.1237, 20, 33, b.data());
       for (size_t j = 0; j < a.size(); ++j) {
         EXPECT_EQ(a[j], b[j]) << construction << " " << incidence_deg << " bin " << j;
       }
@@ -190,7 +190,7 @@ TEST(LayeredRangeSpectra, NarrowingKeepsEveryBinThatReachesTheAmplitude) {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(0, 1);
   const int width = LayeredRangeSpectra::kBinsBelow + LayeredRangeSpectra::kBinsAbove + 1;
-  std::vector<std::complex<double>> y(width);
+  std::vector<std::complex<float>> y(width);  // |Y|: the taps without their phase
   double narrowed_bins = 0;
   const int trials = 2000;
   for (int t = 0; t < trials; ++t) {
@@ -199,9 +199,9 @@ TEST(LayeredRangeSpectra, NarrowingKeepsEveryBinThatReachesTheAmplitude) {
     const double cycles = 0.05 + 0.4 * u(rng);
     const int center = static_cast<int>(std::lround(cycles * config.RangeFftSize()));
     const int first = center - LayeredRangeSpectra::kBinsBelow;
-    spectra.Evaluate(reflection, cycles, first, width, y.data());
+    spectra.Taps(reflection, cycles, first, width, y.data());
     double peak = 0;
-    for (const auto& v : y) peak = std::max(peak, std::abs(v));
+    for (const auto& v : y) peak = std::max(peak, double(std::abs(v)));
     const double amplitude = peak * std::pow(10.0, -4 * u(rng));  // 0 to 80 dB under the peak
     int narrowed_first = first, count = width;
     spectra.NarrowToBinsAbove(reflection, cycles, amplitude, &narrowed_first, &count);

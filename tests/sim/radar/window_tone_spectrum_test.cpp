@@ -9,6 +9,7 @@
 
 #include "sim/radar/detection/cosine_window.h"
 #include "sim/radar/detection/range_doppler.h"
+#include "sim/radar/synthesis/chirp_range_synthesis.h"
 
 namespace millimap {
 namespace {
@@ -67,6 +68,40 @@ TEST(WindowToneSpectrum, EqualsTheDirectSum) {
       }
     }
   }
+}
+
+// The synthesis passes' split: the tone's phase, the bin's phase and the real taps, with the sign
+// where the bins wrap, give the direct sum at every wrapped bin. Windows of an even and an odd
+// number of samples (the sign flips per wrap only for even N), taps that run across 0 and K,
+// on both sides of the table.
+TEST(WindowToneSpectrum, TonePhaseBinPhaseAndAmplitudesGiveTheDirectSum) {
+  for (const auto& [window, samples, bins, reach] :
+       {std::tuple{kBlackmanWindow, 240, 256, 6}, std::tuple{kHannWindow, 15, 16, 8},
+        std::tuple{kRectangularWindow, 64, 128, 64}}) {
+    const WindowToneSpectrum spectrum(window, samples, bins, reach);
+    const std::vector<float> w = WindowSamples(window, samples);
+    for (double cycles : {0.0123, 0.4987, -0.377, 0.9871, 1.61}) {
+      const int center = static_cast<int>(std::lround(cycles * bins));
+      const int first = center - bins, count = 2 * bins;  // two periods, wrapped
+      std::vector<float> taps(count);
+      spectrum.Amplitudes(cycles, first, count, taps.data());
+      WrapSigns signs(samples, bins, first);
+      for (int j = 0; j < count; ++j) {
+        const int bin = first + j, k = ((bin % bins) + bins) % bins;
+        const std::complex<double> split = spectrum.TonePhase(cycles) *
+                                           std::complex<double>(spectrum.BinPhases()[k]) *
+                                           double(taps[j]);
+        EXPECT_LT(std::abs(split - DirectSum(w, cycles, k, bins)), 2e-5 * spectrum.window_sum())
+            << samples << " samples, cycles " << cycles << ", bin " << bin;
+        EXPECT_EQ(signs.Next(), LinearPhaseWrapSign(samples, bins, bin)) << bin;
+      }
+    }
+  }
+  EXPECT_EQ(LinearPhaseWrapSign(240, 256, -1), -1.0f);
+  EXPECT_EQ(LinearPhaseWrapSign(240, 256, 256), -1.0f);
+  EXPECT_EQ(LinearPhaseWrapSign(240, 256, 511), -1.0f);
+  EXPECT_EQ(LinearPhaseWrapSign(240, 256, -257), 1.0f);
+  EXPECT_EQ(LinearPhaseWrapSign(15, 16, -1), 1.0f);
 }
 
 // The half width leaves out only bins below the tolerance, and is the smallest that does: checked
