@@ -138,8 +138,8 @@ RadarBenchResult BenchRadar(const RadarBenchOptions& options, const Construction
 
 std::string RadarBenchResult::ToString() const {
   std::ostringstream s;
-  s << "radar bench: " << frames << " frames in a generated office of " << floor_area_m2
-    << " m^2 (" << triangles << " triangles)\n"
+  s << "radar bench: " << frames << " frames in a generated office of " << floor_area_m2 << " m^2 ("
+    << triangles << " triangles)\n"
     << "frames/s (one core) " << frames_per_s_one_core << "\n"
     << "per frame, ms: tracing " << tracing_ms << ", synthesis " << synthesis_ms << " (noise "
     << noise_ms << ", its FFTs " << noise_fft_ms << ", paths " << paths_ms << "), CFAR+angles "
@@ -147,9 +147,9 @@ std::string RadarBenchResult::ToString() const {
     << "\n"
     << "bare Embree " << bare_embree_ms << " ms/frame; ratio frame / bare Embree "
     << ratio_to_bare_embree << "\n"
-    << "per frame: " << rays_intersected_per_frame << " intersect (" << shadow_rays_per_frame
-    << " of them shadow rays) + " << rays_occluded_per_frame << " occluded rays, "
-    << paths_per_frame << " paths, " << points_per_frame << " points";
+    << "per frame: " << rays_intersected_per_frame << " intersect + " << rays_occluded_per_frame
+    << " occluded rays (" << shadow_rays_per_frame << " of them shadow rays), " << paths_per_frame
+    << " paths, " << points_per_frame << " points";
   return s.str();
 }
 

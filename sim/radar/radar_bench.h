@@ -52,7 +52,7 @@ struct RadarBenchResult {
   double ratio_to_bare_embree = 0;      // whole frame / bare Embree
   double rays_intersected_per_frame = 0;
   double rays_occluded_per_frame = 0;
-  double shadow_rays_per_frame = 0;     // of the intersect rays, diffuse returns' shadow rays
+  double shadow_rays_per_frame = 0;  // of both, the diffuse returns' shadow rays
   double paths_per_frame = 0;
   double points_per_frame = 0;
   std::string ToString() const;

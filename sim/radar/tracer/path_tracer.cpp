@@ -42,6 +42,8 @@ struct Branch {
   // diffuse return; -1 for a propagating branch. `factor` is then the product of the
   // transmission coefficients of the thin constructions it has crossed.
   int32_t shadow_of = -1;
+  // A shadow ray whose return any hit would stop (AnyHitStops): an occlusion query answers it.
+  bool occlusion_only = false;
 };
 
 // Nearest integer, halves away from zero, as std::lround, without the libm call.
@@ -80,8 +82,11 @@ struct HitResponse {
 // (allocating them anew cost more than the tracer's arithmetic).
 struct TraceScratch {
   std::vector<Branch> wave, next;
-  std::vector<Ray> rays;
+  std::vector<Ray> rays, occlusion_rays;
   std::vector<RayHit> hits;
+  std::vector<uint8_t> occluded;
+  std::vector<uint32_t> slot;          // per branch of the wave: its ray in `rays` or
+                                       // `occlusion_rays`
   std::vector<HitResponse> responses;  // per hit that interacts, of the batch
   std::vector<RadarPath> pending;      // diffuse returns whose shadow rays are in flight
   std::vector<int32_t> received;       // of those, the ones that reached the receiver, in order
@@ -95,6 +100,7 @@ struct TracerParts {
   const std::vector<BeamRay>& beam;
   double frequency_hz;
   double wavelength;
+  double max_transmission2;  // the largest |T|^2 of any construction at any incidence
 };
 
 // Where a propagating branch meets a construction, and what the construction does there.
@@ -136,10 +142,14 @@ class FrameTrace {
       IntersectWave(stats);
       s_.next.clear();
       for (size_t i = 0; i < s_.wave.size(); ++i) {
-        if (s_.wave[i].shadow_of >= 0) {
-          FollowShadowRay(s_.wave[i], s_.hits[i], s_.responses[i]);
+        const Branch& b = s_.wave[i];
+        const uint32_t j = s_.slot[i];
+        if (b.occlusion_only) {
+          if (!s_.occluded[j]) Receive(b);
+        } else if (b.shadow_of >= 0) {
+          FollowShadowRay(b, s_.hits[j], s_.responses[j]);
         } else {
-          FollowBranch(s_.wave[i], s_.hits[i], s_.responses[i]);
+          FollowBranch(b, s_.hits[j], s_.responses[j]);
         }
       }
       s_.wave.swap(s_.next);
@@ -174,24 +184,38 @@ class FrameTrace {
   // hits overlap instead of stalling the branching that follows.
   void IntersectWave(PathTracerStats* stats) {
     const std::vector<Branch>& wave = s_.wave;
-    s_.rays.resize(wave.size());
+    s_.rays.clear();
+    s_.occlusion_rays.clear();
+    s_.slot.resize(wave.size());
     for (size_t i = 0; i < wave.size(); ++i) {
-      s_.rays[i].origin = wave[i].origin.cast<float>();
-      s_.rays[i].direction = wave[i].direction.cast<float>();
-      s_.rays[i].t_near = static_cast<float>(wave[i].t_near);
-      s_.rays[i].t_far = static_cast<float>(wave[i].t_far);
+      std::vector<Ray>& batch = wave[i].occlusion_only ? s_.occlusion_rays : s_.rays;
+      s_.slot[i] = static_cast<uint32_t>(batch.size());
+      Ray& ray = batch.emplace_back();
+      ray.origin = wave[i].origin.cast<float>();
+      ray.direction = wave[i].direction.cast<float>();
+      ray.t_near = static_cast<float>(wave[i].t_near);
+      ray.t_far = static_cast<float>(wave[i].t_far);
     }
     p_.scene.Intersect(s_.rays, &s_.hits);
+    if (!s_.occlusion_rays.empty()) p_.scene.Occluded(s_.occlusion_rays, &s_.occluded);
     if (stats != nullptr) {
       stats->rays_intersected += s_.rays.size();
+      stats->rays_occluded += s_.occlusion_rays.size();
       for (const Branch& b : wave) stats->shadow_rays += b.shadow_of >= 0;
-      if (stats->ray_log != nullptr) stats->ray_log->intersect_batches.push_back(s_.rays);
+      if (stats->ray_log != nullptr) {
+        stats->ray_log->intersect_batches.push_back(s_.rays);
+        if (!s_.occlusion_rays.empty()) {
+          stats->ray_log->occluded_batches.push_back(s_.occlusion_rays);
+        }
+      }
     }
-    s_.responses.resize(wave.size());
+    s_.responses.resize(s_.rays.size());
     for (size_t i = 0; i < wave.size(); ++i) {
-      if (s_.hits[i].hit && static_cast<int64_t>(s_.hits[i].element) != wave[i].inside_element &&
+      if (wave[i].occlusion_only) continue;
+      const RayHit& hit = s_.hits[s_.slot[i]];
+      if (hit.hit && static_cast<int64_t>(hit.element) != wave[i].inside_element &&
           wave[i].interactions < o_.max_interactions) {
-        s_.responses[i] = Respond(wave[i], s_.hits[i]);
+        s_.responses[s_.slot[i]] = Respond(wave[i], hit);
       }
     }
   }
@@ -245,14 +269,31 @@ class FrameTrace {
     return child;
   }
 
+  // Whether any hit would stop shadow ray `b` of `path` in FollowShadowRay: no transmission
+  // left, or too weak a return for even the most transparent construction to pass (with a
+  // margin for the rounding of the product). Not for a ray inside an element, whose far face
+  // it passes.
+  bool AnyHitStops(const Branch& b, const RadarPath& path) const {
+    return o_.occlusion_queries && b.inside_element < 0 &&
+           (!o_.transmission || b.interactions >= o_.max_interactions ||
+            std::norm(Times(path.gain, b.factor)) * p_.max_transmission2 * (1 + 1e-9) <
+                FloorAt(path.length_m));
+  }
+
+  // A shadow ray that met nothing: its return is received, with the transmissions it crossed.
+  void Receive(const Branch& b) {
+    RadarPath& path = s_.pending[b.shadow_of];
+    path.gain = Times(path.gain, b.factor);
+    s_.received.push_back(b.shadow_of);
+  }
+
   // Shadow step: the diffuse return is received when nothing more lies before the receiver; a
   // thin construction on the way transmits it (both ways then: the launch ray took its
   // transmission already), anything else, or too weak a remainder, stops it.
   void FollowShadowRay(const Branch& b, const RayHit& hit, const HitResponse& h) {
     RadarPath& path = s_.pending[b.shadow_of];
     if (!hit.hit) {
-      path.gain = Times(path.gain, b.factor);
-      s_.received.push_back(b.shadow_of);
+      Receive(b);
       return;
     }
     const Eigen::Vector3d x = b.origin + hit.distance * b.direction;
@@ -263,6 +304,7 @@ class FrameTrace {
       on.t_far = b.t_far - hit.distance - kSurfaceOffset;
       on.inside_element = -1;
       on.t_near = 0;
+      on.occlusion_only = AnyHitStops(on, path);
       if (on.t_far > 0) s_.next.push_back(on);
       return;
     }
@@ -273,6 +315,7 @@ class FrameTrace {
     if (std::norm(Times(path.gain, on.factor)) < FloorAt(path.length_m) || on.t_far <= on.t_near) {
       return;
     }
+    on.occlusion_only = AnyHitStops(on, path);
     s_.next.push_back(on);
   }
 
@@ -390,6 +433,7 @@ class FrameTrace {
     shadow.interactions = b.interactions + 1;
     shadow.launch = b.launch;
     shadow.shadow_of = static_cast<int32_t>(s_.pending.size());
+    shadow.occlusion_only = AnyHitStops(shadow, path);
     s_.pending.push_back(path);
     s_.next.push_back(shadow);
   }
@@ -494,7 +538,8 @@ std::vector<RadarPath> RadarPathTracer::Trace(const Eigen::Isometry3d& sensor_to
                                               const Eigen::Vector3d& velocity_world,
                                               PathTracerStats* stats) const {
   thread_local TraceScratch scratch;
-  const TracerParts parts{scene_, options_, surfaces_, beam_, frequency_hz_, wavelength_};
+  const TracerParts parts{
+      scene_, options_, surfaces_, beam_, frequency_hz_, wavelength_, surfaces_.MaxTransmission2()};
   FrameTrace frame(parts, sensor_to_world, velocity_world, &scratch);
   return frame.Run(stats);
 }

@@ -17,7 +17,10 @@
 //   branch: each thin construction it crosses multiplies the return by its transmission
 //   coefficient at the crossing's incidence (so a target behind a pane comes back through it,
 //   attenuated by its |T|^2 each way), and it stops where the return would fall below
-//   min_return_gain2 (a concrete wall) or at max_interactions.
+//   min_return_gain2 (a concrete wall) or at max_interactions. A shadow ray that any hit would
+//   stop (no interaction left, or a return too weak for the scene's most transparent
+//   construction, SurfaceResponseTable::MaxTransmission2, to pass) is an occlusion query
+//   (rtcOccluded): the same returns, found without the closest hit.
 // A captured path's length is the image distance: sqrt((unfolded length to the ray's closest
 // approach)^2 + miss^2). A ray transmitted through a slab's main face (TriangleTag::slab_thickness,
 // up to 60 degrees of incidence) resumes beyond the opposite face in the same Embree query, by
@@ -68,6 +71,9 @@ struct PathTracerOptions {
   // DropWeakPaths applies after the trace, which the rest of the trace can only make harder to
   // pass: the shadow ray's transmissions and the smoke only attenuate. Empty: no such test.
   std::function<bool(const RadarPath&)> keep_return;
+  // Shadow rays that any hit would stop as occlusion queries (false: as closest-hit queries; the
+  // paths are the same either way).
+  bool occlusion_queries = true;
 
   // The rules of PathTracerFields(), then max_interactions against max_bounces and the members
   // RadarSimulator sets.
@@ -89,8 +95,8 @@ struct RayLog {
 // How a frame's tracing went, for the benchmark's time split.
 struct PathTracerStats {
   size_t rays_intersected = 0;  // Embree closest-hit queries, shadow rays included
-  size_t rays_occluded = 0;     // Embree occlusion queries (none: shadow rays need their hits)
-  size_t shadow_rays = 0;       // of the closest-hit queries, the diffuse returns' shadow rays
+  size_t rays_occluded = 0;     // Embree occlusion queries: the shadow rays any hit would stop
+  size_t shadow_rays = 0;       // the diffuse returns' shadow rays, by either query
   size_t paths = 0;
   RayLog* ray_log = nullptr;    // when set, every batch is appended to it
 };

@@ -21,6 +21,8 @@ SurfaceResponseTable::SurfaceResponseTable(const std::vector<std::string>& const
       const SlabCoefficients tm =
           ConstructionCoefficients(c, frequency_hz, theta, Polarization::kTM);
       table_.push_back({te.reflection, tm.reflection, te.transmission, tm.transmission});
+      max_transmission2_ =
+          std::max({max_transmission2_, std::norm(te.transmission), std::norm(tm.transmission)});
     }
   }
 }

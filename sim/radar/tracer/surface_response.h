@@ -28,6 +28,9 @@ class SurfaceResponseTable {
   // Coefficients of construction `index` at incidence angle theta_i in [0, pi/2] rad (linear
   // interpolation).
   SurfaceCoefficients At(uint16_t index, double incidence_rad) const;
+  // max |t_te|^2, |t_tm|^2 over every construction and tabulated angle: no interpolated or
+  // polarisation-mixed transmission exceeds it.
+  double MaxTransmission2() const { return max_transmission2_; }
   // The construction itself (roughness, lobe), by the same index.
   const Construction& construction(uint16_t index) const { return *constructions_.at(index); }
 
@@ -35,6 +38,7 @@ class SurfaceResponseTable {
   int samples_;
   std::vector<const Construction*> constructions_;
   std::vector<SurfaceCoefficients> table_;  // [construction][sample]
+  double max_transmission2_ = 0;
 };
 
 }  // namespace millimap

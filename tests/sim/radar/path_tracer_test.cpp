@@ -331,3 +331,47 @@ TEST(RadarPathTracer, SlabStepGivesTheSamePathsAsFindingTheFarFace) {
 
 }  // namespace
 }  // namespace millimap
+
+namespace millimap {
+namespace {
+
+// Shadow rays that any hit would stop go to rtcOccluded: those with no interaction left, and
+// those whose return even the most transparent construction would push below the floor. Two stud
+// walls before a concrete shell; with no floor (interactions only) and with floors at which some
+// returns come back through the studs (1e-17: a bound 1000 times too loose loses some), the paths
+// are bit for bit those of closest-hit shadow rays, with some queries moved to occlusion.
+TEST(RadarPathTracer, OcclusionQueriesGiveTheSamePathsAsClosestHits) {
+  TriangleMesh mesh;
+  AddBox({2.0, -2, -1}, {2.1f, 2, 2}, "stud_wall", "east_stud", SemanticClass::kWall, &mesh);
+  AddBox({-1, 1.0, -1}, {2.0, 1.1f, 2}, "stud_wall", "north_stud", SemanticClass::kWall, &mesh);
+  AddBox({3, -3, -1}, {3.2f, 3, 2}, "rough_concrete", "east", SemanticClass::kWall, &mesh);
+  AddBox({-3, 3, -1}, {3, 3.2f, 2}, "rough_concrete", "north", SemanticClass::kWall, &mesh);
+  AddBox({-3, -3.2f, -1}, {3, -3, 2}, "rough_concrete", "south", SemanticClass::kWall, &mesh);
+  const auto scene = EmbreeScene::Create(mesh);
+  const ConstructionLibrary library = TestLibrary();
+  for (const double floor : {0.0, 1e-15, 1e-17}) {
+    PathTracerOptions options = Options();
+    options.max_interactions = 3;
+    options.min_return_gain2 = floor;
+    PathTracerStats with_stats, without_stats;
+    const RadarPathTracer with(*scene, library, kFrequency, options);
+    options.occlusion_queries = false;
+    const RadarPathTracer without(*scene, library, kFrequency, options);
+    const Eigen::Isometry3d pose(Eigen::Translation3d(0.5, 0, 0.5));
+    const auto a = with.Trace(pose, Eigen::Vector3d::Zero(), &with_stats);
+    const auto b = without.Trace(pose, Eigen::Vector3d::Zero(), &without_stats);
+    ASSERT_EQ(a.size(), b.size()) << "floor " << floor;
+    for (size_t i = 0; i < a.size(); ++i) {
+      EXPECT_EQ(a[i].gain, b[i].gain) << i;
+      EXPECT_EQ(a[i].length_m, b[i].length_m) << i;
+    }
+    EXPECT_GT(with_stats.rays_occluded, 0u) << "floor " << floor;
+    EXPECT_EQ(without_stats.rays_occluded, 0u);
+    EXPECT_EQ(with_stats.rays_occluded + with_stats.rays_intersected,
+              without_stats.rays_intersected);
+    EXPECT_EQ(with_stats.shadow_rays, without_stats.shadow_rays);
+  }
+}
+
+}  // namespace
+}  // namespace millimap
