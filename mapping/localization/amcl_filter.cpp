@@ -25,10 +25,27 @@ struct BinKey {
   }
 };
 
+// Headings are wrapped (AngleDiff), so the yaw bins run from floor(-pi / bin) to YawBinMax;
+// +pi itself falls in -pi's bin.
 BinKey BinOf(const Pose2& p, const AmclOptions& o) {
+  const double yaw = p.yaw >= kPi ? p.yaw - 2 * kPi : p.yaw;
   return {static_cast<int>(std::floor(p.x / o.bin_xy_m)),
           static_cast<int>(std::floor(p.y / o.bin_xy_m)),
-          static_cast<int>(std::floor(p.yaw / o.bin_yaw_rad))};
+          static_cast<int>(std::floor(yaw / o.bin_yaw_rad))};
+}
+
+int YawBinMin(const AmclOptions& o) { return static_cast<int>(std::floor(-kPi / o.bin_yaw_rad)); }
+int YawBinMax(const AmclOptions& o) {
+  return static_cast<int>(std::floor(std::nextafter(kPi, 0.0) / o.bin_yaw_rad));
+}
+
+// The yaw bin next to `yaw_bin` by `step` (-1, 0, 1), across the +-pi seam: the bins at the
+// two ends of the range are neighbours.
+int NeighbourYawBin(int yaw_bin, int step, const AmclOptions& o) {
+  const int next = yaw_bin + step;
+  if (next > YawBinMax(o)) return YawBinMin(o);
+  if (next < YawBinMin(o)) return YawBinMax(o);
+  return next;
 }
 
 Pose2 Compose(const Pose2& a, const Pose2& b) {
@@ -186,7 +203,10 @@ Pose2 AmclFilter::Estimate() const {
 
 void AmclFilter::UpdateEstimate() {
   // pf.c pf_cluster_stats: clusters are connected groups of occupied bins (26-neighbourhood);
-  // each cluster's mean is weighted, its heading the angle of the mean (cos, sin).
+  // each cluster's mean is weighted, its heading the angle of the mean (cos, sin). pf.c never
+  // wraps a sample's heading, so a cloud is never cut at +-pi; ours are wrapped, so the yaw
+  // bins' neighbourhood wraps too (else a cloud heading -x splits into two halves and the
+  // estimate is one half's mean, 0.2 rad off with amcl's initial spread).
   struct Bin {
     double weight = 0, x = 0, y = 0, c = 0, s = 0;
     BinKey key;
@@ -228,7 +248,9 @@ void AmclFilter::UpdateEstimate() {
       for (int dx = -1; dx <= 1; ++dx) {
         for (int dy = -1; dy <= 1; ++dy) {
           for (int da = -1; da <= 1; ++da) {
-            const int64_t next = BinKey{b.key.x + dx, b.key.y + dy, b.key.yaw + da}.Packed();
+            const int64_t next =
+                BinKey{b.key.x + dx, b.key.y + dy, NeighbourYawBin(b.key.yaw, da, options_)}
+                    .Packed();
             const auto it = bins.find(next);
             if (it == bins.end() || it->second.cluster >= 0) continue;
             it->second.cluster = clusters;

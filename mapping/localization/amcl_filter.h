@@ -15,7 +15,8 @@
 //     the short- and long-term mean weights; table 8.3 of Probabilistic Robotics) is off with
 //     amcl's default alphas of 0;
 //   - the estimate is the weighted mean of the heaviest cluster of particles, clusters being
-//     the connected groups of occupied histogram bins.
+//     the connected groups of occupied histogram bins (the yaw bins wrapping at +-pi, as a
+//     cloud in pf.c, whose headings are never wrapped, is never cut there).
 // Initialisation draws max_particles poses from a Gaussian belief (amcl's initial pose).
 
 #include <Eigen/Core>

@@ -161,5 +161,22 @@ TEST(AmclFilter, PerfectMapAndPerfectScansConvergeWithinFiveCentimetres) {
   EXPECT_LT(filter.particle_count(), 5000u);  // KLD sampling shrank the set
 }
 
+// A cloud heading -x straddles the +-pi seam: its histogram bins at 170..180 and -180..-170
+// degrees are neighbours, so it is one cluster (pf.c never wraps a sample's heading, so its
+// clusters never split there) and the estimate is the whole cloud's mean, not one half's.
+TEST(AmclFilter, ACloudAcrossThePiSeamIsOneCluster) {
+  const RosMap map = PillarRoom();
+  const LikelihoodField field(map);
+  for (const double yaw : {kPi, -kPi + 0.02, kPi - 0.02}) {
+    AmclFilter filter(field, AmclOptions{}, 5);
+    filter.Initialize({4.0, 3.0, yaw}, Eigen::Vector3d(0.5, 0.5, kPi / 12));
+    const Pose2 estimate = filter.Estimate();
+    // 5000 draws: the mean's standard errors are 7 mm and 0.004 rad; half the cloud's mean
+    // heading is ~0.2 rad (sigma sqrt(2 / pi)) off.
+    EXPECT_LT(std::abs(AngleDiff(estimate.yaw, yaw)), 0.02) << yaw << " -> " << estimate.yaw;
+    EXPECT_LT(std::hypot(estimate.x - 4.0, estimate.y - 3.0), 0.03) << yaw;
+  }
+}
+
 }  // namespace
 }  // namespace millimap::mapping
