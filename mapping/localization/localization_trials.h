@@ -33,7 +33,21 @@ struct LocalizationTrialOptions {
   int frames_per_scan = 1;
   // amcl's initial_cov_xx, initial_cov_yy (0.25 m^2) and initial_cov_aa ((pi/12)^2), as sigmas.
   Eigen::Vector3d initial_sigma{0.5, 0.5, 3.14159265358979323846 / 12};
-  AmclOptions amcl;  // its sensor_in_body is replaced by the run's radar extrinsic
+  // amcl's defaults but for odom_alpha1..4, calibrated to 0.02 (amcl's 0.2 is ten times
+  // that): the simulator's wheel odometry (UMBmark's calibrated LabMate) errs by 0.0008 rad
+  // and 0.1 mm rms per 0.2 m filter update on small_house and willow-full, where 0.2 assumes
+  // 0.13 rad and 0.09 m, so the filter lost ~8 degrees of heading at every update and its set
+  // stayed at max_particles. 0.02 (still 50 times the measured error) is where the mean error
+  // stopped falling on a calibration floor apart from the plans it is reported on (an office
+  // of `scene generate --seed 7`, run seed 3, 50 trials: truth map 0.51 m / 0.16 rad at 0.2,
+  // 0.22 m / 0.033 rad at 0.02, 0.22 m / 0.029 rad at 0.01). A hand-held run's PDR errs more
+  // (0.17 rad rms per update) and still localised better at 0.02 (small_house truth map, 50
+  // trials: 0.125 m against 0.25 m). `localize --odom-alpha` sets them.
+  AmclOptions amcl = [] {
+    AmclOptions o;
+    o.motion = {0.02, 0.02, 0.02, 0.02};
+    return o;
+  }();  // its sensor_in_body is replaced by the run's radar extrinsic
   RadarScanOptions scan;
   int threads = 1;
 

@@ -137,6 +137,7 @@ TEST(LocalizeCli, WritesTrialsAndCdf) {
   const Json json = LastJsonObject(r.output);
   EXPECT_EQ(json.value("trials", 0), 3) << r.output;
   EXPECT_GE(json.value("translation_mean_m", -1.0), 0.0) << r.output;
+  EXPECT_EQ(json.at("odom_alpha").dump(), "[0.02,0.02,0.02,0.02]") << r.output;
   for (const char* file : {"localization.csv", "localization.json", "localization_cdf.png"}) {
     EXPECT_TRUE(fs::is_regular_file(dir + "/loc/" + file)) << file;
   }
@@ -146,6 +147,11 @@ TEST(LocalizeCli, WritesTrialsAndCdf) {
                   " --trials 3 --frames 60 --seed 2 --threads 1 --out " + dir + "/loc");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(ReadFile(dir + "/loc/localization.csv"), first);
+  // amcl's own odometry alphas on request.
+  r = RunMillimap("-q localize --map " + dir + "/truth.yaml --run " + run +
+                  " --trials 3 --frames 60 --seed 2 --odom-alpha 0.2 --out " + dir + "/loc --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(LastJsonObject(r.output).at("odom_alpha").dump(), "[0.2,0.2,0.2,0.2]") << r.output;
 }
 
 TEST(StressCli, BadVisibilityIsOneLineExitTwo) {

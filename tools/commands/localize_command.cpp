@@ -1,7 +1,8 @@
 // `millimap localize --map M.yaml --run RUN [--trials 50] [--seed K] [--frames 300]
-//   [--frames-per-scan 1] --out DIR [--json] [--threads N]`: amcl on the radar over many trials
-// (tools/pipeline/localization_study.h), its files written into DIR; prints the means and
-// medians. Exit 2 on bad input (a run without radar frames, true or odometry poses).
+//   [--frames-per-scan 1] [--odom-alpha 0.02] --out DIR [--json] [--threads N]`: amcl on the
+// radar over many trials (tools/pipeline/localization_study.h), its files written into DIR;
+// prints the means and medians. Exit 2 on bad input (a run without radar frames, true or
+// odometry poses).
 
 #include <algorithm>
 #include <cstdio>
@@ -64,6 +65,14 @@ void AddLocalizeCommand(CLI::App& app, CommandContext& /*context*/) {
                   "Radar frames merged (through the odometry) into each scan")
       ->check(Above(0))
       ->capture_default_str();
+  cmd->add_option_function<double>(
+         "--odom-alpha",
+         [f](double a) {
+           f->study.trials.amcl.motion = {a, a, a, a};
+         },
+         "amcl's odom_alpha1..4, all four (default 0.02, calibrated to the simulated robot's "
+         "odometry; amcl's own default is 0.2)")
+      ->check(AtLeast(0));
   cmd->add_flag("--json", f->json, "Print one JSON object");
   AddThreadsFlag(cmd, &f->study.trials.threads, "Trials run at once (same result)");
   AddAllowIncompleteFlag(cmd, &f->study.allow_incomplete);

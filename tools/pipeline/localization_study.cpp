@@ -76,6 +76,10 @@ LocalizationStudy RunLocalizationStudy(const LocalizationStudyOptions& f) {
   provenance.settings = "localize trials=" + std::to_string(f.trials.trials) +
                         " frames=" + std::to_string(f.trials.frames) +
                         " frames_per_scan=" + std::to_string(f.trials.frames_per_scan) +
+                        " odom_alpha=" + FormatNumber(f.trials.amcl.motion.alpha1) + "," +
+                        FormatNumber(f.trials.amcl.motion.alpha2) + "," +
+                        FormatNumber(f.trials.amcl.motion.alpha3) + "," +
+                        FormatNumber(f.trials.amcl.motion.alpha4) +
                         " map=" + ConfigFileText(f.map) +
                         (run.header().complete ? "" : " allow_incomplete=1");
   provenance.seeds = {f.trials.seed, run.header().seed};
@@ -85,6 +89,9 @@ LocalizationStudy RunLocalizationStudy(const LocalizationStudyOptions& f) {
       {"trials", report.trials.size()},
       {"frames_per_trial", f.trials.frames},
       {"error_taken_at", "the trial's last radar frame"},
+      {"odom_alpha",
+       {f.trials.amcl.motion.alpha1, f.trials.amcl.motion.alpha2, f.trials.amcl.motion.alpha3,
+        f.trials.amcl.motion.alpha4}},
       {"initial_belief_sigma",
        {f.trials.initial_sigma.x(), f.trials.initial_sigma.y(), f.trials.initial_sigma.z()}},
       {"translation_mean_m", report.mean_translation_m},

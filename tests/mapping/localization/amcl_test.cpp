@@ -9,6 +9,7 @@
 
 #include "mapping/localization/amcl_filter.h"
 #include "mapping/localization/likelihood_field.h"
+#include "mapping/localization/localization_trials.h"
 #include "mapping/localization/odometry_motion_model.h"
 #include "mapping/localization/radar_scan.h"
 #include "mapping/map_alignment.h"
@@ -176,6 +177,23 @@ TEST(AmclFilter, ACloudAcrossThePiSeamIsOneCluster) {
     EXPECT_LT(std::abs(AngleDiff(estimate.yaw, yaw)), 0.02) << yaw << " -> " << estimate.yaw;
     EXPECT_LT(std::hypot(estimate.x - 4.0, estimate.y - 3.0), 0.03) << yaw;
   }
+}
+
+// The filter keeps amcl's odom_alpha1..4 (0.2); the trials calibrate them to the simulated
+// robot's odometry (localization_trials.h), everything else amcl's.
+TEST(LocalizationTrials, OdometryAlphasAreCalibratedTheRestAmcls) {
+  const OdometryMotionOptions amcl;
+  EXPECT_EQ(amcl.alpha1, 0.2);
+  EXPECT_EQ(amcl.alpha4, 0.2);
+  const LocalizationTrialOptions trials;
+  for (const double a : {trials.amcl.motion.alpha1, trials.amcl.motion.alpha2,
+                         trials.amcl.motion.alpha3, trials.amcl.motion.alpha4}) {
+    EXPECT_EQ(a, 0.02);
+  }
+  const AmclOptions defaults;
+  EXPECT_EQ(trials.amcl.max_particles, defaults.max_particles);
+  EXPECT_EQ(trials.amcl.update_min_d, defaults.update_min_d);
+  EXPECT_EQ(trials.amcl.recovery_alpha_fast, defaults.recovery_alpha_fast);
 }
 
 }  // namespace
