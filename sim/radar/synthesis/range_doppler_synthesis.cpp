@@ -26,11 +26,15 @@ void AddPathRangeDopplerSpectra(const RadarConfig& config, const std::vector<Rad
   SynthesisPlanes& planes = SynthesisPlanes::ThreadLocal(size_t(num_k) * num_d * num_v);
   std::complex<double> base[PathPhasorModel::kMaxChannels], loop_step;
   const int spectral_width = LayeredRangeSpectra::kBinsBelow + LayeredRangeSpectra::kBinsAbove + 1;
-  // A path's taps: its range bins' (real amplitudes, or a layered construction's complex
-  // spectrum) and its Doppler bins' (real amplitudes), all without the windows' linear phase.
-  std::vector<float> range_taps(std::max(num_k, spectral_width)), doppler_taps(num_d);
-  std::vector<std::complex<float>> layered_taps(spectral_width);
-  // base_v e^{j pi (N - 1) c} e^{j pi (L - 1) c_d} Q(d), [d][v] from the window's first bin, split.
+  // A path's taps without the windows' linear phase: its range bins' (real amplitudes, or a
+  // layered construction's complex spectrum) and its Doppler bins' (real amplitudes); then with
+  // the bins' factors of the phase (WindowToneSpectrum::BinPhases), complex.
+  std::vector<float> amplitudes(std::max({num_k, num_d, spectral_width}));
+  std::vector<std::complex<float>> range_taps(std::max(num_k, spectral_width)), doppler_taps(num_d);
+  const std::vector<std::complex<float>>& range_phase = range.BinPhases();
+  const std::vector<std::complex<float>>& doppler_phase = doppler.BinPhases();
+  // base_v e^{j pi (N - 1) c} e^{j pi (L - 1) c_d} times the Doppler taps, [d][v] from the
+  // window's first bin, split.
   std::vector<float> bq_re(size_t(num_d) * num_v), bq_im(size_t(num_d) * num_v);
   for (const RadarPath& path : paths) {
     const double sample_cycles = model.ComputeChannels(path, base, &loop_step);
@@ -40,21 +44,19 @@ void AddPathRangeDopplerSpectra(const RadarConfig& config, const std::vector<Rad
     const double peak = std::abs(base[0]) * peak_gain;
     const int h_d = doppler.HalfWidth(peak, tolerance, num_d);
     int width_k, first_k;
-    bool complex_taps = false;
     const int center_k = static_cast<int>(std::lround(sample_cycles * num_k));
     if (layered.spectra != nullptr && peak >= layered.spectral_floor &&
         layered.spectra->Applies(path.last_reflection)) {
       // The construction's spectrum over its tabulated bins, trimmed at both ends to the
       // bins above the tolerance: first to those the tables' envelope says may reach it, then
       // by the values. When none does, the trim keeps the last tabulated bin.
-      complex_taps = true;
       const double scale = peak / range.window_sum();
       const PathReflection& reflection = path.last_reflection;
       first_k = center_k - LayeredRangeSpectra::kBinsBelow;
       width_k = spectral_width;
       layered.spectra->NarrowToBinsAbove(reflection, sample_cycles, tolerance / scale, &first_k,
                                          &width_k);
-      std::complex<float>* taps = layered_taps.data();
+      std::complex<float>* taps = range_taps.data();
       if (width_k > 0) {
         layered.spectra->Taps(reflection, sample_cycles, first_k, width_k, taps);
         int lo = 0, hi = width_k - 1;
@@ -73,52 +75,51 @@ void AddPathRangeDopplerSpectra(const RadarConfig& config, const std::vector<Rad
       const int h_k = range.HalfWidth(peak, tolerance, max_range_half_width);
       width_k = std::min(2 * h_k + 1, num_k);
       first_k = width_k == num_k ? 0 : center_k - width_k / 2;
-      range.Amplitudes(sample_cycles, first_k, width_k, range_taps.data());
+      range.Amplitudes(sample_cycles, first_k, width_k, amplitudes.data());
+      for (int i = 0; i < width_k; ++i) range_taps[i] = amplitudes[i];
+    }
+    for (int i = 0, k = ((first_k % num_k) + num_k) % num_k; i < width_k; ++i) {
+      range_taps[i] = Times(range_taps[i], range_phase[k]);
+      if (++k == num_k) k = 0;
     }
     const int width_d = std::min(2 * h_d + 1, num_d);
     // Centred on the peak even when it spans all D bins (wrapped), so every offset is tabulated.
     const int first_d = static_cast<int>(std::lround(loop_cycles * num_d)) - width_d / 2;
-    doppler.Amplitudes(loop_cycles, first_d, width_d, doppler_taps.data());
+    doppler.Amplitudes(loop_cycles, first_d, width_d, amplitudes.data());
+    const int d0 = ((first_d % num_d) + num_d) % num_d;
+    for (int j = 0, d = d0; j < width_d; ++j) {
+      doppler_taps[j] = amplitudes[j] * doppler_phase[d];
+      if (++d == num_d) d = 0;
+    }
     const std::complex<double> tone =
         range.TonePhase(sample_cycles) * doppler.TonePhase(loop_cycles);
-    for (int v = 0; v < num_v; ++v) {
-      const std::complex<double> coefficient = Times(base[v], tone);
-      const float re = static_cast<float>(coefficient.real());
-      const float im = static_cast<float>(coefficient.imag());
-      for (int j = 0; j < width_d; ++j) {
-        bq_re[size_t(j) * num_v + v] = re * doppler_taps[j];
-        bq_im[size_t(j) * num_v + v] = im * doppler_taps[j];
+    std::complex<float> coefficient[PathPhasorModel::kMaxChannels];
+    for (int v = 0; v < num_v; ++v) coefficient[v] = std::complex<float>(Times(base[v], tone));
+    for (int j = 0; j < width_d; ++j) {
+      for (int v = 0; v < num_v; ++v) {
+        const std::complex<float> value = Times(coefficient[v], doppler_taps[j]);
+        bq_re[size_t(j) * num_v + v] = value.real();
+        bq_im[size_t(j) * num_v + v] = value.imag();
       }
     }
     // The Doppler window as at most two runs of bins, split where it wraps.
-    const int d0 = ((first_d % num_d) + num_d) % num_d;
     const int run1 = std::min(width_d, num_d - d0), run2 = width_d - run1;
     for (int i = 0; i < width_k; ++i) {
       const int k = ((first_k + i) % num_k + num_k) % num_k;
       const size_t row = size_t(k) * num_d;
-      const float* re2 = &bq_re[size_t(run1) * num_v];
-      const float* im2 = &bq_im[size_t(run1) * num_v];
-      if (complex_taps) {
-        const std::complex<float> tap = layered_taps[i];
-        planes.MultiplyAdd(bq_re.data(), bq_im.data(), tap, run1 * num_v, (row + d0) * num_v);
-        if (run2 > 0) planes.MultiplyAdd(re2, im2, tap, run2 * num_v, row * num_v);
-      } else {
-        const float tap = range_taps[i];
-        planes.ScaleAdd(bq_re.data(), bq_im.data(), tap, run1 * num_v, (row + d0) * num_v);
-        if (run2 > 0) planes.ScaleAdd(re2, im2, tap, run2 * num_v, row * num_v);
+      const std::complex<float> tap = range_taps[i];
+      planes.MultiplyAdd(bq_re.data(), bq_im.data(), tap, run1 * num_v, (row + d0) * num_v);
+      if (run2 > 0) {
+        planes.MultiplyAdd(&bq_re[size_t(run1) * num_v], &bq_im[size_t(run1) * num_v], tap,
+                           run2 * num_v, row * num_v);
       }
     }
   }
-  // One multiply-add a cell: the bins' factors of both linear phases times the sum of the taps.
-  const std::vector<std::complex<float>>& range_phase = range.BinPhases();
-  const std::vector<std::complex<float>>& doppler_phase = doppler.BinPhases();
   for (int k = 0; k < num_k; ++k) {
     for (int d = 0; d < num_d; ++d) {
-      const std::complex<float> phase = Times(range_phase[k], doppler_phase[d]);
       const size_t at = (size_t(k) * num_d + d) * num_v;
       for (int v = 0; v < num_v; ++v) {
-        cube->at(v, d, k) +=
-            Times(std::complex<float>(planes.re[at + v], planes.im[at + v]), phase);
+        cube->at(v, d, k) += std::complex<float>(planes.re[at + v], planes.im[at + v]);
       }
     }
   }

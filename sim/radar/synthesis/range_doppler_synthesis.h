@@ -12,6 +12,10 @@
 // A path whose last reflection is a layered construction (layered_range_spectra.h), and whose
 // peak is at least `spectral_floor`, takes that construction's range spectrum across the chirp
 // in place of R(k): its internal echoes appear behind the front echo.
+// Q and R come as real taps times their windows' linear phase, split into the path's factor and
+// each bin's (WindowToneSpectrum::Amplitudes, TonePhase, BinPhases): no phase recurrence per bin.
+// The bins' factors are folded into the path's taps, not applied to the cube once per cell: on
+// RadarHD's 512 x 64 x 12 cube that pass cost more than the path's few taps.
 // The sums run over planes [range bin][Doppler bin][channel] (synthesis_planes.h), so the update
 // of a range bin is one contiguous multiply-add over its Doppler bins and channels.
 
