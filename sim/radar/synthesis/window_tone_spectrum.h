@@ -16,7 +16,8 @@
 // The synthesis passes sum many tones' spectra. The linear phase splits into the tone's factor and
 // the bin's, e^{j pi (N - 1) (c - k / K)} = TonePhase(c) BinPhases()[k] (-1)^{(N - 1) m} for the
 // unwrapped bin k + m K: each tone then adds real taps (Amplitudes) times one complex coefficient,
-// and the bins' factor multiplies the sum once per bin.
+// and the bins' factor multiplies each tap (the range-Doppler cube, whose cells outnumber the
+// taps) or the sum once per bin (the range-azimuth image's chirp spectra).
 
 #include <complex>
 #include <vector>
