@@ -39,8 +39,8 @@ target_link_libraries(millimap_sim
   PRIVATE assimp::assimp)
 millimap_configure_target(millimap_sim)
 
-# The radar's per-path synthesis loops are the simulator's hottest arithmetic: -O3 lets GCC
-# vectorise them (its -O2 cost model leaves loops of run-time length scalar), and
+# The radar's per-path synthesis loops and its FFTs are the simulator's hottest arithmetic: -O3
+# lets GCC vectorise them (its -O2 cost model leaves loops of run-time length scalar), and
 # -fcx-limited-range drops the NaN/infinity recovery of complex products and quotients (every
 # value there is finite), which otherwise serialises each product behind a branch.
 set_source_files_properties(
@@ -51,4 +51,5 @@ set_source_files_properties(
   ${CMAKE_CURRENT_SOURCE_DIR}/radar/synthesis/window_tone_spectrum.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/radar/synthesis/synthesis_planes.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/radar/synthesis/if_synthesis.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/radar/detection/fft.cpp
   PROPERTIES COMPILE_OPTIONS "-O3;-fcx-limited-range")

@@ -1,5 +1,6 @@
 #include "sim/radar/detection/fft.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -18,10 +19,15 @@ Fft::Fft(int size) : size_(size) {
     for (int b = 0; b < bits; ++b) r |= ((i >> b) & 1) << (bits - 1 - b);
     bit_reverse_[i] = r;
   }
-  twiddles_.resize(size / 2);
-  for (int k = 0; k < size / 2; ++k) {
-    const double angle = -2.0 * M_PI * k / size;
-    twiddles_[k] = {static_cast<float>(std::cos(angle)), static_cast<float>(std::sin(angle))};
+  // The stage of `half` reads exp(-j 2 pi m / N) at m = k step, step = N / (2 half).
+  twiddles_.reserve(size > 1 ? size - 1 : 0);
+  for (int half = 1; half < size; half <<= 1) {
+    const int step = size / (2 * half);
+    for (int k = 0; k < half; ++k) {
+      const double angle = -2.0 * M_PI * (k * step) / size;
+      twiddles_.push_back(
+          {static_cast<float>(std::cos(angle)), static_cast<float>(std::sin(angle))});
+    }
   }
 }
 
@@ -32,31 +38,49 @@ void Fft::Forward(std::complex<float>* data) const {
   }
   // Butterflies on real and imaginary parts, written out so the compiler keeps them in registers.
   float* d = reinterpret_cast<float*>(data);
-  const float* w = reinterpret_cast<const float*>(twiddles_.data());
   for (int half = 1; half < size_; half <<= 1) {
-    const int step = size_ / (2 * half);
+    const float* w = reinterpret_cast<const float*>(&twiddles_[half - 1]);
     for (int start = 0; start < size_; start += 2 * half) {
+      float* a = d + 2 * start;
+      float* b = d + 2 * (start + half);
       for (int k = 0; k < half; ++k) {
-        const float wr = w[2 * k * step], wi = w[2 * k * step + 1];
-        float* a = d + 2 * (start + k);
-        float* b = d + 2 * (start + k + half);
-        const float tr = b[0] * wr - b[1] * wi;
-        const float ti = b[0] * wi + b[1] * wr;
-        b[0] = a[0] - tr;
-        b[1] = a[1] - ti;
-        a[0] += tr;
-        a[1] += ti;
+        const float wr = w[2 * k], wi = w[2 * k + 1];
+        const float tr = b[2 * k] * wr - b[2 * k + 1] * wi;
+        const float ti = b[2 * k] * wi + b[2 * k + 1] * wr;
+        b[2 * k] = a[2 * k] - tr;
+        b[2 * k + 1] = a[2 * k + 1] - ti;
+        a[2 * k] += tr;
+        a[2 * k + 1] += ti;
       }
     }
   }
 }
 
-void Fft::ForwardStrided(std::complex<float>* data, int stride,
-                         std::vector<std::complex<float>>* scratch) const {
-  scratch->resize(size_);
-  for (int i = 0; i < size_; ++i) (*scratch)[i] = data[static_cast<size_t>(i) * stride];
-  Forward(scratch->data());
-  for (int i = 0; i < size_; ++i) data[static_cast<size_t>(i) * stride] = (*scratch)[i];
+void Fft::ForwardColumns(std::complex<float>* data, int columns) const {
+  const size_t row = static_cast<size_t>(columns);
+  for (int i = 0; i < size_; ++i) {
+    const int j = bit_reverse_[i];
+    if (j > i) std::swap_ranges(data + i * row, data + (i + 1) * row, data + j * row);
+  }
+  // Forward's butterfly, one twiddle for a pair of rows.
+  float* d = reinterpret_cast<float*>(data);
+  for (int half = 1; half < size_; half <<= 1) {
+    for (int start = 0; start < size_; start += 2 * half) {
+      for (int k = 0; k < half; ++k) {
+        const float wr = twiddles_[half - 1 + k].real(), wi = twiddles_[half - 1 + k].imag();
+        float* a = d + 2 * (start + k) * row;
+        float* b = d + 2 * (start + k + half) * row;
+        for (size_t c = 0; c < 2 * row; c += 2) {
+          const float tr = b[c] * wr - b[c + 1] * wi;
+          const float ti = b[c] * wi + b[c + 1] * wr;
+          b[c] = a[c] - tr;
+          b[c + 1] = a[c + 1] - ti;
+          a[c] += tr;
+          a[c + 1] += ti;
+        }
+      }
+    }
+  }
 }
 
 }  // namespace millimap

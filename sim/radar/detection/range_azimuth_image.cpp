@@ -69,14 +69,14 @@ RangeAzimuthMap RangeAzimuthImager::AzimuthTransform(
   map.azimuth_bins = m_size;
   map.range_bins = range_fft_size_;
   map.magnitude.resize(size_t(m_size) * range_fft_size_);
-  std::vector<std::complex<float>> column(m_size);
-  for (int k = 0; k < range_fft_size_; ++k) {
-    std::fill(column.begin(), column.end(), std::complex<float>(0, 0));
-    for (int i = 0; i < n; ++i) column[i] = spectra[size_t(i) * range_fft_size_ + k];
-    azimuth_fft_.Forward(column.data());
-    for (int m = 0; m < m_size; ++m) {  // fftshift: column m holds FFT bin m - M/2
-      map.magnitude[size_t(m) * range_fft_size_ + k] = std::abs(column[(m + m_size / 2) % m_size]);
-    }
+  // The channels' spectra as the first rows of an [azimuth][range] plane, zero beyond them.
+  std::vector<std::complex<float>> plane(size_t(m_size) * range_fft_size_, {0, 0});
+  std::copy(spectra.begin(), spectra.begin() + size_t(n) * range_fft_size_, plane.begin());
+  azimuth_fft_.ForwardColumns(plane.data(), range_fft_size_);
+  for (int m = 0; m < m_size; ++m) {  // fftshift: row m holds FFT bin m - M/2
+    const std::complex<float>* from = &plane[size_t((m + m_size / 2) % m_size) * range_fft_size_];
+    float* to = &map.magnitude[size_t(m) * range_fft_size_];
+    for (int k = 0; k < range_fft_size_; ++k) to[k] = std::abs(from[k]);
   }
   return map;
 }

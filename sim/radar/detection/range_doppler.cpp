@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace millimap {
 
@@ -31,14 +32,24 @@ RangeDopplerCube RangeDopplerProcessor::RangeFft(const AdcCube& adc) const {
 }
 
 void RangeDopplerProcessor::DopplerFft(RangeDopplerCube* cube) const {
-  std::vector<std::complex<float>> line(doppler_fft_.size());
+  // Each channel's [Doppler][range] plane at once, row l the chirps' range spectra (zero beyond
+  // the loops), windowed.
+  if (cube->doppler_bins != doppler_fft_.size()) {
+    throw std::invalid_argument("DopplerFft: the cube's Doppler bins are not the FFT's size");
+  }
+  const size_t row = size_t(cube->range_bins);
   for (int v = 0; v < cube->channels; ++v) {
-    for (int k = 0; k < cube->range_bins; ++k) {
-      std::fill(line.begin(), line.end(), std::complex<float>(0, 0));
-      for (int l = 0; l < loops_; ++l) line[l] = cube->at(v, l, k) * doppler_window_[l];
-      doppler_fft_.Forward(line.data());
-      for (int d = 0; d < cube->doppler_bins; ++d) cube->at(v, d, k) = line[d];
+    std::complex<float>* plane = &cube->at(v, 0, 0);
+    for (int l = 0; l < cube->doppler_bins; ++l) {
+      std::complex<float>* r = plane + l * row;
+      if (l >= loops_) {
+        std::fill(r, r + row, std::complex<float>(0, 0));
+        continue;
+      }
+      const float w = doppler_window_[l];
+      for (size_t k = 0; k < row; ++k) r[k] *= w;
     }
+    doppler_fft_.ForwardColumns(plane, cube->range_bins);
   }
 }
 

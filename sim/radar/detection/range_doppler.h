@@ -57,10 +57,11 @@ class RangeDopplerProcessor {
  public:
   explicit RangeDopplerProcessor(const RadarConfig& config);
 
-  // Range FFTs of every chirp of every channel: the cube with doppler_bins = loops (not yet
-  // Doppler-transformed; loops beyond the ADC data are zero when the Doppler size is larger).
+  // Range FFTs of every chirp of every channel: the cube with doppler_bins = the Doppler FFT's
+  // size (not yet Doppler-transformed; rows beyond the loops are zero when it is larger).
   RangeDopplerCube RangeFft(const AdcCube& adc) const;
-  // Doppler FFTs in place over the loops of `cube` (from RangeFft).
+  // Doppler FFTs in place over the loops of `cube` (from RangeFft; std::invalid_argument for a
+  // cube of another Doppler size).
   void DopplerFft(RangeDopplerCube* cube) const;
   // The detection matrix D above, log2 units.
   DetectionMatrix DetectionMatrixOf(const RangeDopplerCube& cube) const;

@@ -26,14 +26,24 @@ TEST(Fft, EqualsTheDefinitionOfTheDft) {
   }
 }
 
-TEST(Fft, StridedTransformMatchesContiguous) {
-  const int n = 16, stride = 5;
-  std::vector<std::complex<float>> strided(n * stride), line(n), scratch;
-  for (int i = 0; i < n; ++i) line[i] = strided[i * stride] = {float(i), float(-i * i)};
-  const Fft fft(n);
-  fft.Forward(line.data());
-  fft.ForwardStrided(strided.data(), stride, &scratch);
-  for (int i = 0; i < n; ++i) EXPECT_EQ(strided[i * stride], line[i]);
+TEST(Fft, ColumnsEqualEachSequenceTransformedAlone) {
+  for (int n : {1, 2, 16, 64}) {
+    const int columns = 7;
+    Random random(11, n);
+    std::vector<std::complex<float>> rows(size_t(n) * columns);
+    for (auto& v : rows) v = {float(random.Normal()), float(random.Normal())};
+    std::vector<std::complex<float>> transformed = rows;
+    const Fft fft(n);
+    fft.ForwardColumns(transformed.data(), columns);
+    for (int c = 0; c < columns; ++c) {
+      std::vector<std::complex<float>> line(n);
+      for (int i = 0; i < n; ++i) line[i] = rows[size_t(i) * columns + c];
+      fft.Forward(line.data());
+      for (int i = 0; i < n; ++i) {
+        EXPECT_EQ(transformed[size_t(i) * columns + c], line[i]) << "n " << n << " column " << c;
+      }
+    }
+  }
 }
 
 TEST(Fft, RejectsSizesThatAreNotPowersOfTwo) {
