@@ -1,6 +1,7 @@
 #include "sim/radar/synthesis/if_synthesis.h"
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -242,17 +243,27 @@ void AddThermalNoise(const RadarConfig& config, uint64_t seed, AdcCube* cube) {
   // Each of the real and imaginary parts carries half the power.
   const double sigma = std::sqrt(0.5 * config.NoisePowerW() * rx_chain);
   // Marsaglia's polar method (1964): a pair of independent normals from a point drawn uniformly
-  // in the unit disc, with one log and one square root and no trigonometry.
+  // in the unit disc, with one log and one square root and no trigonometry. In blocks: first the
+  // accepted points in the order the draws give them, then their scales, which do not wait on
+  // each other (or on the generator), so their logs overlap.
+  constexpr size_t kBlock = 256;
+  double u[kBlock], v[kBlock], s[kBlock];
   Random random(seed, 0);
-  for (std::complex<float>& x : cube->data) {
-    double u, v, s;
-    do {
-      u = 2.0 * random.Uniform() - 1.0;
-      v = 2.0 * random.Uniform() - 1.0;
-      s = u * u + v * v;
-    } while (s >= 1.0 || s == 0.0);
-    const double scale = sigma * std::sqrt(-2.0 * std::log(s) / s);
-    x += std::complex<float>(static_cast<float>(u * scale), static_cast<float>(v * scale));
+  std::complex<float>* x = cube->data.data();
+  for (size_t done = 0, total = cube->data.size(); done < total;) {
+    const size_t count = std::min(kBlock, total - done);
+    for (size_t i = 0; i < count;) {
+      u[i] = 2.0 * random.Uniform() - 1.0;
+      v[i] = 2.0 * random.Uniform() - 1.0;
+      s[i] = u[i] * u[i] + v[i] * v[i];
+      i += s[i] < 1.0 && s[i] != 0.0;  // a point off the disc (or at its centre) is drawn again
+    }
+    for (size_t i = 0; i < count; ++i) {
+      const double scale = sigma * std::sqrt(-2.0 * std::log(s[i]) / s[i]);
+      x[done + i] +=
+          std::complex<float>(static_cast<float>(u[i] * scale), static_cast<float>(v[i] * scale));
+    }
+    done += count;
   }
 }
 
