@@ -3,11 +3,13 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <opencv2/imgproc.hpp>
 #include <optional>
 #include <set>
 #include <sstream>
 #include <utility>
 
+#include "mapping/dataset/dataset_runs.h"
 #include "mapping/line_fit_baseline.h"
 #include "mapping/map_alignment.h"
 #include "mapping/metrics.h"
@@ -17,6 +19,7 @@
 #include "models/reconstruction/map_reconstruction.h"
 #include "models/reconstruction/reconstruction_model.h"
 #include "sim/core/atomic_file.h"
+#include "sim/core/error.h"
 #include "sim/core/image_io.h"
 #include "sim/core/log.h"
 #include "sim/core/number_text.h"
@@ -81,6 +84,17 @@ std::string Number(double value, int decimals) {
 
 }  // namespace
 
+cv::Mat WithinRadarReach(const cv::Mat& reference, const cv::Mat& trajectory, double radius_cells) {
+  RequireInput(reference.size() == trajectory.size() && reference.type() == CV_8UC1 &&
+                   trajectory.type() == CV_8UC1,
+               "WithinRadarReach", "expected a reference and a trajectory raster of one size");
+  cv::Mat distance;  // to the nearest cell the radar passed, in cells
+  cv::distanceTransform(trajectory == 0, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  cv::Mat within = reference.clone();
+  within.setTo(kUnknownState, distance > radius_cells);
+  return within;
+}
+
 std::string Slug(const std::string& name) {
   std::string slug;
   for (const char c : name) slug += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
@@ -96,6 +110,7 @@ RowScores ScoreRow(const ExperimentRow& row, const std::string& model_dir,
   }
   RowScores scores;
   scores.row = row.name;
+  const double radius = mapping::DatasetRunOptions{}.radar_radius;  // m
   for (const TestSet& test : tests) {
     ScoreSum lidar, truth;
     for (const mapping::DatasetRun& run : test.runs) {
@@ -107,12 +122,18 @@ RowScores ScoreRow(const ExperimentRow& row, const std::string& model_dir,
       }
       const std::vector<mapping::PatchWindow> windows = VisitedWindows(run);
       const cv::Mat states = mapping::StatesOf(predicted, "prediction");
-      lidar.Add(states, mapping::StatesOf(run.lidar, "lidar map"), run.radar.resolution, windows);
+      auto within_reach = [&run, radius](const cv::Mat& reference) {
+        return WithinRadarReach(reference, run.trajectory, radius / run.radar.resolution);
+      };
+      lidar.Add(states, within_reach(mapping::StatesOf(run.lidar, "lidar map")),
+                run.radar.resolution, windows);
       if (!run.truth.empty()) {
         RosMap truth_map = run.lidar;
         truth_map.image = run.truth;
-        truth.Add(states, mapping::VisibleSurfaceStates(mapping::StatesOf(truth_map, "truth")),
-                  run.radar.resolution, windows);
+        truth.Add(
+            states,
+            within_reach(mapping::VisibleSurfaceStates(mapping::StatesOf(truth_map, "truth"))),
+            run.radar.resolution, windows);
       }
       WriteImage(out + "/maps/" + Slug(test.name) + "/" + run.name + "_" + Slug(row.name) + ".png",
                  predicted.image);
@@ -136,8 +157,9 @@ void WriteExperimentTables(const ExperimentPlan& plan, const std::vector<RowScor
      << " for the same budget of " << Number(plan.minutes, 1) << " min on " << plan.threads
      << " threads"
      << (plan.max_steps > 0 ? " (capped at " + std::to_string(plan.max_steps) + " steps)" : "")
-     << ". IoU: occupied cells over the whole map, and the mean over the trajectory's patches "
-        "that hold a wall in the reference; L1: milliMap's mapping error read as the city-block "
+     << ". References count within the radar's sensing radius of the route. IoU: occupied "
+        "cells over the whole map, and the mean over the trajectory's patches that hold a wall "
+        "in the reference; L1: milliMap's mapping error read as the city-block "
         "Chamfer distance, dm; Chamfer: m. Truth: the floor plan's visible surface.\n";
   for (size_t t = 0; t < tests.size(); ++t) {
     md << "\n## " << tests[t].name << "\n\n"

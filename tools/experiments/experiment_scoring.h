@@ -2,6 +2,7 @@
 // Scoring the reconstruction experiment's rows on its test maps, and its tables
 // (tools/experiments/reconstruction_experiment.h).
 
+#include <opencv2/core.hpp>
 #include <string>
 #include <vector>
 
@@ -34,9 +35,16 @@ struct RowScores {
   std::vector<SetScores> sets;  // one per test set, in order
 };
 
+// `reference` (CellState raster) with every cell farther than `radius_cells` from each cell
+// of `trajectory` (CV_8UC1, non-zero where the radar passed) made unknown: the part of a
+// reference that the radar could sense. InputError when the two rasters differ in size.
+cv::Mat WithinRadarReach(const cv::Mat& reference, const cv::Mat& trajectory, double radius_cells);
+
 // `row`'s maps of every test run (the raw radar grid, line fitting, or the network in
 // `model_dir` along the trajectory), scored; each map is also written as
-// out/maps/<set>/<row>.png.
+// out/maps/<set>/<row>.png. The references count within the radar's sensing radius of the
+// route (WithinRadarReach, mapping::DatasetRunOptions::radar_radius), as `evaluate` scores a
+// map over the region its sensor saw: the lidar's walls beyond the radar's reach are no misses.
 RowScores ScoreRow(const ExperimentRow& row, const std::string& model_dir,
                    const std::vector<TestSet>& tests, const std::string& out);
 

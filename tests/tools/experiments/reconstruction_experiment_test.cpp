@@ -11,6 +11,8 @@
 #include <set>
 #include <sstream>
 
+#include "sim/core/error.h"
+#include "sim/core/ros_map.h"
 #include "tests/support/test_folder.h"
 #include "tools/experiments/experiment_scoring.h"
 
@@ -83,6 +85,21 @@ TEST(ExperimentPlan, TheQuickPlanIsValidAndBadPlansSayWhy) {
 }
 
 TEST(Slug, KeepsLettersAndDigitsOnly) { EXPECT_EQ(Slug("ours, K = 3"), "ours__K___3"); }
+
+TEST(WithinRadarReach, KeepsTheReferenceWithinTheRadiusOfTheRouteOnly) {
+  const uint8_t occupied = static_cast<uint8_t>(CellState::kOccupied);
+  const uint8_t unknown = static_cast<uint8_t>(CellState::kUnknown);
+  cv::Mat reference(20, 40, CV_8UC1, cv::Scalar(occupied));
+  cv::Mat trajectory(20, 40, CV_8UC1, cv::Scalar(0));
+  trajectory.at<uint8_t>(10, 5) = 255;  // the route: one cell
+  const cv::Mat within = WithinRadarReach(reference, trajectory, 6.0);
+  EXPECT_EQ(within.at<uint8_t>(10, 11), occupied);  // 6 cells off
+  EXPECT_EQ(within.at<uint8_t>(14, 9), occupied);   // sqrt(32) = 5.7 cells off
+  EXPECT_EQ(within.at<uint8_t>(10, 12), unknown);   // 7 cells off
+  EXPECT_EQ(within.at<uint8_t>(15, 9), unknown);    // sqrt(41) = 6.4 cells off
+  EXPECT_EQ(within.at<uint8_t>(0, 39), unknown);
+  EXPECT_THROW(WithinRadarReach(reference, trajectory(cv::Rect(0, 0, 10, 10)), 6.0), InputError);
+}
 
 TEST(WriteExperimentTables, WritesEveryScoreOfEveryRowAndSet) {
   ExperimentPlan plan = QuickPlan("work", testing::TestFolder());
