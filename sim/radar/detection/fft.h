@@ -7,9 +7,10 @@
 // array holds element n of each), so each result equals Forward's bit for bit while the inner
 // loop runs along contiguous memory: the Doppler FFT across a cube's range bins, the azimuth FFT
 // across an image's.
-// Measured against cv::dft (OpenCV 4.6, one core, thread CPU time): 16 points 0.08 us vs 0.17 us,
-// 64 points 0.42 vs 0.39 us, 256 points 2.2 vs 1.5 us. A frame's 128 range FFTs differ by
-// about 0.1 ms, so the radar keeps this one FFT for both dimensions.
+// Measured against cv::dft (OpenCV 4.6, one core, thread CPU time), at -O2 and before the twiddles
+// were stored stage by stage: 16 points 0.08 us vs 0.17 us, 64 points 0.42 vs 0.39 us, 256
+// points 2.2 vs 1.5 us. A frame's 128 range FFTs differ by about 0.1 ms, so the radar keeps this
+// one FFT for every dimension.
 
 #include <complex>
 #include <vector>
