@@ -27,8 +27,9 @@ void AddPathRangeDopplerSpectra(const RadarConfig& config, const std::vector<Rad
   std::complex<double> base[PathPhasorModel::kMaxChannels], loop_step;
   const int spectral_width = LayeredRangeSpectra::kBinsBelow + LayeredRangeSpectra::kBinsAbove + 1;
   // A path's taps without the windows' linear phase: its range bins' (real amplitudes, or a
-  // layered construction's complex spectrum) and its Doppler bins' (real amplitudes); then with
-  // the bins' factors of the phase (WindowToneSpectrum::BinPhases), complex.
+  // layered construction's complex spectrum) and its Doppler bins' (real amplitudes). The bins'
+  // factors of the phase (WindowToneSpectrum::BinPhases) multiply the Doppler taps at once and
+  // each range tap as it is added.
   std::vector<float> amplitudes(std::max({num_k, num_d, spectral_width}));
   std::vector<std::complex<float>> range_taps(std::max(num_k, spectral_width)), doppler_taps(num_d);
   const std::vector<std::complex<float>>& range_phase = range.BinPhases();
@@ -78,10 +79,6 @@ void AddPathRangeDopplerSpectra(const RadarConfig& config, const std::vector<Rad
       range.Amplitudes(sample_cycles, first_k, width_k, amplitudes.data());
       for (int i = 0; i < width_k; ++i) range_taps[i] = amplitudes[i];
     }
-    for (int i = 0, k = ((first_k % num_k) + num_k) % num_k; i < width_k; ++i) {
-      range_taps[i] = Times(range_taps[i], range_phase[k]);
-      if (++k == num_k) k = 0;
-    }
     const int width_d = std::min(2 * h_d + 1, num_d);
     // Centred on the peak even when it spans all D bins (wrapped), so every offset is tabulated.
     const int first_d = static_cast<int>(std::lround(loop_cycles * num_d)) - width_d / 2;
@@ -104,10 +101,10 @@ void AddPathRangeDopplerSpectra(const RadarConfig& config, const std::vector<Rad
     }
     // The Doppler window as at most two runs of bins, split where it wraps.
     const int run1 = std::min(width_d, num_d - d0), run2 = width_d - run1;
-    for (int i = 0; i < width_k; ++i) {
-      const int k = ((first_k + i) % num_k + num_k) % num_k;
+    for (int i = 0, k = ((first_k % num_k) + num_k) % num_k; i < width_k; ++i) {
       const size_t row = size_t(k) * num_d;
-      const std::complex<float> tap = range_taps[i];
+      const std::complex<float> tap = Times(range_taps[i], range_phase[k]);
+      if (++k == num_k) k = 0;
       planes.MultiplyAdd(bq_re.data(), bq_im.data(), tap, run1 * num_v, (row + d0) * num_v);
       if (run2 > 0) {
         planes.MultiplyAdd(&bq_re[size_t(run1) * num_v], &bq_im[size_t(run1) * num_v], tap,
