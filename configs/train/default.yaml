@@ -23,6 +23,8 @@ generator:
   downsamplings: 3        # 64 px -> 8 px (pix2pixHD: 4 on 256 px)
   blocks: 4               # residual blocks (pix2pixHD: 9)
   patch_size: 64          # px (milliMap: 64 px = 6.4 m)
+  input_skip: false       # the output conv also takes the input (pix2pixHD: no; measured in
+                          # models/reconstruction/README.md, "True poses and the input skip")
 
 discriminator:
   scales: 2               # K (milliMap, pix2pixHD: 2)

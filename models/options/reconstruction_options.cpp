@@ -24,6 +24,9 @@ bool GeneratorOptions::IsValid(std::string* error) const {
     return Fail(error, "generator.patch_size",
                 "expected a multiple of 2^downsamplings = " + std::to_string(step));
   }
+  if (input_skip && kind != GeneratorKind::kGlobal) {
+    return Fail(error, "generator.input_skip", "expected false for kind unet (its own skips)");
+  }
   return true;
 }
 

@@ -27,6 +27,8 @@ struct GeneratorOptions {
   int downsamplings = 3;
   int blocks = 4;       // global: residual blocks at the bottleneck (pix2pixHD: 9)
   int patch_size = 64;  // px per side (milliMap: 64 px = 6.4 m); a multiple of 2^downsamplings
+  // Global: the output conv also takes the input at full resolution (pix2pixHD: none).
+  bool input_skip = false;
   bool IsValid(std::string* error) const;  // error names the key
 };
 

@@ -42,6 +42,8 @@ const FieldTable<GeneratorOptions>& GeneratorOptionsFields() {
       Field("blocks", &G::blocks, Within("[]", 0, 32), "residual blocks (pix2pixHD: 9)"),
       Field("patch_size", &G::patch_size, AtLeast(2),
             "px, a multiple of 2^downsamplings (milliMap: 64 px = 6.4 m)"),
+      Field("input_skip", &G::input_skip, AnyValue(),
+            "global: the output conv also takes the input (pix2pixHD: false)"),
   };
   return table;
 }

@@ -65,15 +65,22 @@ class GlobalGenerator : public Generator {
       net->push_back(Norm(channels / 2));
       net->push_back(nn::ReLU());
     }
-    net->push_back(nn::ReflectionPad2d(3));
-    net->push_back(Conv(channels, o.output_channels, 7, 1, 0, true));
-    net->push_back(nn::Tanh());
+    // With the input skip, the output layer is a module of its own that also takes the input.
+    nn::Sequential head = o.input_skip ? nn::Sequential() : net;
+    head->push_back(nn::ReflectionPad2d(3));
+    head->push_back(
+        Conv(channels + (o.input_skip ? o.input_channels : 0), o.output_channels, 7, 1, 0, true));
+    head->push_back(nn::Tanh());
     net_ = register_module("net", net);
+    if (o.input_skip) head_ = register_module("head", head);
   }
-  torch::Tensor forward(const torch::Tensor& input) override { return net_->forward(input); }
+  torch::Tensor forward(const torch::Tensor& input) override {
+    if (!head_) return net_->forward(input);
+    return head_->forward(torch::cat({net_->forward(input), input}, 1));
+  }
 
  private:
-  nn::Sequential net_{nullptr};
+  nn::Sequential net_{nullptr}, head_{nullptr};
 };
 
 // pix2pix's U-Net, level by level instead of recursively: down[i] halves the size; up[i]

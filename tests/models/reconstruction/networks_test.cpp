@@ -33,6 +33,41 @@ TEST(Generator, GlobalKeepsThePatchShapeForEveryDepthAndWidth) {
   }
 }
 
+TEST(Generator, InputSkipFeedsTheInputToTheOutputConvAtFullResolution) {
+  torch::manual_seed(4);
+  const torch::Tensor input = torch::rand({2, 2, 64, 64}) * 2 - 1;
+  for (const int downsamplings : {1, 3, 4}) {
+    GeneratorOptions o;
+    o.ngf = 4;
+    o.downsamplings = downsamplings;
+    o.input_skip = true;
+    const std::shared_ptr<Generator> g = MakeGenerator(o);
+    // The output conv sees the upsampled features, then the input's channels. With only the
+    // centre tap of the radar channel set, the output is tanh of the radar map, pixel for pixel:
+    // no path through the bottleneck could carry that.
+    torch::Tensor weight, bias;
+    for (const auto& p : g->named_parameters()) {
+      if (p.key() == "head.1.weight") weight = p.value();
+      if (p.key() == "head.1.bias") bias = p.value();
+    }
+    ASSERT_TRUE(weight.defined() && bias.defined());
+    ASSERT_EQ(weight.sizes(), (torch::IntArrayRef{1, o.ngf + 2, 7, 7}));
+    {
+      torch::NoGradGuard no_grad;
+      weight.zero_();
+      bias.zero_();
+      weight[0][o.ngf][3][3] = 1.0;
+    }
+    const torch::Tensor out = g->forward(input);
+    EXPECT_LT((out[0][0] - input[0][0].tanh()).abs().max().item<float>(), 1e-6)
+        << downsamplings << " downsamplings";
+  }
+  GeneratorOptions unet;
+  unet.kind = GeneratorKind::kUNet;
+  unet.input_skip = true;
+  EXPECT_THROW(MakeGenerator(unet), InputError);  // the U-Net has its own skips
+}
+
 TEST(GenerateMaps, ALonePatchComesOutAsItDoesInABatch) {
   // The default generator (128 filters at 8 x 8 px: what libtorch runs on its native conv for
   // a batch of one), its output conv scaled up so that the maps hold all three states.
