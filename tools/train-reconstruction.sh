@@ -3,12 +3,15 @@
 # floors of both styles and the two real plans, map patches with few augmented copies, training
 # on a time budget, and the held-out scores against the raw radar grid.
 #   tools/train-reconstruction.sh OUT [--quick] [--minutes M] [--config FILE] [--target T]
+#                                 [--poses truth|odom]
 # Writes OUT/scenes, OUT/runs/<floor>_<seed>, OUT/dataset, OUT/features (the perceptual loss's
 # feature network, trained on the set), OUT/model (its model.yaml holds the validation IoU after
 # every epoch), OUT/heldout.csv (each held-out floor: occupied IoU and F at 0.1 m of the raw
 # radar grid and of the reconstruction, against the lidar map and against the scene's truth over
 # the region the radar could see) and OUT/bench.json. --quick: two short runs and a minute of
-# training.
+# training. --poses: the poses the maps are built with, for training and held-out scoring alike
+# (default truth: the accurate poses milliMap's lidar SLAM gave its maps, and the main job's;
+# with odometry, the truth target lies off the drifted maps it is paired with).
 #
 # Training floors: floors 0 and 1 of offices (seeds 101-110) and of rooms buildings (seeds
 # 201-210), 40 floors, and the two real plans (small house, Willow Garage). Held out, never
@@ -16,18 +19,22 @@
 # floor 0 of office 301 and of rooms 401 (unseen buildings).
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
-out=${1:?usage: tools/train-reconstruction.sh OUT [--quick] [--minutes M] [--config FILE] [--target T]}
+usage="tools/train-reconstruction.sh OUT [--quick] [--minutes M] [--config FILE] [--target T]"
+usage="$usage [--poses truth|odom]"
+out=${1:?usage: $usage}
 shift
 quick=0
 minutes=40
 config="$here/configs/train/at-scale.yaml"
 target=lidar
+poses=truth
 while [ $# -gt 0 ]; do
   case "$1" in
     --quick) quick=1 ;;
     --minutes) minutes=$2; shift ;;
     --config) config=$2; shift ;;
     --target) target=$2; shift ;;
+    --poses) poses=$2; shift ;;
     *) echo "train-reconstruction: unknown argument $1" >&2; exit 2 ;;
   esac
   shift
@@ -86,7 +93,8 @@ fi
 echo "train-reconstruction: ${#train[@]} training and ${#heldout[@]} held-out runs simulated" \
   "in $(( $(date +%s) - start )) s"
 [ -f "$out/dataset/manifest.csv" ] ||
-  "$mm" -q dataset --runs "${train[@]}" --out "$out/dataset" --augment 2 --threads 2
+  "$mm" -q dataset --runs "${train[@]}" --out "$out/dataset" --augment 2 --threads 2 \
+    --poses "$poses"
 echo "train-reconstruction: dataset written after $(( $(date +%s) - start )) s"
 # The perceptual loss's feature network, trained on this set's maps (configs/train/features.yaml).
 [ -f "$out/features/model.yaml" ] ||
@@ -108,9 +116,9 @@ echo "floor,radar_iou_lidar,radar_f_lidar,model_iou_lidar,model_f_lidar,radar_io
   > "$out/heldout.csv"
 for dir in "${heldout[@]}"; do
   name=$(basename "$dir")
-  "$mm" -q reconstruct --run "$dir" --model "$out/model" --out "$out/heldout/$name/rec.yaml" \
-    --radar-out "$out/heldout/$name/radar.yaml"
-  "$mm" -q map --run "$dir" --sensor lidar --out "$out/heldout/$name/lidar.yaml"
+  "$mm" -q reconstruct --run "$dir" --model "$out/model" --poses "$poses" \
+    --out "$out/heldout/$name/rec.yaml" --radar-out "$out/heldout/$name/radar.yaml"
+  "$mm" -q map --run "$dir" --sensor lidar --poses "$poses" --out "$out/heldout/$name/lidar.yaml"
   row="$name"
   for map in radar rec; do  # against the lidar map
     row="$row,$(score "$out/heldout/$name/$map.yaml" --truth "$out/heldout/$name/lidar.yaml")"

@@ -1,7 +1,8 @@
 # The training of the reconstruction model at scale (tools/train-reconstruction.sh: 40 generated
-# floors and the two real plans, randomised): the shipped config (shipped.yaml: milliMap's losses
-# plus pix2pix's L1 term) run on a time budget. The epoch counts are set beyond what the budget
-# reaches, so that max_minutes ends the run and the rate decays over the budget's second half.
+# floors and the two real plans, randomised): milliMap's losses plus pix2pix's L1 term to the
+# target (Isola et al., CVPR 2017: lambda 100) on a time budget. The epoch counts are set beyond
+# what the budget reaches, so that max_minutes ends the run and the rate decays over the
+# budget's second half. shipped.yaml is the same at the shipped model's budget and threads.
 # Absent keys keep default.yaml's values.
 
 epochs: 1000
@@ -18,3 +19,7 @@ loss:
   prior_kernels: line
   l1: 100                 # pix2pix: 100; milliMap: none
   feature_network: ../../models/pretrained/features
+
+generator:
+  input_skip: true        # the output conv also takes the input (models/reconstruction/README.md,
+                          # "True poses and the input skip": main job F 0.560 -> 0.603)
