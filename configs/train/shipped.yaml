@@ -1,12 +1,17 @@
-# The training of the shipped reconstruction model (models/pretrained/reconstruction): the
-# default config (default.yaml: milliMap's losses) plus pix2pix's L1 term to the target
-# (Isola et al., CVPR 2017: lambda 100), for 2 + 2 epochs. With L1 the generator keeps the walls
-# that the radar saw; without it, the two models trained scored below the raw radar grid
-# (models/reconstruction/README.md). Absent keys keep default.yaml's values.
+# The training of the shipped reconstruction model (models/pretrained/reconstruction), run by
+# tools/train-reconstruction.sh on its set of 42 randomised runs mapped with true poses: the
+# at-scale config (at-scale.yaml: milliMap's losses plus pix2pix's L1 term to the target,
+# Isola et al., CVPR 2017: lambda 100; the generator's input skip) on a budget of 30 minutes at
+# one thread, as it was trained, beside a second training on the other core. With L1 the
+# generator keeps the walls that the radar saw; without it, the first models trained scored
+# below the raw radar grid (models/reconstruction/README.md). On a time budget the thread count
+# sets how many steps are taken. Absent keys keep default.yaml's values.
 
-epochs: 2
-decay_epochs: 2
-threads: 1                # as it was trained (beside a build); threads change the speed only
+epochs: 1000
+decay_epochs: 1000
+max_minutes: 30
+threads: 1
+validation_patches: 512
 
 loss:
   gan: 1
@@ -16,3 +21,6 @@ loss:
   prior_kernels: line
   l1: 100                 # pix2pix: 100; milliMap: none
   feature_network: ../../models/pretrained/features
+
+generator:
+  input_skip: true        # the output conv also sees the input (pix2pixHD: no)
