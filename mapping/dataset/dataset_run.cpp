@@ -10,11 +10,21 @@
 
 namespace millimap::mapping {
 
+std::string ToString(TruthRegion region) {
+  return region == TruthRegion::kRadarView ? "radar" : "whole";
+}
+
+TruthRegion ParseTruthRegion(const std::string& text, const std::string& where) {
+  if (text == "whole") return TruthRegion::kWhole;
+  if (text == "radar") return TruthRegion::kRadarView;
+  ThrowInputError(where, "expected whole or radar, got '" + text + "'");
+}
+
 std::string DatasetRun::ToString() const {
   std::ostringstream s;
   s << "DatasetRun{" << name << ", scene '" << scene << "', floor " << floor << ", smoke "
     << smoke_extinction_per_m << " /m, seed " << seed << ", " << lidar.ToString()
-    << (truth.empty() ? ", no truth" : ", with truth") << "}";
+    << (truth.empty() ? ", no truth" : ", truth " + mapping::ToString(truth_region)) << "}";
   return s.str();
 }
 

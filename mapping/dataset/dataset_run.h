@@ -16,6 +16,19 @@
 
 namespace millimap::mapping {
 
+// Which part of the floor plan the truth layer holds.
+// - kWhole: the plan's raster on the run's grid: every cell its walls cover (a 0.3 m wall is
+//   three cells), every room, seen or not.
+// - kRadarView: what the run's radar could have seen of it from where it went, the region its
+//   maps are scored over (mapping/visible_truth.h: ComputeObservedRegion with the radar's view,
+//   true poses): the wall faces its rays reached first, the cells they crossed free, the rest
+//   unknown. A target a radar map can predict, and the one `evaluate --sensor radar` scores.
+enum class TruthRegion { kWhole, kRadarView };
+
+// "whole" / "radar"; ParseTruthRegion throws InputError naming `where` for any other text.
+std::string ToString(TruthRegion region);
+TruthRegion ParseTruthRegion(const std::string& text, const std::string& where);
+
 struct DatasetRun {
   std::string name;   // unique among the runs, used in file names ([A-Za-z0-9_.-] only)
   std::string scene;  // the recording header's scene
@@ -27,6 +40,7 @@ struct DatasetRun {
   cv::Mat trajectory; // CV_8UC1 over the grid: 255 where the radar passed, 0 elsewhere
   std::vector<Eigen::Vector2d> positions;  // the radar's world x, y per frame (m), in order
   cv::Mat truth;      // CV_8UC1 map_saver pixels over the grid, or empty (no truth)
+  TruthRegion truth_region = TruthRegion::kWhole;  // what `truth` holds of the plan
   OdometryDrift odometry_drift;               // the run's odometry against its true poses
   std::optional<MapMetrics> lidar_agreement;  // lidar map against the truth, when there is one
   std::string ToString() const;

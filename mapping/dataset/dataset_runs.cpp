@@ -1,5 +1,8 @@
 #include "mapping/dataset/dataset_runs.h"
 
+#include "mapping/map_evaluation.h"
+#include "mapping/sensor_track.h"
+#include "mapping/visible_truth.h"
 #include "sim/core/error.h"
 #include "sim/core/parallel_for.h"
 #include "sim/core/progress.h"
@@ -7,6 +10,19 @@
 
 namespace millimap::mapping {
 namespace {
+
+// The part of `truth` (pixels on the run's grid) that the run's radar could see from its true
+// poses, as map_saver pixels (dataset_run.h: TruthRegion::kRadarView).
+cv::Mat RadarViewOfTruth(const RecordingReader& reader, const DatasetRun& run, const cv::Mat& truth,
+                         const cv::Mat& glass, const RecordingMapOptions& options) {
+  RosMap grid = run.lidar;
+  grid.image = truth;
+  const std::vector<Pose2> poses =
+      PosesOf(SensorTrack(reader, MapSensor::kRadar, PoseSource::kTruth));
+  const ObservedRegion region =
+      ComputeObservedRegion(grid, glass, poses, ViewOf(MapSensor::kRadar, options));
+  return RegionMap(grid, region).image;
+}
 
 DatasetRun BuildRun(const std::string& dir, const DatasetRunOptions& flags, size_t index,
                     const SceneTruthFunction& scene_truth) {
@@ -26,6 +42,7 @@ DatasetRun BuildRun(const std::string& dir, const DatasetRunOptions& flags, size
   run.smoke_extinction_per_m = header.smoke_extinction_per_m;
   run.odometry_drift = MeasureOdometryDrift(reader.truth_poses(), reader.odom_poses());
   if (flags.no_truth) return run;
+  cv::Mat glass;
   if (!flags.truth.empty()) {
     const std::string& path = flags.truth.size() == 1 ? flags.truth[0] : flags.truth.at(index);
     SetTruth(LoadRosMap(path), path, &run);
@@ -33,9 +50,15 @@ DatasetRun BuildRun(const std::string& dir, const DatasetRunOptions& flags, size
     const RunTruth truth =
         scene_truth(reader, run.lidar, options.lidar_z_min, options.lidar_z_max);
     run.truth = truth.image;
+    glass = truth.glass;
     run.floor = truth.floor;
   }
   run.lidar_agreement = LidarAgreement(run.lidar.image, run.truth, run.lidar.resolution);
+  if (flags.truth_region == TruthRegion::kRadarView) {
+    options.sensor = MapSensor::kRadar;
+    run.truth = RadarViewOfTruth(reader, run, run.truth, glass, options);
+    run.truth_region = TruthRegion::kRadarView;
+  }
   return run;
 }
 
@@ -49,6 +72,8 @@ std::vector<DatasetRun> BuildDatasetRuns(const std::vector<std::string>& dirs,
       "--truth", "expected one map for all runs or one per run");
   RequireInput(!(options.no_truth && !options.truth.empty()), "--no-truth",
                "cannot be combined with --truth");
+  RequireInput(!(options.no_truth && options.truth_region == TruthRegion::kRadarView),
+               "--truth-region", "radar cannot be combined with --no-truth");
   std::vector<DatasetRun> runs(dirs.size());
   Progress progress("dataset: mapping runs", dirs.size());
   ParallelFor(0, dirs.size(), options.threads, [&](size_t i) {

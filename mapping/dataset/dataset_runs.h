@@ -16,10 +16,12 @@
 
 namespace millimap::mapping {
 
-// The truth of one run on the lidar map's grid: map_saver pixels (CV_8UC1, the grid's size) and
-// the floor number of the run's scene.
+// The truth of one run on the lidar map's grid: map_saver pixels (CV_8UC1, the grid's size), its
+// glass panes (CV_8UC1, 255 at glass cells; empty: none known) and the floor number of the run's
+// scene.
 struct RunTruth {
   cv::Mat image;
+  cv::Mat glass;
   int floor = 0;
 };
 
@@ -35,15 +37,18 @@ struct DatasetRunOptions {
   std::vector<std::string> truth;  // ROS map YAMLs: one for all runs, or one per run; empty:
                                    // `scene_truth` of each run
   bool no_truth = false;           // write no truth layer
+  // The truth layer: the whole plan, or the part the run's radar could see (dataset_run.h). The
+  // radar's view is cast from the run's true poses, which it then needs.
+  TruthRegion truth_region = TruthRegion::kWhole;
   int threads = 2;                 // runs mapped at once, one per thread
   IncompleteRuns incomplete = IncompleteRuns::kRefuse;  // runs of interrupted simulations
 };
 
 // Maps every run of `dirs` (in parallel, `options.threads` at a time; results in the order
 // given), with each run's odometry drift and, when it has a truth, its lidar map's agreement
-// with it (run_agreement.h). `scene_truth` is called when options.truth is empty and no_truth
-// is false. Throws InputError naming the run or flag on bad input (a run without the radar or
-// lidar stream, truth maps not one or one per run).
+// with the whole truth (run_agreement.h). `scene_truth` is called when options.truth is empty and
+// no_truth is false. Throws InputError naming the run or flag on bad input (a run without the radar
+// or lidar stream, truth maps not one or one per run).
 std::vector<DatasetRun> BuildDatasetRuns(const std::vector<std::string>& dirs,
                                          const DatasetRunOptions& options,
                                          const SceneTruthFunction& scene_truth);

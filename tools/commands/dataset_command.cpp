@@ -3,8 +3,9 @@
 //
 //   millimap dataset --runs RUN... --out DS [--shard k/N] [--augment N | --target-pairs P]
 //                    [--seed S] [--test-fraction F] [--split-by tile|run] [--poses odom|truth]
-//                    [--truth MAP.yaml...] [--no-truth] [--resolution 0.1] [--radius 6]
-//                    [--threads 2] [--max-drift 0.2] [--max-drift-deg 2]
+//                    [--truth MAP.yaml...] [--no-truth] [--truth-region whole|radar]
+//                    [--resolution 0.1] [--radius 6] [--threads 2] [--max-drift 0.2]
+//                    [--max-drift-deg 2]
 //                    [--max-pairs N]
 //   millimap dataset --merge DS       (after the N jobs of a sharded dataset)
 //   millimap dataset --format radarhd --runs RUN... [--test-runs RUN...] --out DS [--shard k/N]
@@ -43,7 +44,7 @@ namespace {
 
 struct DatasetFlags {
   std::vector<std::string> runs, truth, test_runs;
-  std::string out, shard, merge, poses = "odom", split_by = "tile";
+  std::string out, shard, merge, poses = "odom", split_by = "tile", truth_region = "whole";
   std::string format = "pix2pixhd", split = "auto", stats, stats_split = "train";
   long first_trajectory = 1;
   int every = 1;
@@ -113,6 +114,7 @@ pipeline::TrainingSetOptions TrainingSetOf(const DatasetFlags& flags) {
   o.mapping.radar_radius = flags.radius;
   o.mapping.truth = flags.truth;
   o.mapping.no_truth = flags.no_truth;
+  o.mapping.truth_region = mapping::ParseTruthRegion(flags.truth_region, "--truth-region");
   o.mapping.threads = flags.threads;
   o.mapping.incomplete = AllowIncomplete(flags.allow_incomplete);
   o.drift = flags.drift;
@@ -181,6 +183,10 @@ void AddDatasetCommand(CLI::App& app, CommandContext& /*context*/) {
   cmd->add_option("--poses", flags->poses, "Poses for the maps: odom (default) or truth");
   cmd->add_option("--truth", flags->truth, "True map(s) (ROS map YAML) instead of the scenes");
   cmd->add_flag("--no-truth", flags->no_truth, "Write no truth images");
+  cmd->add_option("--truth-region", flags->truth_region,
+                  "The truth images: whole (the plan, default) or radar (what the run's radar "
+                  "could see of it from its true poses: seen wall faces, crossed cells free, the "
+                  "rest unknown; the region `evaluate --sensor radar` scores)");
   cmd->add_option("--resolution", flags->resolution, "Cell size, m (default 0.1)");
   cmd->add_option("--radius", flags->radius, "Radar sensing radius, m (default 6)");
   cmd->add_option("--max-drift", flags->drift.position_m,

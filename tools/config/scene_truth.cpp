@@ -82,7 +82,9 @@ mapping::SceneTruthFunction DatasetSceneTruth() {
     const std::string own = SceneConstructionsFile(*scene);
     const TriangleMesh mesh = own.empty() ? LoadSceneMesh(*scene, *library)
                                           : LoadSceneMesh(*scene, LoadConstructionLibrary(own));
-    truth.image = RasteriseGroundTruth(mesh, OptionsOnGridOf(grid, options)).occupancy.image;
+    const GroundTruth raster = RasteriseGroundTruth(mesh, OptionsOnGridOf(grid, options));
+    truth.image = raster.occupancy.image;
+    truth.glass = raster.labels == static_cast<uint8_t>(SemanticClass::kGlass);
     return truth;
   };
 }

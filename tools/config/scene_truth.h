@@ -44,7 +44,8 @@ ScoringTruth RunScoringTruth(const RecordingReader& run, double resolution, doub
                              double z_max, const std::string& hint);
 
 // For BuildDatasetRuns: the run's scene rasterised on the lidar map's grid over its height
-// slice, and the floor plan's `level` as the floor number (other scenes are floor 0). Throws
+// slice, with its glass panes, and the floor plan's `level` as the floor number (other scenes
+// are floor 0). Throws
 // InputError naming the run's `scene` key when the run names no scene or it is not found.
 mapping::SceneTruthFunction DatasetSceneTruth();
 
