@@ -10,13 +10,13 @@
 
 namespace millimap::mapping {
 
-std::string ToString(TruthRegion region) {
-  return region == TruthRegion::kRadarView ? "radar" : "whole";
+std::string ToString(LayerRegion region) {
+  return region == LayerRegion::kRadarView ? "radar" : "whole";
 }
 
-TruthRegion ParseTruthRegion(const std::string& text, const std::string& where) {
-  if (text == "whole") return TruthRegion::kWhole;
-  if (text == "radar") return TruthRegion::kRadarView;
+LayerRegion ParseLayerRegion(const std::string& text, const std::string& where) {
+  if (text == "whole") return LayerRegion::kWhole;
+  if (text == "radar") return LayerRegion::kRadarView;
   ThrowInputError(where, "expected whole or radar, got '" + text + "'");
 }
 

@@ -16,18 +16,21 @@
 
 namespace millimap::mapping {
 
-// Which part of the floor plan the truth layer holds.
-// - kWhole: the plan's raster on the run's grid: every cell its walls cover (a 0.3 m wall is
-//   three cells), every room, seen or not.
-// - kRadarView: what the run's radar could have seen of it from where it went, the region its
-//   maps are scored over (mapping/visible_truth.h: ComputeObservedRegion with the radar's view,
-//   true poses): the wall faces its rays reached first, the cells they crossed free, the rest
-//   unknown. A target a radar map can predict, and the one `evaluate --sensor radar` scores.
-enum class TruthRegion { kWhole, kRadarView };
+// Which part of a layer, the true map or the lidar map, the dataset keeps.
+// - kWhole: all of it. The plan's raster on the run's grid holds every cell its walls cover (a
+//   0.3 m wall is three cells) and every room, seen or not; the lidar map every wall its 30 m
+//   rays reached.
+// - kRadarView: what the run's radar could have seen of it from where it went
+//   (mapping/visible_truth.h: ComputeObservedRegion with the radar's view, 6 m and +-60 degrees):
+//   the wall cells its rays reached first, the cells they crossed free, the rest unknown. Of the
+//   plan (cast from the true poses) this is the region `evaluate --sensor radar` scores a map
+//   over; of the lidar map (cast from the poses it was built with), the lidar's walls that the
+//   radar was placed to see.
+enum class LayerRegion { kWhole, kRadarView };
 
-// "whole" / "radar"; ParseTruthRegion throws InputError naming `where` for any other text.
-std::string ToString(TruthRegion region);
-TruthRegion ParseTruthRegion(const std::string& text, const std::string& where);
+// "whole" / "radar"; ParseLayerRegion throws InputError naming `where` for any other text.
+std::string ToString(LayerRegion region);
+LayerRegion ParseLayerRegion(const std::string& text, const std::string& where);
 
 struct DatasetRun {
   std::string name;   // unique among the runs, used in file names ([A-Za-z0-9_.-] only)
@@ -40,7 +43,8 @@ struct DatasetRun {
   cv::Mat trajectory; // CV_8UC1 over the grid: 255 where the radar passed, 0 elsewhere
   std::vector<Eigen::Vector2d> positions;  // the radar's world x, y per frame (m), in order
   cv::Mat truth;      // CV_8UC1 map_saver pixels over the grid, or empty (no truth)
-  TruthRegion truth_region = TruthRegion::kWhole;  // what `truth` holds of the plan
+  LayerRegion truth_region = LayerRegion::kWhole;  // what `truth` holds of the plan
+  LayerRegion lidar_region = LayerRegion::kWhole;  // what `lidar` holds of the lidar map
   OdometryDrift odometry_drift;               // the run's odometry against its true poses
   std::optional<MapMetrics> lidar_agreement;  // lidar map against the truth, when there is one
   std::string ToString() const;

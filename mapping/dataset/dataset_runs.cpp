@@ -11,17 +11,24 @@
 namespace millimap::mapping {
 namespace {
 
-// The part of `truth` (pixels on the run's grid) that the run's radar could see from its true
-// poses, as map_saver pixels (dataset_run.h: TruthRegion::kRadarView).
-cv::Mat RadarViewOfTruth(const RecordingReader& reader, const DatasetRun& run, const cv::Mat& truth,
-                         const cv::Mat& glass, const RecordingMapOptions& options) {
+// The part of `layer` (pixels on the run's grid, in the frame of `poses`) that the run's radar
+// could see from those poses, as map_saver pixels (dataset_run.h: LayerRegion::kRadarView).
+cv::Mat RadarViewOf(const RecordingReader& reader, const DatasetRun& run, const cv::Mat& layer,
+                    const cv::Mat& glass, PoseSource poses, const RecordingMapOptions& options) {
   RosMap grid = run.lidar;
-  grid.image = truth;
-  const std::vector<Pose2> poses =
-      PosesOf(SensorTrack(reader, MapSensor::kRadar, PoseSource::kTruth));
+  grid.image = layer;
   const ObservedRegion region =
-      ComputeObservedRegion(grid, glass, poses, ViewOf(MapSensor::kRadar, options));
+      ComputeObservedRegion(grid, glass, PosesOf(SensorTrack(reader, MapSensor::kRadar, poses)),
+                            ViewOf(MapSensor::kRadar, options));
   return RegionMap(grid, region).image;
+}
+
+// The lidar layer cut to the radar's view when the flags ask for it.
+void CutLidarLayer(const RecordingReader& reader, const DatasetRunOptions& flags,
+                   const RecordingMapOptions& options, DatasetRun* run) {
+  if (flags.lidar_region != LayerRegion::kRadarView) return;
+  run->lidar.image = RadarViewOf(reader, *run, run->lidar.image, cv::Mat(), flags.poses, options);
+  run->lidar_region = LayerRegion::kRadarView;
 }
 
 DatasetRun BuildRun(const std::string& dir, const DatasetRunOptions& flags, size_t index,
@@ -41,7 +48,11 @@ DatasetRun BuildRun(const std::string& dir, const DatasetRunOptions& flags, size
   run.seed = header.seed;
   run.smoke_extinction_per_m = header.smoke_extinction_per_m;
   run.odometry_drift = MeasureOdometryDrift(reader.truth_poses(), reader.odom_poses());
-  if (flags.no_truth) return run;
+  options.sensor = MapSensor::kRadar;
+  if (flags.no_truth) {
+    CutLidarLayer(reader, flags, options, &run);
+    return run;
+  }
   cv::Mat glass;
   if (!flags.truth.empty()) {
     const std::string& path = flags.truth.size() == 1 ? flags.truth[0] : flags.truth.at(index);
@@ -54,11 +65,11 @@ DatasetRun BuildRun(const std::string& dir, const DatasetRunOptions& flags, size
     run.floor = truth.floor;
   }
   run.lidar_agreement = LidarAgreement(run.lidar.image, run.truth, run.lidar.resolution);
-  if (flags.truth_region == TruthRegion::kRadarView) {
-    options.sensor = MapSensor::kRadar;
-    run.truth = RadarViewOfTruth(reader, run, run.truth, glass, options);
-    run.truth_region = TruthRegion::kRadarView;
+  if (flags.truth_region == LayerRegion::kRadarView) {
+    run.truth = RadarViewOf(reader, run, run.truth, glass, PoseSource::kTruth, options);
+    run.truth_region = LayerRegion::kRadarView;
   }
+  CutLidarLayer(reader, flags, options, &run);  // after its agreement with the whole truth
   return run;
 }
 
@@ -72,7 +83,7 @@ std::vector<DatasetRun> BuildDatasetRuns(const std::vector<std::string>& dirs,
       "--truth", "expected one map for all runs or one per run");
   RequireInput(!(options.no_truth && !options.truth.empty()), "--no-truth",
                "cannot be combined with --truth");
-  RequireInput(!(options.no_truth && options.truth_region == TruthRegion::kRadarView),
+  RequireInput(!(options.no_truth && options.truth_region == LayerRegion::kRadarView),
                "--truth-region", "radar cannot be combined with --no-truth");
   std::vector<DatasetRun> runs(dirs.size());
   Progress progress("dataset: mapping runs", dirs.size());

@@ -101,7 +101,7 @@ std::string DatasetYaml(const std::vector<DatasetRun>& runs, const DatasetOption
       << FormatNumber(r.lidar.origin.x()) << ", " << FormatNumber(r.lidar.origin.y()) << ", "
       << FormatNumber(r.lidar.origin.z()) << "], truth: " << (r.truth.empty() ? "false" : "true")
       << (r.truth.empty() ? "" : ", truth_region: " + ToString(r.truth_region))
-      << ", pairs: " << pairs_per_run[i] << "}\n";
+      << ", lidar_region: " << ToString(r.lidar_region) << ", pairs: " << pairs_per_run[i] << "}\n";
   }
   return s.str();
 }

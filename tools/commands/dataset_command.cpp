@@ -4,6 +4,7 @@
 //   millimap dataset --runs RUN... --out DS [--shard k/N] [--augment N | --target-pairs P]
 //                    [--seed S] [--test-fraction F] [--split-by tile|run] [--poses odom|truth]
 //                    [--truth MAP.yaml...] [--no-truth] [--truth-region whole|radar]
+//                    [--lidar-region whole|radar]
 //                    [--resolution 0.1] [--radius 6] [--threads 2] [--max-drift 0.2]
 //                    [--max-drift-deg 2]
 //                    [--max-pairs N]
@@ -45,6 +46,7 @@ namespace {
 struct DatasetFlags {
   std::vector<std::string> runs, truth, test_runs;
   std::string out, shard, merge, poses = "odom", split_by = "tile", truth_region = "whole";
+  std::string lidar_region = "whole";
   std::string format = "pix2pixhd", split = "auto", stats, stats_split = "train";
   long first_trajectory = 1;
   int every = 1;
@@ -114,7 +116,8 @@ pipeline::TrainingSetOptions TrainingSetOf(const DatasetFlags& flags) {
   o.mapping.radar_radius = flags.radius;
   o.mapping.truth = flags.truth;
   o.mapping.no_truth = flags.no_truth;
-  o.mapping.truth_region = mapping::ParseTruthRegion(flags.truth_region, "--truth-region");
+  o.mapping.truth_region = mapping::ParseLayerRegion(flags.truth_region, "--truth-region");
+  o.mapping.lidar_region = mapping::ParseLayerRegion(flags.lidar_region, "--lidar-region");
   o.mapping.threads = flags.threads;
   o.mapping.incomplete = AllowIncomplete(flags.allow_incomplete);
   o.drift = flags.drift;
@@ -187,6 +190,9 @@ void AddDatasetCommand(CLI::App& app, CommandContext& /*context*/) {
                   "The truth images: whole (the plan, default) or radar (what the run's radar "
                   "could see of it from its true poses: seen wall faces, crossed cells free, the "
                   "rest unknown; the region `evaluate --sensor radar` scores)");
+  cmd->add_option("--lidar-region", flags->lidar_region,
+                  "The lidar images (the target): whole (the lidar map, default) or radar (the "
+                  "part the radar could see from the maps' poses)");
   cmd->add_option("--resolution", flags->resolution, "Cell size, m (default 0.1)");
   cmd->add_option("--radius", flags->radius, "Radar sensing radius, m (default 6)");
   cmd->add_option("--max-drift", flags->drift.position_m,

@@ -1,6 +1,6 @@
-// The dataset's truth layer, whole or as the run's radar could see it: a 19.9 m box room toured
-// 1.5 m inside its faces by a radar that reaches 6 m over +-60 degrees, with a pillar 0.4 m thick
-// 2.45 m off the route on one side and more than 6 m from it everywhere else.
+// The dataset's truth and lidar layers, whole or as the run's radar could see them: a 19.9 m box
+// room toured 1.5 m inside its faces by a radar that reaches 6 m over +-60 degrees; in the truth,
+// a pillar 0.4 m thick 2.45 m off the route on one side and more than 6 m from it elsewhere.
 
 #include <gtest/gtest.h>
 
@@ -54,7 +54,7 @@ uint8_t At(const cv::Mat& states, int r, int c) {
   return r < 0 || c < 0 || r >= states.rows || c >= states.cols ? U : states.at<uint8_t>(r, c);
 }
 
-TEST(TruthRegionTest, RadarViewKeepsTheFacesAndCellsTheRadarCouldSee) {
+TEST(LayerRegionTest, RadarViewKeepsTheFacesAndCellsTheRadarCouldSee) {
   namespace fs = std::filesystem;
   const fs::path dir = millimap::testing::TestFolder();
   testing::SyntheticRunOptions o;
@@ -65,10 +65,10 @@ TEST(TruthRegionTest, RadarViewKeepsTheFacesAndCellsTheRadarCouldSee) {
   options.truth = {(dir / "truth.yaml").string()};
   options.poses = PoseSource::kTruth;
   const DatasetRun whole = BuildDatasetRuns({(dir / "run").string()}, options, nullptr).front();
-  options.truth_region = TruthRegion::kRadarView;
+  options.truth_region = LayerRegion::kRadarView;
   const DatasetRun radar = BuildDatasetRuns({(dir / "run").string()}, options, nullptr).front();
-  EXPECT_EQ(whole.truth_region, TruthRegion::kWhole);
-  ASSERT_EQ(radar.truth_region, TruthRegion::kRadarView);
+  EXPECT_EQ(whole.truth_region, LayerRegion::kWhole);
+  ASSERT_EQ(radar.truth_region, LayerRegion::kRadarView);
   ASSERT_EQ(whole.truth.size(), radar.truth.size());
   const cv::Mat all = StatesOfPixels(whole.truth), seen = StatesOfPixels(radar.truth);
 
@@ -120,12 +120,47 @@ TEST(TruthRegionTest, RadarViewKeepsTheFacesAndCellsTheRadarCouldSee) {
   EXPECT_THROW(BuildDatasetRuns({(dir / "run").string()}, options, nullptr), InputError);
 }
 
-TEST(TruthRegionTest, ParsesItsNamesAndRefusesOthers) {
-  EXPECT_EQ(ParseTruthRegion("whole", "--truth-region"), TruthRegion::kWhole);
-  EXPECT_EQ(ParseTruthRegion("radar", "--truth-region"), TruthRegion::kRadarView);
-  EXPECT_EQ(ToString(TruthRegion::kRadarView), "radar");
+TEST(LayerRegionTest, LidarLayerCutToTheRadarsViewKeepsTheWallsNearTheRoute) {
+  namespace fs = std::filesystem;
+  const fs::path dir = millimap::testing::TestFolder();
+  testing::SyntheticRunOptions o;
+  o.room = fixtures::BoxRoom{};
+  testing::WriteSyntheticRun((dir / "run").string(), o);
+  DatasetRunOptions options;
+  options.no_truth = true;
+  options.poses = PoseSource::kTruth;
+  const DatasetRun whole = BuildDatasetRuns({(dir / "run").string()}, options, nullptr).front();
+  options.lidar_region = LayerRegion::kRadarView;
+  const DatasetRun radar = BuildDatasetRuns({(dir / "run").string()}, options, nullptr).front();
+  EXPECT_EQ(whole.lidar_region, LayerRegion::kWhole);
+  ASSERT_EQ(radar.lidar_region, LayerRegion::kRadarView);
+  ASSERT_EQ(whole.lidar.image.size(), radar.lidar.image.size());
+  const cv::Mat all = StatesOfPixels(whole.lidar.image), cut = StatesOfPixels(radar.lidar.image);
+  int walls = 0;
+  for (int r = 0; r < all.rows; ++r) {
+    for (int c = 0; c < all.cols; ++c) {
+      const uint8_t s = cut.at<uint8_t>(r, c);
+      if (s == U) continue;
+      ASSERT_EQ(all.at<uint8_t>(r, c), s) << r << "," << c;  // a cut, never a change
+      walls += s == O;
+    }
+  }
+  // The four walls lie 1.5 m from the route: about 4 x 199 cells of their faces are kept.
+  EXPECT_GT(walls, 700);
+  // The lidar mapped the room's middle; the radar, 8.45 m from it, could not have seen it.
+  const cv::Point middle = PixelOf(whole.lidar, 3.05, 0.05);
+  EXPECT_EQ(all.at<uint8_t>(middle), F);
+  EXPECT_EQ(cut.at<uint8_t>(middle), U);
+  // The radar map itself is untouched.
+  EXPECT_EQ(cv::countNonZero(whole.radar.image != radar.radar.image), 0);
+}
+
+TEST(LayerRegionTest, ParsesItsNamesAndRefusesOthers) {
+  EXPECT_EQ(ParseLayerRegion("whole", "--truth-region"), LayerRegion::kWhole);
+  EXPECT_EQ(ParseLayerRegion("radar", "--truth-region"), LayerRegion::kRadarView);
+  EXPECT_EQ(ToString(LayerRegion::kRadarView), "radar");
   try {
-    ParseTruthRegion("lidar", "--truth-region");
+    ParseLayerRegion("lidar", "--truth-region");
     FAIL() << "expected an InputError";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("--truth-region"), std::string::npos) << e.what();
