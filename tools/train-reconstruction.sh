@@ -3,7 +3,7 @@
 # floors of both styles and the two real plans, map patches with few augmented copies, training
 # on a time budget, and the held-out scores against the raw radar grid.
 #   tools/train-reconstruction.sh OUT [--quick] [--minutes M] [--config FILE] [--target T]
-#                                 [--poses truth|odom]
+#                                 [--poses truth|odom] [--truth-region radar|whole]
 # Writes OUT/scenes, OUT/runs/<floor>_<seed>, OUT/dataset, OUT/features (the perceptual loss's
 # feature network, trained on the set), OUT/model (its model.yaml holds the validation IoU after
 # every epoch), OUT/heldout.csv (each held-out floor: occupied IoU and F at 0.1 m of the raw
@@ -11,7 +11,10 @@
 # the region the radar could see) and OUT/bench.json. --quick: two short runs and a minute of
 # training. --poses: the poses the maps are built with, for training and held-out scoring alike
 # (default truth: the accurate poses milliMap's lidar SLAM gave its maps, and the main job's;
-# with odometry, the truth target lies off the drifted maps it is paired with).
+# with odometry, the truth target lies off the drifted maps it is paired with). --truth-region:
+# the dataset's truth images, the target of --target truth (default radar: what each run's radar
+# could see of the plan, the region the held-out maps are scored over against the truth; whole:
+# the plan's raster, walls at full thickness and rooms never seen; mapping/dataset/README.md).
 #
 # Training floors: floors 0 and 1 of offices (seeds 101-110) and of rooms buildings (seeds
 # 201-210), 40 floors, and the two real plans (small house, Willow Garage). Held out, never
@@ -20,7 +23,7 @@
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
 usage="tools/train-reconstruction.sh OUT [--quick] [--minutes M] [--config FILE] [--target T]"
-usage="$usage [--poses truth|odom]"
+usage="$usage [--poses truth|odom] [--truth-region radar|whole]"
 out=${1:?usage: $usage}
 shift
 quick=0
@@ -28,6 +31,7 @@ minutes=40
 config="$here/configs/train/at-scale.yaml"
 target=lidar
 poses=truth
+truth_region=radar
 while [ $# -gt 0 ]; do
   case "$1" in
     --quick) quick=1 ;;
@@ -35,6 +39,7 @@ while [ $# -gt 0 ]; do
     --config) config=$2; shift ;;
     --target) target=$2; shift ;;
     --poses) poses=$2; shift ;;
+    --truth-region) truth_region=$2; shift ;;
     *) echo "train-reconstruction: unknown argument $1" >&2; exit 2 ;;
   esac
   shift
@@ -94,7 +99,7 @@ echo "train-reconstruction: ${#train[@]} training and ${#heldout[@]} held-out ru
   "in $(( $(date +%s) - start )) s"
 [ -f "$out/dataset/manifest.csv" ] ||
   "$mm" -q dataset --runs "${train[@]}" --out "$out/dataset" --augment 2 --threads 2 \
-    --poses "$poses"
+    --poses "$poses" --truth-region "$truth_region"
 echo "train-reconstruction: dataset written after $(( $(date +%s) - start )) s"
 # The perceptual loss's feature network, trained on this set's maps (configs/train/features.yaml).
 [ -f "$out/features/model.yaml" ] ||
