@@ -50,6 +50,19 @@ cv::Mat StatesOfPixels(const cv::Mat& pixels) {
   return states;
 }
 
+// Writes the synthetic run in the 19.9 m box room (its middle lies 8.45 m from the route) to
+// DIR/run and returns the room.
+fixtures::BoxRoom WriteBigRoomRun(const std::filesystem::path& dir) {
+  testing::SyntheticRunOptions o;
+  o.room = fixtures::BoxRoom{};
+  testing::WriteSyntheticRun((dir / "run").string(), o);
+  return o.room;
+}
+
+DatasetRun BuildRun(const std::filesystem::path& dir, const DatasetRunOptions& options) {
+  return BuildDatasetRuns({(dir / "run").string()}, options, nullptr).front();
+}
+
 uint8_t At(const cv::Mat& states, int r, int c) {
   return r < 0 || c < 0 || r >= states.rows || c >= states.cols ? U : states.at<uint8_t>(r, c);
 }
@@ -57,16 +70,13 @@ uint8_t At(const cv::Mat& states, int r, int c) {
 TEST(LayerRegionTest, RadarViewKeepsTheFacesAndCellsTheRadarCouldSee) {
   namespace fs = std::filesystem;
   const fs::path dir = millimap::testing::TestFolder();
-  testing::SyntheticRunOptions o;
-  o.room = fixtures::BoxRoom{};  // 19.9 m square: its middle lies 8.45 m from the route
-  testing::WriteSyntheticRun((dir / "run").string(), o);
-  SaveRosMap((dir / "truth.yaml").string(), RoomWithPillar(o.room), "png");
+  SaveRosMap((dir / "truth.yaml").string(), RoomWithPillar(WriteBigRoomRun(dir)), "png");
   DatasetRunOptions options;
   options.truth = {(dir / "truth.yaml").string()};
   options.poses = PoseSource::kTruth;
-  const DatasetRun whole = BuildDatasetRuns({(dir / "run").string()}, options, nullptr).front();
+  const DatasetRun whole = BuildRun(dir, options);
   options.truth_region = LayerRegion::kRadarView;
-  const DatasetRun radar = BuildDatasetRuns({(dir / "run").string()}, options, nullptr).front();
+  const DatasetRun radar = BuildRun(dir, options);
   EXPECT_EQ(whole.truth_region, LayerRegion::kWhole);
   ASSERT_EQ(radar.truth_region, LayerRegion::kRadarView);
   ASSERT_EQ(whole.truth.size(), radar.truth.size());
@@ -117,21 +127,19 @@ TEST(LayerRegionTest, RadarViewKeepsTheFacesAndCellsTheRadarCouldSee) {
 
   options.truth.clear();
   options.no_truth = true;
-  EXPECT_THROW(BuildDatasetRuns({(dir / "run").string()}, options, nullptr), InputError);
+  EXPECT_THROW(BuildRun(dir, options), InputError);
 }
 
 TEST(LayerRegionTest, LidarLayerCutToTheRadarsViewKeepsTheWallsNearTheRoute) {
   namespace fs = std::filesystem;
   const fs::path dir = millimap::testing::TestFolder();
-  testing::SyntheticRunOptions o;
-  o.room = fixtures::BoxRoom{};
-  testing::WriteSyntheticRun((dir / "run").string(), o);
+  WriteBigRoomRun(dir);
   DatasetRunOptions options;
   options.no_truth = true;
   options.poses = PoseSource::kTruth;
-  const DatasetRun whole = BuildDatasetRuns({(dir / "run").string()}, options, nullptr).front();
+  const DatasetRun whole = BuildRun(dir, options);
   options.lidar_region = LayerRegion::kRadarView;
-  const DatasetRun radar = BuildDatasetRuns({(dir / "run").string()}, options, nullptr).front();
+  const DatasetRun radar = BuildRun(dir, options);
   EXPECT_EQ(whole.lidar_region, LayerRegion::kWhole);
   ASSERT_EQ(radar.lidar_region, LayerRegion::kRadarView);
   ASSERT_EQ(whole.lidar.image.size(), radar.lidar.image.size());
