@@ -11,13 +11,22 @@
 namespace millimap::mapping {
 
 std::string ToString(LayerRegion region) {
-  return region == LayerRegion::kRadarView ? "radar" : "whole";
+  switch (region) {
+    case LayerRegion::kRadarView:
+      return "radar";
+    case LayerRegion::kRadarFootprint:
+      return "radar-fov";
+    case LayerRegion::kWhole:
+      break;
+  }
+  return "whole";
 }
 
 LayerRegion ParseLayerRegion(const std::string& text, const std::string& where) {
   if (text == "whole") return LayerRegion::kWhole;
   if (text == "radar") return LayerRegion::kRadarView;
-  ThrowInputError(where, "expected whole or radar, got '" + text + "'");
+  if (text == "radar-fov") return LayerRegion::kRadarFootprint;
+  ThrowInputError(where, "expected whole, radar or radar-fov, got '" + text + "'");
 }
 
 std::string DatasetRun::ToString() const {

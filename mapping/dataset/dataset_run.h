@@ -26,9 +26,12 @@ namespace millimap::mapping {
 //   plan (cast from the true poses) this is the region `evaluate --sensor radar` scores a map
 //   over; of the lidar map (cast from the poses it was built with), the lidar's walls that the
 //   radar was placed to see.
-enum class LayerRegion { kWhole, kRadarView };
+// - kRadarFootprint: the layer as it is within the radar's field of view (6 m, +-60 degrees) of
+//   some pose, walls hidden behind walls included; unknown beyond.
+enum class LayerRegion { kWhole, kRadarView, kRadarFootprint };
 
-// "whole" / "radar"; ParseLayerRegion throws InputError naming `where` for any other text.
+// "whole" / "radar" / "radar-fov"; ParseLayerRegion throws InputError naming `where` for any other
+// text.
 std::string ToString(LayerRegion region);
 LayerRegion ParseLayerRegion(const std::string& text, const std::string& where);
 

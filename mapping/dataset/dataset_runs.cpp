@@ -23,12 +23,26 @@ cv::Mat RadarViewOf(const RecordingReader& reader, const DatasetRun& run, const 
   return RegionMap(grid, region).image;
 }
 
-// The lidar layer cut to the radar's view when the flags ask for it.
+// `layer` within the radar's field of view from `poses`, unknown beyond (LayerRegion::
+// kRadarFootprint): the view cast on a grid free everywhere, where no ray stops.
+cv::Mat RadarFootprintOf(const RecordingReader& reader, const DatasetRun& run, const cv::Mat& layer,
+                         PoseSource poses, const RecordingMapOptions& options) {
+  const cv::Mat all_free(layer.size(), CV_8UC1, cv::Scalar(kFreePixel));
+  const cv::Mat footprint = RadarViewOf(reader, run, all_free, cv::Mat(), poses, options);
+  cv::Mat out = layer.clone();
+  out.setTo(kUnknownPixel, footprint == kUnknownPixel);
+  return out;
+}
+
+// The lidar layer cut as the flags ask.
 void CutLidarLayer(const RecordingReader& reader, const DatasetRunOptions& flags,
                    const RecordingMapOptions& options, DatasetRun* run) {
-  if (flags.lidar_region != LayerRegion::kRadarView) return;
-  run->lidar.image = RadarViewOf(reader, *run, run->lidar.image, cv::Mat(), flags.poses, options);
-  run->lidar_region = LayerRegion::kRadarView;
+  if (flags.lidar_region == LayerRegion::kRadarView) {
+    run->lidar.image = RadarViewOf(reader, *run, run->lidar.image, cv::Mat(), flags.poses, options);
+  } else if (flags.lidar_region == LayerRegion::kRadarFootprint) {
+    run->lidar.image = RadarFootprintOf(reader, *run, run->lidar.image, flags.poses, options);
+  }
+  run->lidar_region = flags.lidar_region;
 }
 
 DatasetRun BuildRun(const std::string& dir, const DatasetRunOptions& flags, size_t index,
@@ -67,8 +81,10 @@ DatasetRun BuildRun(const std::string& dir, const DatasetRunOptions& flags, size
   run.lidar_agreement = LidarAgreement(run.lidar.image, run.truth, run.lidar.resolution);
   if (flags.truth_region == LayerRegion::kRadarView) {
     run.truth = RadarViewOf(reader, run, run.truth, glass, PoseSource::kTruth, options);
-    run.truth_region = LayerRegion::kRadarView;
+  } else if (flags.truth_region == LayerRegion::kRadarFootprint) {
+    run.truth = RadarFootprintOf(reader, run, run.truth, PoseSource::kTruth, options);
   }
+  run.truth_region = flags.truth_region;
   CutLidarLayer(reader, flags, options, &run);  // after its agreement with the whole truth
   return run;
 }
@@ -83,8 +99,8 @@ std::vector<DatasetRun> BuildDatasetRuns(const std::vector<std::string>& dirs,
       "--truth", "expected one map for all runs or one per run");
   RequireInput(!(options.no_truth && !options.truth.empty()), "--no-truth",
                "cannot be combined with --truth");
-  RequireInput(!(options.no_truth && options.truth_region == LayerRegion::kRadarView),
-               "--truth-region", "radar cannot be combined with --no-truth");
+  RequireInput(!(options.no_truth && options.truth_region != LayerRegion::kWhole), "--truth-region",
+               "cannot be combined with --no-truth");
   std::vector<DatasetRun> runs(dirs.size());
   Progress progress("dataset: mapping runs", dirs.size());
   ParallelFor(0, dirs.size(), options.threads, [&](size_t i) {

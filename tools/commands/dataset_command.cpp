@@ -3,8 +3,8 @@
 //
 //   millimap dataset --runs RUN... --out DS [--shard k/N] [--augment N | --target-pairs P]
 //                    [--seed S] [--test-fraction F] [--split-by tile|run] [--poses odom|truth]
-//                    [--truth MAP.yaml...] [--no-truth] [--truth-region whole|radar]
-//                    [--lidar-region whole|radar]
+//                    [--truth MAP.yaml...] [--no-truth] [--truth-region whole|radar|radar-fov]
+//                    [--lidar-region whole|radar|radar-fov]
 //                    [--resolution 0.1] [--radius 6] [--threads 2] [--max-drift 0.2]
 //                    [--max-drift-deg 2]
 //                    [--max-pairs N]
@@ -189,10 +189,12 @@ void AddDatasetCommand(CLI::App& app, CommandContext& /*context*/) {
   cmd->add_option("--truth-region", flags->truth_region,
                   "The truth images: whole (the plan, default) or radar (what the run's radar "
                   "could see of it from its true poses: seen wall faces, crossed cells free, the "
-                  "rest unknown; the region `evaluate --sensor radar` scores)");
+                  "rest unknown; the region `evaluate --sensor radar` scores) or radar-fov (the "
+                  "plan within the radar's field of view, hidden walls included)");
   cmd->add_option("--lidar-region", flags->lidar_region,
-                  "The lidar images (the target): whole (the lidar map, default) or radar (the "
-                  "part the radar could see from the maps' poses)");
+                  "The lidar images (the target): whole (the lidar map, default), radar (the "
+                  "part the radar could see from the maps' poses) or radar-fov (the lidar map "
+                  "within the radar's field of view)");
   cmd->add_option("--resolution", flags->resolution, "Cell size, m (default 0.1)");
   cmd->add_option("--radius", flags->radius, "Radar sensing radius, m (default 6)");
   cmd->add_option("--max-drift", flags->drift.position_m,

@@ -130,6 +130,44 @@ TEST(LayerRegionTest, RadarViewKeepsTheFacesAndCellsTheRadarCouldSee) {
   EXPECT_THROW(BuildRun(dir, options), InputError);
 }
 
+TEST(LayerRegionTest, RadarFootprintKeepsWhatLiesInTheFieldOfViewHiddenOrNot) {
+  namespace fs = std::filesystem;
+  const fs::path dir = millimap::testing::TestFolder();
+  SaveRosMap((dir / "truth.yaml").string(), RoomWithPillar(WriteBigRoomRun(dir)), "png");
+  DatasetRunOptions options;
+  options.truth = {(dir / "truth.yaml").string()};
+  options.poses = PoseSource::kTruth;
+  const DatasetRun whole = BuildRun(dir, options);
+  options.truth_region = LayerRegion::kRadarFootprint;
+  options.lidar_region = LayerRegion::kRadarFootprint;
+  const DatasetRun fov = BuildRun(dir, options);
+  ASSERT_EQ(fov.truth_region, LayerRegion::kRadarFootprint);
+  ASSERT_EQ(fov.lidar_region, LayerRegion::kRadarFootprint);
+  const cv::Mat all = StatesOfPixels(whole.truth), kept = StatesOfPixels(fov.truth);
+  for (int r = 0; r < all.rows; ++r) {
+    for (int c = 0; c < all.cols; ++c) {
+      const uint8_t s = kept.at<uint8_t>(r, c);
+      if (s != U) {
+        ASSERT_EQ(all.at<uint8_t>(r, c), s) << r << "," << c;
+      }
+    }
+  }
+  // The whole pillar, 2.45 to 2.85 m off the route, lies in the field of view: its inside and
+  // its far face, hidden from the radar's rays, are kept.
+  const RosMap& grid = fov.lidar;
+  for (double y = -kPillarHalfY + 0.05; y < kPillarHalfY; y += 0.1) {
+    for (int k = 0; k < 4; ++k) {
+      const cv::Point p = PixelOf(grid, kPillarMinX + 0.05 + 0.1 * k, y);
+      EXPECT_EQ(kept.at<uint8_t>(p), O) << y << " " << k;
+    }
+  }
+  // The room's middle lies beyond it, in the truth and in the lidar map alike.
+  const cv::Point middle = PixelOf(grid, 3.05, 0.05);
+  EXPECT_EQ(kept.at<uint8_t>(middle), U);
+  EXPECT_EQ(StatesOfPixels(whole.lidar.image).at<uint8_t>(middle), F);
+  EXPECT_EQ(StatesOfPixels(fov.lidar.image).at<uint8_t>(middle), U);
+}
+
 TEST(LayerRegionTest, LidarLayerCutToTheRadarsViewKeepsTheWallsNearTheRoute) {
   namespace fs = std::filesystem;
   const fs::path dir = millimap::testing::TestFolder();
@@ -166,13 +204,16 @@ TEST(LayerRegionTest, LidarLayerCutToTheRadarsViewKeepsTheWallsNearTheRoute) {
 TEST(LayerRegionTest, ParsesItsNamesAndRefusesOthers) {
   EXPECT_EQ(ParseLayerRegion("whole", "--truth-region"), LayerRegion::kWhole);
   EXPECT_EQ(ParseLayerRegion("radar", "--truth-region"), LayerRegion::kRadarView);
+  EXPECT_EQ(ParseLayerRegion("radar-fov", "--truth-region"), LayerRegion::kRadarFootprint);
   EXPECT_EQ(ToString(LayerRegion::kRadarView), "radar");
+  EXPECT_EQ(ToString(LayerRegion::kRadarFootprint), "radar-fov");
   try {
     ParseLayerRegion("lidar", "--truth-region");
     FAIL() << "expected an InputError";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("--truth-region"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("whole or radar"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("whole, radar or radar-fov"), std::string::npos)
+        << e.what();
   }
 }
 
