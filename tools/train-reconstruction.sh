@@ -4,6 +4,7 @@
 # on a time budget, and the held-out scores against the raw radar grid.
 #   tools/train-reconstruction.sh OUT [--quick] [--minutes M] [--config FILE] [--target T]
 #                                 [--poses truth|odom] [--truth-region radar|whole]
+#                                 [--lidar-region radar-fov|whole|radar]
 # Writes OUT/scenes, OUT/runs/<floor>_<seed>, OUT/dataset, OUT/features (the perceptual loss's
 # feature network, trained on the set), OUT/model (its model.yaml holds the validation IoU after
 # every epoch), OUT/heldout.csv (each held-out floor: occupied IoU and F at 0.1 m of the raw
@@ -15,6 +16,9 @@
 # the dataset's truth images, the target of --target truth (default radar: what each run's radar
 # could see of the plan, the region the held-out maps are scored over against the truth; whole:
 # the plan's raster, walls at full thickness and rooms never seen; mapping/dataset/README.md).
+# --lidar-region: the lidar target (default radar-fov: the lidar map within the radar's field of
+# view, 6 m and +-60 degrees, so the model is not taught the walls the radar never faced; whole:
+# all of it; radar: only the cells the radar's rays reached first).
 #
 # Training floors: floors 0 and 1 of offices (seeds 101-110) and of rooms buildings (seeds
 # 201-210), 40 floors, and the two real plans (small house, Willow Garage). Held out, never
@@ -23,7 +27,7 @@
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
 usage="tools/train-reconstruction.sh OUT [--quick] [--minutes M] [--config FILE] [--target T]"
-usage="$usage [--poses truth|odom] [--truth-region radar|whole]"
+usage="$usage [--poses truth|odom] [--truth-region radar|whole] [--lidar-region R]"
 out=${1:?usage: $usage}
 shift
 quick=0
@@ -32,6 +36,7 @@ config="$here/configs/train/at-scale.yaml"
 target=lidar
 poses=truth
 truth_region=radar
+lidar_region=radar-fov
 while [ $# -gt 0 ]; do
   case "$1" in
     --quick) quick=1 ;;
@@ -40,6 +45,7 @@ while [ $# -gt 0 ]; do
     --target) target=$2; shift ;;
     --poses) poses=$2; shift ;;
     --truth-region) truth_region=$2; shift ;;
+    --lidar-region) lidar_region=$2; shift ;;
     *) echo "train-reconstruction: unknown argument $1" >&2; exit 2 ;;
   esac
   shift
@@ -99,7 +105,7 @@ echo "train-reconstruction: ${#train[@]} training and ${#heldout[@]} held-out ru
   "in $(( $(date +%s) - start )) s"
 [ -f "$out/dataset/manifest.csv" ] ||
   "$mm" -q dataset --runs "${train[@]}" --out "$out/dataset" --augment 2 --threads 2 \
-    --poses "$poses" --truth-region "$truth_region"
+    --poses "$poses" --truth-region "$truth_region" --lidar-region "$lidar_region"
 echo "train-reconstruction: dataset written after $(( $(date +%s) - start )) s"
 # The perceptual loss's feature network, trained on this set's maps (configs/train/features.yaml).
 [ -f "$out/features/model.yaml" ] ||

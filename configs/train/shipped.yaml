@@ -1,5 +1,6 @@
 # The training of the shipped reconstruction model (models/pretrained/reconstruction), run by
-# tools/train-reconstruction.sh on its set of 42 randomised runs mapped with true poses: the
+# tools/train-reconstruction.sh on its set of 42 randomised runs mapped with true poses, the lidar
+# target kept within the radar's field of view (the script's --lidar-region radar-fov): the
 # at-scale config (at-scale.yaml: milliMap's losses plus pix2pix's L1 term to the target,
 # Isola et al., CVPR 2017: lambda 100; the generator's input skip) on a budget of 30 minutes at
 # one thread, as it was trained, beside a second training on the other core. With L1 the

@@ -1,11 +1,11 @@
 format: millimap-model
 version: 1
 kind: reconstruction
-code_version: "0.1.0 8a63eba7994e-dirty"
+code_version: "0.1.0 b11cf0a69e81-dirty"
 torch_version: "1.13.0"
 seed: 1
 world_size: 1
-dataset: {path: "/work/r26/ds_truth", train_pairs: 3708, test_pairs: 489, manifest_fnv1a: "2c8968a4006f7373"}
+dataset: {path: "/work/r27/ds_fov", train_pairs: 3708, test_pairs: 489, manifest_fnv1a: "2c8968a4006f7373"}
 architecture:
   generator:
     kind: global  # global (pix2pixHD) or unet (pix2pix)
@@ -41,31 +41,25 @@ config:
     prior_kernels: line  # line (milliMap's line detectors) or edge (its ablation)
     l1: 100  # L1 to the target (pix2pix: 100; milliMap: none)
     feature_network: "/work/r24/scale/features"  # the perceptual loss's feature network (`millimap train-features`)
-progress: {epoch: 25, step: 5837, total_steps: 462000, elapsed_s: 1800.275524745, finished: true}
+progress: {epoch: 19, step: 4490, total_steps: 462000, elapsed_s: 1800.196502377, finished: true}
 metrics:
-  - {epoch: 1, step: 231, loss_g: 41.41505884608149, loss_d: 0.3136469643256623, val_iou_occupied: 0.12053792032378756, val_patch_iou: 0.14046164782753606, elapsed_s: 73.469540064}
-  - {epoch: 2, step: 462, loss_g: 36.31360650165772, loss_d: 0.2656966176899997, val_iou_occupied: 0.28422230511003355, val_patch_iou: 0.2904810300846057, elapsed_s: 144.477002624}
-  - {epoch: 3, step: 693, loss_g: 34.1144042654987, loss_d: 0.2406876070416851, val_iou_occupied: 0.33664223144048727, val_patch_iou: 0.33596659770344844, elapsed_s: 217.710689356}
-  - {epoch: 4, step: 924, loss_g: 32.65401677548628, loss_d: 0.2277826021114985, val_iou_occupied: 0.3576190266654933, val_patch_iou: 0.3561718801448759, elapsed_s: 290.198829117}
-  - {epoch: 5, step: 1155, loss_g: 31.59382695449895, loss_d: 0.21018327598447922, val_iou_occupied: 0.37081048469635103, val_patch_iou: 0.36671480406552404, elapsed_s: 357.416090658}
-  - {epoch: 6, step: 1386, loss_g: 30.579714192972556, loss_d: 0.19977766733406943, val_iou_occupied: 0.3654916512059369, val_patch_iou: 0.36193978880557864, elapsed_s: 428.530816772}
-  - {epoch: 7, step: 1617, loss_g: 29.712441952197583, loss_d: 0.18944672220971162, val_iou_occupied: 0.37877263581488935, val_patch_iou: 0.3778638827541772, elapsed_s: 502.204190492}
-  - {epoch: 8, step: 1848, loss_g: 28.869326546078636, loss_d: 0.1890084919604388, val_iou_occupied: 0.3685486436383182, val_patch_iou: 0.3671189389463807, elapsed_s: 576.388963607}
-  - {epoch: 9, step: 2079, loss_g: 28.09828266127285, loss_d: 0.18492855331598423, val_iou_occupied: 0.3707848062723605, val_patch_iou: 0.36550446598731673, elapsed_s: 650.048643112}
-  - {epoch: 10, step: 2310, loss_g: 27.7762204124814, loss_d: 0.18390877641640702, val_iou_occupied: 0.377209797657082, val_patch_iou: 0.36912980528292794, elapsed_s: 719.313847919}
-  - {epoch: 11, step: 2541, loss_g: 27.140796603578508, loss_d: 0.1871293383565816, val_iou_occupied: 0.3952933244158796, val_patch_iou: 0.39284992024573867, elapsed_s: 789.551314181}
-  - {epoch: 12, step: 2772, loss_g: 26.476618151644093, loss_d: 0.18189626238691858, val_iou_occupied: 0.40379887910669815, val_patch_iou: 0.3996913565891093, elapsed_s: 855.536712919}
-  - {epoch: 13, step: 3003, loss_g: 25.92122833450119, loss_d: 0.1844052616264913, val_iou_occupied: 0.39819114602198086, val_patch_iou: 0.3921155273580994, elapsed_s: 918.638048553}
-  - {epoch: 14, step: 3234, loss_g: 25.47321908298509, loss_d: 0.1768912894578723, val_iou_occupied: 0.40098291015095855, val_patch_iou: 0.3944506649940758, elapsed_s: 984.204823518}
-  - {epoch: 15, step: 3465, loss_g: 24.73032744931968, loss_d: 0.1768546856262467, val_iou_occupied: 0.40248806906536544, val_patch_iou: 0.3975428334841307, elapsed_s: 1049.819802555}
-  - {epoch: 16, step: 3696, loss_g: 24.13957015363685, loss_d: 0.17226906059495298, val_iou_occupied: 0.3987585337217898, val_patch_iou: 0.393475659866352, elapsed_s: 1128.54229528}
-  - {epoch: 17, step: 3927, loss_g: 23.545130576922265, loss_d: 0.17789635684712107, val_iou_occupied: 0.40977574862360683, val_patch_iou: 0.40486388665577755, elapsed_s: 1203.067458619}
-  - {epoch: 18, step: 4158, loss_g: 22.975563363079385, loss_d: 0.1711579022921009, val_iou_occupied: 0.4063353212629956, val_patch_iou: 0.3997909351788347, elapsed_s: 1278.376900455}
-  - {epoch: 19, step: 4389, loss_g: 22.56166355744069, loss_d: 0.17135796121833644, val_iou_occupied: 0.4026826882772111, val_patch_iou: 0.39775193454966085, elapsed_s: 1355.295952835}
-  - {epoch: 20, step: 4620, loss_g: 22.138514696261584, loss_d: 0.17171821888391073, val_iou_occupied: 0.40611036281615465, val_patch_iou: 0.3988404152693359, elapsed_s: 1426.788638379}
-  - {epoch: 21, step: 4851, loss_g: 21.604113673750973, loss_d: 0.16875935316859902, val_iou_occupied: 0.4074596264267302, val_patch_iou: 0.4024647482140494, elapsed_s: 1494.03967056}
-  - {epoch: 22, step: 5082, loss_g: 21.103308413451884, loss_d: 0.16901847475018852, val_iou_occupied: 0.41082421386516965, val_patch_iou: 0.4056708989424479, elapsed_s: 1562.884432775}
-  - {epoch: 23, step: 5313, loss_g: 20.696408172706505, loss_d: 0.1699748034407566, val_iou_occupied: 0.40768700596609875, val_patch_iou: 0.4027966252195852, elapsed_s: 1629.49178825}
-  - {epoch: 24, step: 5544, loss_g: 20.383421435500637, loss_d: 0.17478268071041478, val_iou_occupied: 0.40780845880597977, val_patch_iou: 0.4031747597810794, elapsed_s: 1704.400981648}
-  - {epoch: 25, step: 5775, loss_g: 20.062685186212715, loss_d: 0.17640750477840375, val_iou_occupied: 0.40849737936794317, val_patch_iou: 0.40392865183270943, elapsed_s: 1778.734057713}
-  - {epoch: 25, step: 5837, loss_g: 20.15868926817371, loss_d: 0.17989379323778615, val_iou_occupied: 0.4084063497504231, val_patch_iou: 0.40398707931287126, elapsed_s: 1800.275524745}
+  - {epoch: 1, step: 231, loss_g: 39.557507667706645, loss_d: 0.323312657461925, val_iou_occupied: 0.12036782543229646, val_patch_iou: 0.2176661658849482, elapsed_s: 169.349745098}
+  - {epoch: 2, step: 462, loss_g: 34.586237226213726, loss_d: 0.2719077339549085, val_iou_occupied: 0.29694167852062586, val_patch_iou: 0.376828580256597, elapsed_s: 263.343739947}
+  - {epoch: 3, step: 693, loss_g: 32.50832973001323, loss_d: 0.20713605199541366, val_iou_occupied: 0.3371709418972598, val_patch_iou: 0.4093865840004396, elapsed_s: 346.940220365}
+  - {epoch: 4, step: 924, loss_g: 31.15723619006929, loss_d: 0.1931045519841182, val_iou_occupied: 0.375036436133645, val_patch_iou: 0.448282897773207, elapsed_s: 442.437137463}
+  - {epoch: 5, step: 1155, loss_g: 29.82033612304952, loss_d: 0.1838932405367042, val_iou_occupied: 0.3692356614563059, val_patch_iou: 0.43643689834018695, elapsed_s: 529.189459027}
+  - {epoch: 6, step: 1386, loss_g: 28.664205625459747, loss_d: 0.18118456325360707, val_iou_occupied: 0.3740127628250895, val_patch_iou: 0.44546519682899555, elapsed_s: 611.162941914}
+  - {epoch: 7, step: 1617, loss_g: 27.639214007885425, loss_d: 0.17862782582189096, val_iou_occupied: 0.3713472932938325, val_patch_iou: 0.4433554048943549, elapsed_s: 694.393080212}
+  - {epoch: 8, step: 1848, loss_g: 26.701487826062486, loss_d: 0.1818584328218972, val_iou_occupied: 0.37489030306709864, val_patch_iou: 0.4453272250159449, elapsed_s: 781.460190415}
+  - {epoch: 9, step: 2079, loss_g: 25.934761303327818, loss_d: 0.17792227819110407, val_iou_occupied: 0.38163129058777445, val_patch_iou: 0.45002201378500406, elapsed_s: 865.223562531}
+  - {epoch: 10, step: 2310, loss_g: 25.287793138842563, loss_d: 0.1784712551282598, val_iou_occupied: 0.3891443986246697, val_patch_iou: 0.45338658194480713, elapsed_s: 958.575641791}
+  - {epoch: 11, step: 2541, loss_g: 24.343078679336614, loss_d: 0.17805258249178593, val_iou_occupied: 0.3987328904494228, val_patch_iou: 0.46671865948934577, elapsed_s: 1045.576775861}
+  - {epoch: 12, step: 2772, loss_g: 23.638137503619834, loss_d: 0.1753399283725978, val_iou_occupied: 0.40810187341439225, val_patch_iou: 0.47393149648017996, elapsed_s: 1129.385719224}
+  - {epoch: 13, step: 3003, loss_g: 22.930238244853495, loss_d: 0.1741176052139951, val_iou_occupied: 0.4009755034197117, val_patch_iou: 0.46569367253009675, elapsed_s: 1224.412617646}
+  - {epoch: 14, step: 3234, loss_g: 22.21300710537733, loss_d: 0.1712106495644107, val_iou_occupied: 0.40277997933873005, val_patch_iou: 0.4682195345555999, elapsed_s: 1317.739786262}
+  - {epoch: 15, step: 3465, loss_g: 21.5232869763395, loss_d: 0.17124214826466203, val_iou_occupied: 0.40738048919102055, val_patch_iou: 0.47151630112062437, elapsed_s: 1410.826559107}
+  - {epoch: 16, step: 3696, loss_g: 20.87315708837468, loss_d: 0.1730830394924977, val_iou_occupied: 0.4067502043040044, val_patch_iou: 0.47207373720198786, elapsed_s: 1498.408423023}
+  - {epoch: 17, step: 3927, loss_g: 20.295173256944267, loss_d: 0.17372085795903103, val_iou_occupied: 0.4058159958979282, val_patch_iou: 0.47012509451799706, elapsed_s: 1591.917767135}
+  - {epoch: 18, step: 4158, loss_g: 19.76061099741882, loss_d: 0.17433490455795675, val_iou_occupied: 0.40666568336638315, val_patch_iou: 0.4707847949397117, elapsed_s: 1681.518185164}
+  - {epoch: 19, step: 4389, loss_g: 19.36653858861882, loss_d: 0.1775809011031023, val_iou_occupied: 0.4063604432706183, val_patch_iou: 0.4699453491821712, elapsed_s: 1762.891280979}
+  - {epoch: 19, step: 4490, loss_g: 19.149280680288182, loss_d: 0.18223010748624802, val_iou_occupied: 0.40684489300431687, val_patch_iou: 0.47070370131622646, elapsed_s: 1800.196502377}
