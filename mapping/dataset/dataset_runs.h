@@ -37,11 +37,10 @@ struct DatasetRunOptions {
   std::vector<std::string> truth;  // ROS map YAMLs: one for all runs, or one per run; empty:
                                    // `scene_truth` of each run
   bool no_truth = false;           // write no truth layer
-  // The truth layer: the whole plan, or the part the run's radar could see (dataset_run.h). The
-  // radar's view is cast from the run's true poses, which it then needs.
+  // The truth layer: the whole plan, or the part the radar could see or faced (dataset_run.h:
+  // LayerRegion), cast from the run's true poses, which it then needs.
   LayerRegion truth_region = LayerRegion::kWhole;
-  // The lidar layer (the target B): the whole lidar map, or the part the radar could see from
-  // the poses the maps are built with.
+  // The lidar layer (the target B): the same choice, cast from the poses the maps are built with.
   LayerRegion lidar_region = LayerRegion::kWhole;
   int threads = 2;                 // runs mapped at once, one per thread
   IncompleteRuns incomplete = IncompleteRuns::kRefuse;  // runs of interrupted simulations

@@ -187,7 +187,7 @@ void AddDatasetCommand(CLI::App& app, CommandContext& /*context*/) {
   cmd->add_option("--truth", flags->truth, "True map(s) (ROS map YAML) instead of the scenes");
   cmd->add_flag("--no-truth", flags->no_truth, "Write no truth images");
   cmd->add_option("--truth-region", flags->truth_region,
-                  "The truth images: whole (the plan, default) or radar (what the run's radar "
+                  "The truth images: whole (the plan, default), radar (what the run's radar "
                   "could see of it from its true poses: seen wall faces, crossed cells free, the "
                   "rest unknown; the region `evaluate --sensor radar` scores) or radar-fov (the "
                   "plan within the radar's field of view, hidden walls included)");
