@@ -63,17 +63,23 @@ DatasetRun BuildRun(const std::filesystem::path& dir, const DatasetRunOptions& o
   return BuildDatasetRuns({(dir / "run").string()}, options, nullptr).front();
 }
 
+// The big room's run and its truth with the pillar in DIR; options that map it with true poses
+// against that truth.
+DatasetRunOptions WritePillarRoom(const std::filesystem::path& dir) {
+  SaveRosMap((dir / "truth.yaml").string(), RoomWithPillar(WriteBigRoomRun(dir)), "png");
+  DatasetRunOptions options;
+  options.truth = {(dir / "truth.yaml").string()};
+  options.poses = PoseSource::kTruth;
+  return options;
+}
+
 uint8_t At(const cv::Mat& states, int r, int c) {
   return r < 0 || c < 0 || r >= states.rows || c >= states.cols ? U : states.at<uint8_t>(r, c);
 }
 
 TEST(LayerRegionTest, RadarViewKeepsTheFacesAndCellsTheRadarCouldSee) {
-  namespace fs = std::filesystem;
-  const fs::path dir = millimap::testing::TestFolder();
-  SaveRosMap((dir / "truth.yaml").string(), RoomWithPillar(WriteBigRoomRun(dir)), "png");
-  DatasetRunOptions options;
-  options.truth = {(dir / "truth.yaml").string()};
-  options.poses = PoseSource::kTruth;
+  const std::filesystem::path dir = millimap::testing::TestFolder();
+  DatasetRunOptions options = WritePillarRoom(dir);
   const DatasetRun whole = BuildRun(dir, options);
   options.truth_region = LayerRegion::kRadarView;
   const DatasetRun radar = BuildRun(dir, options);
@@ -131,12 +137,8 @@ TEST(LayerRegionTest, RadarViewKeepsTheFacesAndCellsTheRadarCouldSee) {
 }
 
 TEST(LayerRegionTest, RadarFootprintKeepsWhatLiesInTheFieldOfViewHiddenOrNot) {
-  namespace fs = std::filesystem;
-  const fs::path dir = millimap::testing::TestFolder();
-  SaveRosMap((dir / "truth.yaml").string(), RoomWithPillar(WriteBigRoomRun(dir)), "png");
-  DatasetRunOptions options;
-  options.truth = {(dir / "truth.yaml").string()};
-  options.poses = PoseSource::kTruth;
+  const std::filesystem::path dir = millimap::testing::TestFolder();
+  DatasetRunOptions options = WritePillarRoom(dir);
   const DatasetRun whole = BuildRun(dir, options);
   options.truth_region = LayerRegion::kRadarFootprint;
   options.lidar_region = LayerRegion::kRadarFootprint;
