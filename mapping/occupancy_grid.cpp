@@ -10,6 +10,10 @@
 
 namespace millimap::mapping {
 
+uint8_t HitPixel(uint32_t hits) {
+  return static_cast<uint8_t>(std::lround(255.0 * (1.0 - std::exp2(-0.25 * hits))));
+}
+
 bool OccupancyGridOptions::IsValid(std::string* error) const {
   auto fail = [error](const std::string& what) {
     if (error != nullptr) *error = what;
@@ -153,6 +157,7 @@ void OccupancyGrid::InsertRays(const Eigen::Vector2d& origin,
   }
   for (const int64_t index : hits_) {
     cells_[index].log_odds = std::min(cells_[index].log_odds + hit_, clamp_max_);
+    ++cells_[index].hits;
   }
 }
 
@@ -201,6 +206,10 @@ float OccupancyGrid::LogOddsAt(const GridCell& cell) const {
   return IsObserved(cell) ? cells_[IndexOf(cell.x, cell.y)].log_odds : 0.0f;
 }
 
+uint32_t OccupancyGrid::HitsAt(const GridCell& cell) const {
+  return IsObserved(cell) ? cells_[IndexOf(cell.x, cell.y)].hits : 0;
+}
+
 CellState OccupancyGrid::StateAt(const GridCell& cell) const {
   if (!IsObserved(cell)) return CellState::kUnknown;
   return cells_[IndexOf(cell.x, cell.y)].log_odds > occupied_log_odds_ ? CellState::kOccupied
@@ -222,6 +231,18 @@ RosMap OccupancyGrid::ToRosMap(const CellBox& box) const {
     }
   }
   return map;
+}
+
+cv::Mat OccupancyGrid::HitImage(const CellBox& box) const {
+  cv::Mat image(box.Height(), box.Width(), CV_8UC1, cv::Scalar(0));
+  for (int row = 0; row < box.Height(); ++row) {
+    uint8_t* pixels = image.ptr<uint8_t>(row);
+    const int y = box.max_y - row;  // as ToRosMap: row 0 is the top
+    for (int col = 0; col < box.Width(); ++col) {
+      pixels[col] = HitPixel(HitsAt({box.min_x + col, y}));
+    }
+  }
+  return image;
 }
 
 void OccupancyGrid::SavePng(const std::string& path) const {

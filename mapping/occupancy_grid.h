@@ -11,6 +11,10 @@
 // update never overrides an occupied one within the same scan (OctoMap, Hornung et al. 2013). A ray
 // flagged as max-range (or cut at max_range) only clears: its cells, end cell included, get a miss
 // update and no cell gets a hit.
+//
+// Each cell also counts the scans that hit it, which the log-odds forget: a wall cell hit in some
+// scans and crossed by the rays of later ones (a radar's multipath points behind the wall) ends
+// free, but its hits stay counted (HitImage, an input of the reconstruction network).
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -56,6 +60,10 @@ struct CellBox {
   std::string ToString() const;
 };
 
+// A hit count as an 8-bit pixel, 0 for none and saturating towards 255 with each doubling:
+// round(255 (1 - 2^(-hits / 4))), so 1, 4 and 16 hits give 41, 128 and 239.
+uint8_t HitPixel(uint32_t hits);
+
 // One sensor scan, as the recordings hold it.
 struct Scan {
   Eigen::Isometry3d sensor_pose = Eigen::Isometry3d::Identity();  // sensor frame -> world frame
@@ -86,6 +94,7 @@ class OccupancyGrid {
   GridCell CellAt(const Eigen::Vector2d& world) const;  // the cell containing a world point
   bool IsObserved(const GridCell& cell) const;          // updated by at least one scan
   float LogOddsAt(const GridCell& cell) const;          // 0 where never observed
+  uint32_t HitsAt(const GridCell& cell) const;          // scans that hit the cell; 0 off the grid
   CellState StateAt(const GridCell& cell) const;        // by the model's occupied_thresh
 
   CellBox ObservedBox() const { return observed_; }  // every observed cell lies inside
@@ -98,6 +107,8 @@ class OccupancyGrid {
   // P(occupied) > occupied_thresh -> occupied, else free; pixel values as map_saver writes them.
   RosMap ToRosMap() const;
   RosMap ToRosMap(const CellBox& box) const;
+  // The hit counts over `box` (the ToRosMap raster's cells) as HitPixel values, CV_8UC1.
+  cv::Mat HitImage(const CellBox& box) const;
   // The ToRosMap image as a PNG, written atomically.
   void SavePng(const std::string& path) const;
 
@@ -107,6 +118,7 @@ class OccupancyGrid {
   struct Cell {
     float log_odds = 0;
     uint32_t mark = 0;  // 0: never observed; 2s: hit in scan s; 2s+1: freed in scan s
+    uint32_t hits = 0;  // scans that hit the cell
   };
   void EnsureCovers(const CellBox& box);
   int64_t IndexOf(int x, int y) const {

@@ -17,7 +17,8 @@ validation_patches: 512   # test pairs scored after each epoch (0: all)
 
 generator:
   kind: global            # global (pix2pixHD) or unet (pix2pix)
-  input_channels: 2       # radar map, trajectory (the dataset's A image, R and G)
+  input_channels: 2       # radar map, trajectory (the dataset's A image, R and G); 3 adds the
+                          # radar's hit counts (B), which sets written before them hold as 0
   output_channels: 1
   ngf: 16                 # first layer's filters (pix2pixHD: 64), sized for 2 CPU cores
   downsamplings: 3        # 64 px -> 8 px (pix2pixHD: 4 on 256 px)

@@ -1,7 +1,8 @@
 #pragma once
 // The two training-set layouts `millimap dataset` writes, told apart by their folders, and where
 // the images of a manifest row are (for readers outside the trainers, such as the Python module):
-//   pix2pixHD (mapping/dataset/README.md)  DS/<split>_A/FILE   input: RGB, R radar, G trajectory
+//   pix2pixHD (mapping/dataset/README.md)  DS/<split>_A/FILE   input: RGB, R radar, G trajectory,
+//                                                              B radar hits
 //                                          DS/<split>_B/FILE   target: the lidar map
 //                                          DS/<split>_truth/FILE  the true map
 //   RadarHD (mapping/radarhd/radarhd_dataset.h)

@@ -49,6 +49,7 @@ DatasetRun MakeDatasetRun(const std::string& name, const RecordingMap& radar,
   run.radar = radar.grid.ToRosMap(box);
   run.lidar = lidar.grid.ToRosMap(box);
   run.trajectory = TrajectoryRaster(run.radar, radar.trajectory);
+  run.radar_hits = radar.grid.HitImage(box);
   run.positions = radar.trajectory;
   return run;
 }

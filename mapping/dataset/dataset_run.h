@@ -1,7 +1,8 @@
 #pragma once
-// One run's layers for the dataset, on one grid: the radar map and the sensor's trajectory
-// (input A), the lidar map (target B) and the true map (the third aligned image), plus what the
-// manifest says about the run and how well its layers line up (run_agreement.h).
+// One run's layers for the dataset, on one grid: the radar map, the sensor's trajectory and the
+// radar's hit counts (input A), the lidar map (target B) and the true map (the third aligned
+// image), plus what the manifest says about the run and how well its layers line up
+// (run_agreement.h).
 
 #include <opencv2/core.hpp>
 
@@ -44,6 +45,7 @@ struct DatasetRun {
   RosMap radar;       // map_saver pixels (0 occupied, 254 free, 205 unknown)
   RosMap lidar;       // the same grid
   cv::Mat trajectory; // CV_8UC1 over the grid: 255 where the radar passed, 0 elsewhere
+  cv::Mat radar_hits;  // CV_8UC1 over the grid: the radar scans that hit each cell (HitPixel)
   std::vector<Eigen::Vector2d> positions;  // the radar's world x, y per frame (m), in order
   cv::Mat truth;      // CV_8UC1 map_saver pixels over the grid, or empty (no truth)
   LayerRegion truth_region = LayerRegion::kWhole;  // what `truth` holds of the plan
@@ -54,9 +56,9 @@ struct DatasetRun {
 };
 
 // The radar and lidar maps of one run on the grid spanning both (cells anchored at the world
-// origin, so both maps' cells coincide), and the trajectory channel from the radar's sensor
-// positions. Throws InputError when the resolutions differ. Header fields are left for the
-// caller.
+// origin, so both maps' cells coincide), the trajectory channel from the radar's sensor
+// positions and the radar grid's hit counts. Throws InputError when the resolutions differ.
+// Header fields are left for the caller.
 DatasetRun MakeDatasetRun(const std::string& name, const RecordingMap& radar,
                           const RecordingMap& lidar);
 

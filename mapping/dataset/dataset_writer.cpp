@@ -80,8 +80,8 @@ std::string DatasetYaml(const std::vector<DatasetRun>& runs, const DatasetOption
                         const std::vector<size_t>& pairs_per_run) {
   std::ostringstream s;
   s << "format: millimap-dataset\nversion: 1\n"
-    << "layout: pix2pixHD aligned  # train_A test_A: input RGB (R radar, G trajectory, B 0); "
-       "train_B test_B: lidar map; train_truth test_truth: true map\n"
+    << "layout: pix2pixHD aligned  # train_A test_A: input RGB (R radar, G trajectory, "
+       "B radar hits); train_B test_B: lidar map; train_truth test_truth: true map\n"
     << "patch_size_px: " << o.patches.size << "\n"
     << "overlap: " << FormatNumber(o.patches.overlap) << "\n"
     << "augmentations_per_tile: " << o.patches.augmentations << "\n"
@@ -125,6 +125,7 @@ void CheckRun(const DatasetRun& run, std::set<std::string>* names) {
   RequireInput(!run.lidar.image.empty(), where, "empty lidar map");
   check(run.radar.image, "radar");
   check(run.trajectory, "trajectory");
+  check(run.radar_hits, "radar hits");
   if (!run.truth.empty()) check(run.truth, "truth");
 }
 
@@ -145,7 +146,9 @@ void WritePair(const DatasetRun& run, const PairPlan& pair, const fs::path& dir)
                   EncodePng(CutPatch(run.lidar.image, pair.window, kUnknownPixel)));
   const cv::Mat radar = CutPatch(run.radar.image, pair.window, kUnknownPixel);
   const cv::Mat trajectory = CutPatch(run.trajectory, pair.window, 0);
-  WriteFileAtomic((dir / (split + "_A") / file).string(), EncodePng(InputImage(radar, trajectory)));
+  const cv::Mat hits = CutPatch(run.radar_hits, pair.window, 0);
+  WriteFileAtomic((dir / (split + "_A") / file).string(),
+                  EncodePng(InputImage(radar, trajectory, hits)));
 }
 
 bool PairComplete(const DatasetRun& run, const PairPlan& pair, const fs::path& dir) {

@@ -2,7 +2,8 @@
 // Writes a pix2pixHD-style aligned dataset from runs (mapping/dataset/dataset_run.h):
 //
 //   DS/dataset.yaml                      the parameters and runs (identical for every shard)
-//   DS/train_A/NAME.png, DS/test_A/...   input: RGB, R radar, G trajectory (pair_images.h)
+//   DS/train_A/NAME.png, DS/test_A/...   input: RGB, R radar, G trajectory, B radar hits
+//                                        (pair_images.h)
 //   DS/train_B/NAME.png, DS/test_B/...   target: grey lidar map
 //   DS/train_truth/NAME.png, test_truth/ grey true map (when the runs have truth)
 //   DS/manifest.csv                      one row per pair (manifest.h); the dataset is complete

@@ -20,7 +20,9 @@ enum class GeneratorKind { kGlobal, kUNet };
 
 struct GeneratorOptions {
   GeneratorKind kind = GeneratorKind::kGlobal;
-  int input_channels = 2;   // radar map and trajectory (the dataset's A image, R and G)
+  // 2: radar map and trajectory (the dataset's A image, R and G); 3: also the radar's hit
+  // counts (B).
+  int input_channels = 2;
   int output_channels = 1;  // the map
   int ngf = 16;             // filters of the first layer (pix2pixHD: 64)
   // Global: stride-2 downsamplings, each doubling the filters (pix2pixHD: 4). U-Net: levels.

@@ -33,8 +33,9 @@ const FieldTable<GeneratorOptions>& GeneratorOptionsFields() {
   static const FieldTable<G> table = {
       EnumField("kind", &G::kind, GeneratorKindWords(), "generator kind",
                 "global (pix2pixHD) or unet (pix2pix)"),
-      Field("input_channels", &G::input_channels, AtLeast(1),
-            "radar map, trajectory (the dataset's A image, R and G)"),
+      Field("input_channels", &G::input_channels, Within("[]", 2, 3),
+            "2: radar map, trajectory (the dataset's A image, R and G); 3: also the radar's hits "
+            "(B)"),
       Field("output_channels", &G::output_channels, AtLeast(1), "the map"),
       Field("ngf", &G::ngf, Within("[]", 1, 1024), "first layer's filters (pix2pixHD: 64)"),
       Field("downsamplings", &G::downsamplings, Within("[]", 1, 6),

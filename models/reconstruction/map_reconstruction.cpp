@@ -70,12 +70,15 @@ std::string MapReconstruction::ToString() const {
   return s.str();
 }
 
-MapReconstruction ReconstructMap(const RosMap& radar, const std::vector<Eigen::Vector2d>& positions,
+MapReconstruction ReconstructMap(const RosMap& radar, const cv::Mat& radar_hits,
+                                 const std::vector<Eigen::Vector2d>& positions,
                                  const ReconstructionModel& model,
                                  const MapReconstructionOptions& options) {
   std::string error;
   RequireInput(options.IsValid(&error), "reconstruction options", error);
   RequireInput(!positions.empty(), "ReconstructMap", "expected a trajectory of at least one pose");
+  RequireInput(radar_hits.type() == CV_8UC1 && radar_hits.size() == radar.image.size(),
+               "ReconstructMap", "expected the radar's hits as CV_8UC1 of the radar map's size");
   MapReconstruction result;
   const int size = model.patch_size();
   result.visits = mapping::TrajectoryPatches(radar, positions, size);
@@ -91,13 +94,14 @@ MapReconstruction ReconstructMap(const RosMap& radar, const std::vector<Eigen::V
     }
   }
   const cv::Mat trajectory = mapping::TrajectoryRaster(radar, positions);
-  std::vector<cv::Mat> radar_patches, trajectory_patches;
+  std::vector<cv::Mat> radar_patches, trajectory_patches, hit_patches;
   for (const mapping::PatchWindow& w : result.windows) {
     radar_patches.push_back(mapping::CutPatch(radar.image, w, kUnknownPixel));
     trajectory_patches.push_back(mapping::CutPatch(trajectory, w, 0));
+    if (model.uses_radar_hits()) hit_patches.push_back(mapping::CutPatch(radar_hits, w, 0));
   }
   const std::vector<cv::Mat> predicted =
-      model.Reconstruct(radar_patches, trajectory_patches, options.batch);
+      model.Reconstruct(radar_patches, trajectory_patches, hit_patches, options.batch);
   result.map = radar;
   result.map.thresholds = MapThresholds{};
   result.map.mode = "trinary";
@@ -118,7 +122,8 @@ RunReconstruction ReconstructRecording(const RecordingReader& run,
   box = {box.min_x - pad, box.min_y - pad, box.max_x + pad, box.max_y + pad};
   RunReconstruction result;
   result.radar = mapped.grid.ToRosMap(box);
-  result.reconstruction = ReconstructMap(result.radar, mapped.trajectory, model, options);
+  result.reconstruction =
+      ReconstructMap(result.radar, mapped.grid.HitImage(box), mapped.trajectory, model, options);
   return result;
 }
 

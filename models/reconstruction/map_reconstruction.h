@@ -1,8 +1,9 @@
 #pragma once
 // A whole map reconstructed from a radar map and the sensor's path (milliMap, Lu et al.
 // MobiSys 2020, section 4): patches are cut over the map (PatchCover), each inferred from the
-// radar patch and the trajectory channel, and the predictions stitched back by a vote per cell
-// (mapping/patch_stitching.h). Cells no patch covers stay unknown. Torch-free.
+// radar patch and the trajectory channel (and the radar's hits, for a model that reads them),
+// and the predictions stitched back by a vote per cell (mapping/patch_stitching.h). Cells no
+// patch covers stay unknown. Torch-free.
 
 #include <Eigen/Core>
 
@@ -51,8 +52,10 @@ struct MapReconstruction {
   std::string ToString() const;
 };
 
-// Reconstructs `radar` (map_saver pixels) seen along `positions` (world x, y, m).
-MapReconstruction ReconstructMap(const RosMap& radar, const std::vector<Eigen::Vector2d>& positions,
+// Reconstructs `radar` (map_saver pixels) seen along `positions` (world x, y, m); `radar_hits`
+// (CV_8UC1 of its size, OccupancyGrid::HitImage) is read by a model that uses them.
+MapReconstruction ReconstructMap(const RosMap& radar, const cv::Mat& radar_hits,
+                                 const std::vector<Eigen::Vector2d>& positions,
                                  const ReconstructionModel& model,
                                  const MapReconstructionOptions& options);
 

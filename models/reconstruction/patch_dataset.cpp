@@ -47,7 +47,7 @@ cv::Mat ReadPatch(const fs::path& path, int channels, int size) {
   RequireInput(fs::is_regular_file(path), path.string(), "missing (listed in manifest.csv)");
   const cv::Mat image = ReadImage(path.string());
   RequireInput(image.channels() == channels, path.string(),
-               channels == 3 ? "expected an RGB image (R radar, G trajectory)"
+               channels == 3 ? "expected an RGB image (R radar, G trajectory, B radar hits)"
                              : "expected a grey image");
   RequireInput(image.rows == size && image.cols == size, path.string(),
                "expected " + std::to_string(size) + " x " + std::to_string(size) + " px, got " +
@@ -67,7 +67,7 @@ PatchSplit LoadSplit(const fs::path& root, const std::string& split,
   PatchSplit out;
   out.files = files;
   const int64_t n = static_cast<int64_t>(files.size());
-  out.input = torch::empty({n, 2, size, size}, torch::kUInt8);
+  out.input = torch::empty({n, kInputPlanes, size, size}, torch::kUInt8);
   out.lidar = torch::empty({n, 1, size, size}, torch::kUInt8);
   if (with_truth) out.truth = torch::empty({n, 1, size, size}, torch::kUInt8);
   const size_t plane = static_cast<size_t>(size) * size;
@@ -77,8 +77,9 @@ PatchSplit LoadSplit(const fs::path& root, const std::string& split,
   ParallelFor(0, files.size(), threads, [&](size_t i) {
     std::vector<cv::Mat> bgr;
     cv::split(ReadPatch(root / (split + "_A") / files[i], 3, size), bgr);
-    CopyPlane(bgr[2], input + (2 * i) * plane);      // R: radar
-    CopyPlane(bgr[1], input + (2 * i + 1) * plane);  // G: trajectory
+    CopyPlane(bgr[2], input + (3 * i) * plane);      // R: radar
+    CopyPlane(bgr[1], input + (3 * i + 1) * plane);  // G: trajectory
+    CopyPlane(bgr[0], input + (3 * i + 2) * plane);  // B: radar hits
     CopyPlane(ReadPatch(root / (split + "_B") / files[i], 1, size), lidar + i * plane);
     if (truth != nullptr) {
       CopyPlane(ReadPatch(root / (split + "_truth") / files[i], 1, size), truth + i * plane);
@@ -130,9 +131,10 @@ PatchDataset RandomPatchDataset(int pairs, int patch_size) {
   dataset.patch_size = patch_size;
   dataset.manifest_fnv1a = "0000000000000000";
   for (int i = 0; i < pairs; ++i) dataset.train.files.push_back(std::to_string(i) + ".png");
-  dataset.train.input = random_maps(2);
+  dataset.train.input = random_maps(kInputPlanes);
   dataset.train.input.select(1, 1).zero_();
   dataset.train.input.select(1, 1).select(1, patch_size / 2).fill_(255);
+  dataset.train.input.select(1, 2).zero_();
   dataset.train.lidar = random_maps(1);
   dataset.train.truth = random_maps(1);
   return dataset;
@@ -142,8 +144,12 @@ torch::Tensor EncodeMaps(const torch::Tensor& pixels) {
   return pixels.to(torch::kFloat32).div(127.5).sub(1.0);
 }
 
-torch::Tensor InputBatch(const PatchSplit& split, const std::vector<int64_t>& indices) {
-  return Gather(split.input, indices);
+torch::Tensor InputBatch(const PatchSplit& split, const std::vector<int64_t>& indices,
+                         int channels) {
+  RequireInput(channels >= 1 && channels <= kInputPlanes, "InputBatch",
+               "expected 1 to " + std::to_string(kInputPlanes) + " input channels, got " +
+                   std::to_string(channels));
+  return Gather(split.input.narrow(1, 0, channels), indices);
 }
 
 torch::Tensor TargetBatch(const PatchSplit& split, const std::vector<int64_t>& indices,

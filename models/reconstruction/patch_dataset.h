@@ -1,7 +1,7 @@
 #pragma once
 // A `millimap dataset` folder in memory (layout: mapping/dataset/README.md), torch API: the
-// pairs its manifest.csv lists, per split, as 8-bit tensors. Input: the A image's R (radar map)
-// and G (trajectory) channels; targets: B (lidar map) and truth.
+// pairs its manifest.csv lists, per split, as 8-bit tensors. Input: the A image's R (radar map),
+// G (trajectory) and B (radar hits) channels; targets: B (lidar map) and truth.
 
 #include <torch/torch.h>
 
@@ -10,9 +10,13 @@
 
 namespace millimap::models {
 
+// The input planes a dataset holds: radar, trajectory, radar hits. A generator of two input
+// channels reads the first two.
+constexpr int kInputPlanes = 3;
+
 struct PatchSplit {
   std::vector<std::string> files;  // pair names, in manifest order
-  torch::Tensor input;             // uint8 [N, 2, P, P]: radar, trajectory
+  torch::Tensor input;             // uint8 [N, kInputPlanes, P, P]: radar, trajectory, hits
   torch::Tensor lidar;             // uint8 [N, 1, P, P]
   torch::Tensor truth;             // uint8 [N, 1, P, P]; undefined when not loaded
   int64_t size() const { return static_cast<int64_t>(files.size()); }
@@ -37,9 +41,11 @@ PatchDataset LoadPatchDataset(const std::string& dir, int patch_size, bool with_
 // line across the middle; lidar and truth targets; no test split.
 PatchDataset RandomPatchDataset(int pairs, int patch_size);
 
-// Float tensors of the pairs `indices` of `split`, in [-1, 1] (map_encoding.h): input
-// [n, 2, P, P] and the chosen target [n, 1, P, P].
-torch::Tensor InputBatch(const PatchSplit& split, const std::vector<int64_t>& indices);
+// Float tensors of the pairs `indices` of `split`, in [-1, 1] (map_encoding.h): the first
+// `channels` input planes [n, channels, P, P] (InputError unless 1 to kInputPlanes) and the
+// chosen target [n, 1, P, P].
+torch::Tensor InputBatch(const PatchSplit& split, const std::vector<int64_t>& indices,
+                         int channels);
 torch::Tensor TargetBatch(const PatchSplit& split, const std::vector<int64_t>& indices,
                           bool truth);
 

@@ -76,10 +76,11 @@ std::vector<int64_t> EvenlySpaced(int64_t n, int64_t count) {
   return indices;
 }
 
-PatchScores ScoreGenerator(Generator& generator, const PatchSplit& split,
+PatchScores ScoreGenerator(Generator& generator, int input_channels, const PatchSplit& split,
                            const std::vector<int64_t>& indices, bool truth_target) {
   if (indices.empty()) return {};
-  const std::vector<cv::Mat> predicted = GenerateMaps(generator, InputBatch(split, indices), 64);
+  const std::vector<cv::Mat> predicted =
+      GenerateMaps(generator, InputBatch(split, indices, input_channels), 64);
   const torch::Tensor pixels = (truth_target ? split.truth : split.lidar)
                                    .index_select(0, torch::tensor(indices, torch::kInt64))
                                    .contiguous();

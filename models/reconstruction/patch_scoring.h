@@ -34,8 +34,9 @@ PatchScores ScorePatches(const std::vector<cv::Mat>& predicted, const std::vecto
 // `count` indices spread evenly over [0, n) (all of them when count is 0 or at least n).
 std::vector<int64_t> EvenlySpaced(int64_t n, int64_t count);
 
-// The generator on the pairs `indices` of `split`, scored against the lidar or truth target.
-PatchScores ScoreGenerator(Generator& generator, const PatchSplit& split,
+// The generator, of `input_channels` input planes, on the pairs `indices` of `split`, scored
+// against the lidar or truth target.
+PatchScores ScoreGenerator(Generator& generator, int input_channels, const PatchSplit& split,
                            const std::vector<int64_t>& indices, bool truth_target);
 
 }  // namespace millimap::models

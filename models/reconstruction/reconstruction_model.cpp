@@ -27,8 +27,10 @@ ReconstructionModel ReconstructionModel::Load(const std::string& model_dir,
   auto impl = std::make_unique<Impl>();
   impl->sidecar = sidecar;
   const GeneratorOptions& g = sidecar.options.generator;
-  RequireInput(g.input_channels == 2 && g.output_channels == 1, SidecarPath(model_dir),
-               "expected a generator of 2 input channels (radar, trajectory) and 1 output");
+  RequireInput((g.input_channels == 2 || g.input_channels == 3) && g.output_channels == 1,
+               SidecarPath(model_dir),
+               "expected a generator of 2 input channels (radar, trajectory) or 3 (and radar "
+               "hits) and 1 output");
   try {
     impl->generator = MakeGenerator(g);
     LoadModule(*impl->generator, model_dir + "/" + kGeneratorFile, "generator");
@@ -43,25 +45,35 @@ int ReconstructionModel::patch_size() const { return impl_->sidecar.options.gene
 
 const ModelSidecar& ReconstructionModel::sidecar() const { return impl_->sidecar; }
 
+bool ReconstructionModel::uses_radar_hits() const {
+  return impl_->sidecar.options.generator.input_channels == 3;
+}
+
 std::vector<cv::Mat> ReconstructionModel::Reconstruct(const std::vector<cv::Mat>& radar,
                                                       const std::vector<cv::Mat>& trajectory,
+                                                      const std::vector<cv::Mat>& radar_hits,
                                                       int batch) const {
   RequireInput(radar.size() == trajectory.size(), "Reconstruct",
                "expected one trajectory patch per radar patch");
+  const int channels = uses_radar_hits() ? 3 : 2;
+  RequireInput(channels == 2 || radar_hits.size() == radar.size(), "Reconstruct",
+               "expected one radar-hit patch per radar patch: the model reads the radar's hits");
   const int size = patch_size();
   const int64_t n = static_cast<int64_t>(radar.size());
-  torch::Tensor pixels = torch::empty({n, 2, size, size}, torch::kUInt8);
+  torch::Tensor pixels = torch::empty({n, channels, size, size}, torch::kUInt8);
   uint8_t* out = pixels.data_ptr<uint8_t>();
   const size_t plane = static_cast<size_t>(size) * size;
   for (int64_t i = 0; i < n; ++i) {
-    const cv::Mat* layers[2] = {&radar[i], &trajectory[i]};
-    for (int c = 0; c < 2; ++c) {
+    const cv::Mat* layers[3] = {&radar[i], &trajectory[i],
+                                channels == 3 ? &radar_hits[i] : nullptr};
+    for (int c = 0; c < channels; ++c) {
       const cv::Mat& layer = *layers[c];
       RequireInput(layer.type() == CV_8UC1 && layer.rows == size && layer.cols == size,
                    "Reconstruct", "patch " + std::to_string(i) + ": expected CV_8UC1 of " +
                                       std::to_string(size) + " x " + std::to_string(size));
       for (int r = 0; r < size; ++r) {
-        std::memcpy(out + (2 * i + c) * plane + static_cast<size_t>(r) * size, layer.ptr(r), size);
+        std::memcpy(out + (channels * i + c) * plane + static_cast<size_t>(r) * size, layer.ptr(r),
+                    size);
       }
     }
   }

@@ -1,6 +1,7 @@
 #pragma once
-// A trained reconstruction generator for inference, torch-free: radar and trajectory patches
-// in, dense map patches out (map_saver pixels), on the CPU.
+// A trained reconstruction generator for inference, torch-free: radar, trajectory and (for a
+// model of three input channels) radar-hit patches in, dense map patches out (map_saver
+// pixels), on the CPU.
 
 #include <opencv2/core.hpp>
 
@@ -25,12 +26,15 @@ class ReconstructionModel {
 
   int patch_size() const;
   const ModelSidecar& sidecar() const;
+  bool uses_radar_hits() const;  // the generator has a third input channel
 
-  // One map patch per input: `radar` (map_saver pixels) and `trajectory` (255 on the path, 0
-  // elsewhere), CV_8UC1 of patch_size square, as the dataset's A image holds them. Inferred
+  // One map patch per input: `radar` (map_saver pixels), `trajectory` (255 on the path, 0
+  // elsewhere) and `radar_hits` (HitPixel values; read only when uses_radar_hits(), and may then
+  // not be empty), CV_8UC1 of patch_size square, as the dataset's A image holds them. Inferred
   // `batch` at a time, on the threads set by SetThreads. InputError for a wrong patch.
   std::vector<cv::Mat> Reconstruct(const std::vector<cv::Mat>& radar,
-                                   const std::vector<cv::Mat>& trajectory, int batch = 16) const;
+                                   const std::vector<cv::Mat>& trajectory,
+                                   const std::vector<cv::Mat>& radar_hits, int batch = 16) const;
 
   // libtorch's intra-op threads for this process.
   static void SetThreads(int threads);

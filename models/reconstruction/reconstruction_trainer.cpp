@@ -150,7 +150,7 @@ class ReconstructionTrainer {
     StageClock clock(times);
     SetLearningRate(*g_optimizer_, rate);
     const bool truth = o_.target == TrainTarget::kTruth;
-    const torch::Tensor s = InputBatch(data_.train, indices);
+    const torch::Tensor s = InputBatch(data_.train, indices, o_.generator.input_channels);
     const torch::Tensor x = TargetBatch(data_.train, indices, truth);
     clock.Lap(&T::batch_s);
     const torch::Tensor fake = generator_->forward(s);
@@ -211,8 +211,9 @@ class ReconstructionTrainer {
     if (validation.empty()) {
       MM_LOG_WARN("{}: no test pairs, so no validation", run_.dataset_dir);
     } else {
-      const PatchScores scores = ScoreGenerator(*generator_, data_.test, validation,
-                                                o_.target == TrainTarget::kTruth);
+      const PatchScores scores =
+          ScoreGenerator(*generator_, o_.generator.input_channels, data_.test, validation,
+                         o_.target == TrainTarget::kTruth);
       m.val_iou_occupied = scores.pooled_iou;
       m.val_patch_iou = scores.mean_patch_iou;
     }

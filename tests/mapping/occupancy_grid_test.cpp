@@ -40,6 +40,31 @@ TEST(OccupancyGrid, OccupiedWinsOverFreeWithinOneScan) {
   EXPECT_NEAR(grid.LogOddsAt({5, 0}), kHit + kMiss, 1e-6);
 }
 
+// A wall cell hit by one scan and crossed by the rays of three later ones (points behind it)
+// ends free, but its hit stays counted; a scan counts a cell once however many points fall in it.
+TEST(OccupancyGrid, CountsTheScansThatHitACellAfterItIsFreed) {
+  OccupancyGrid grid;
+  grid.InsertRays(Centre(0, 0), {Centre(5, 0), Centre(5, 0)});
+  for (int i = 0; i < 3; ++i) grid.InsertRays(Centre(0, 0), {Centre(9, 0)});
+  EXPECT_EQ(grid.StateAt({5, 0}), CellState::kFree);
+  EXPECT_EQ(grid.HitsAt({5, 0}), 1u);
+  EXPECT_EQ(grid.HitsAt({9, 0}), 3u);
+  EXPECT_EQ(grid.HitsAt({3, 0}), 0u);
+  EXPECT_EQ(grid.HitsAt({100, 100}), 0u);  // off the grid
+  // HitImage: rows top first, as ToRosMap; HitPixel 255 (1 - 2^(-n/4)).
+  const CellBox box{0, 0, 9, 0};
+  const cv::Mat image = grid.HitImage(box);
+  ASSERT_EQ(image.size(), cv::Size(10, 1));
+  EXPECT_EQ(image.at<uint8_t>(0, 5), HitPixel(1));
+  EXPECT_EQ(image.at<uint8_t>(0, 9), HitPixel(3));
+  EXPECT_EQ(image.at<uint8_t>(0, 3), 0);
+  EXPECT_EQ(HitPixel(0), 0);
+  EXPECT_EQ(HitPixel(1), 41);    // 255 (1 - 2^-0.25) = 40.6
+  EXPECT_EQ(HitPixel(4), 128);   // 127.5
+  EXPECT_EQ(HitPixel(16), 239);  // 239.1
+  EXPECT_EQ(HitPixel(1000), 255);
+}
+
 TEST(OccupancyGrid, Clamps) {
   OccupancyGrid grid;
   for (int i = 0; i < 10; ++i) grid.InsertRays(Centre(0, 0), {Centre(4, 0)});

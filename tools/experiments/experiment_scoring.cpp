@@ -118,7 +118,8 @@ RowScores ScoreRow(const ExperimentRow& row, const std::string& model_dir,
       if (row.name == "line fitting") {
         predicted = mapping::FitLineMap(run.radar, mapping::LineFitOptions{});
       } else if (model) {
-        predicted = models::ReconstructMap(run.radar, run.positions, *model, {}).map;
+        predicted =
+            models::ReconstructMap(run.radar, run.radar_hits, run.positions, *model, {}).map;
       }
       const std::vector<mapping::PatchWindow> windows = VisitedWindows(run);
       const cv::Mat states = mapping::StatesOf(predicted, "prediction");

@@ -25,7 +25,7 @@ double SecondsOf(const std::function<void()>& run) {
 }
 
 struct BenchPatches {
-  std::vector<cv::Mat> radar, trajectory;
+  std::vector<cv::Mat> radar, trajectory, radar_hits;
 };
 
 BenchPatches RandomPatches(int count, int size) {
@@ -34,12 +34,17 @@ BenchPatches RandomPatches(int count, int size) {
   const uint8_t levels[3] = {kFreePixel, kOccupiedPixel, kUnknownPixel};
   for (int i = 0; i < count; ++i) {
     cv::Mat radar(size, size, CV_8UC1), trajectory(size, size, CV_8UC1, cv::Scalar(0));
+    cv::Mat hits(size, size, CV_8UC1, cv::Scalar(0));
     for (int r = 0; r < size; ++r) {
-      for (int c = 0; c < size; ++c) radar.at<uint8_t>(r, c) = levels[random.UniformInt(0, 2)];
+      for (int c = 0; c < size; ++c) {
+        radar.at<uint8_t>(r, c) = levels[random.UniformInt(0, 2)];
+        if (radar.at<uint8_t>(r, c) == kOccupiedPixel) hits.at<uint8_t>(r, c) = 128;
+      }
     }
     trajectory.row(size / 2).setTo(255);
     p.radar.push_back(radar);
     p.trajectory.push_back(trajectory);
+    p.radar_hits.push_back(hits);
   }
   return p;
 }
@@ -129,7 +134,8 @@ ReconstructBenchmark RunReconstructBenchmark(const ReconstructBenchmarkOptions& 
   const BenchPatches patches = RandomPatches(o.patches, model.patch_size());
   // Seconds of one pass of Reconstruct over all the patches, `batch` at a time.
   const auto pass = [&](int batch) {
-    return SecondsOf([&] { model.Reconstruct(patches.radar, patches.trajectory, batch); });
+    return SecondsOf(
+        [&] { model.Reconstruct(patches.radar, patches.trajectory, patches.radar_hits, batch); });
   };
   const double n = o.patches;
   ReconstructBenchmark r;

@@ -71,9 +71,9 @@ py::dict Pair(const Dataset& dataset, py::ssize_t i) {
 void BindDataset(py::module_& module) {
   py::class_<Dataset>(module, "Dataset", R"(A training set written by `millimap dataset`.
 
-Dataset(path, split=None): the pix2pixHD layout (input RGB: R radar map, G trajectory; target:
-the lidar map; truth: the floor plan's map) or RadarHD's (input: the range-azimuth image;
-target: the lidar label), told apart by its folders. dataset[i] is a dict of input, target,
+Dataset(path, split=None): the pix2pixHD layout (input RGB: R radar map, G trajectory, B radar
+hits; target: the lidar map; truth: the floor plan's map) or RadarHD's (input: the range-azimuth
+image; target: the lidar label), told apart by its folders. dataset[i] is a dict of input, target,
 truth (None in RadarHD's layout) as uint8 arrays and row, the manifest row; split='train' or
 'test' keeps that split's pairs.)")
       .def(py::init([](const std::filesystem::path& path, const std::optional<std::string>& split) {

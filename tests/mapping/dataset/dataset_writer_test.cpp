@@ -18,6 +18,7 @@
 #include "mapping/dataset/dataset_writer.h"
 #include "mapping/dataset/manifest.h"
 #include "mapping/dataset/shard_spec.h"
+#include "mapping/occupancy_grid.h"
 #include "mapping/recording_mapper.h"
 #include "sim/core/error.h"
 #include "synthetic_run.h"
@@ -107,7 +108,9 @@ TEST(DatasetWriter, WritesTheAlignedLayoutAndManifest) {
   std::string line;
   std::getline(in, line);
   EXPECT_EQ(line, "scene,floor,pose_x,pose_y,pose_yaw,smoke,seed,split,file");
-  size_t rows = 0, test = 0;
+  size_t rows = 0, test = 0, hits_on_occupied = 0;
+  std::set<uint8_t> hit_pixels;
+  for (uint32_t n = 0; n < 1000; ++n) hit_pixels.insert(HitPixel(n));
   while (std::getline(in, line)) {
     ++rows;
     const std::string split = line.find(",test,") != std::string::npos ? "test" : "train";
@@ -123,17 +126,21 @@ TEST(DatasetWriter, WritesTheAlignedLayoutAndManifest) {
     ASSERT_EQ(b.type(), CV_8UC1) << file;
     ASSERT_EQ(t.type(), CV_8UC1) << file;
     ASSERT_EQ(a.size(), cv::Size(64, 64));
-    // Channel 0 (blue) is 0; green only 0 or 255 (trajectory); red map_saver pixels.
+    // Channel 0 (blue) holds hit counts, only on cells the radar observed; green only 0 or 255
+    // (trajectory); red map_saver pixels.
     for (int y = 0; y < 64; ++y) {
       for (int x = 0; x < 64; ++x) {
         const cv::Vec3b p = a.at<cv::Vec3b>(y, x);
-        ASSERT_EQ(p[0], 0);
+        ASSERT_EQ(hit_pixels.count(p[0]), 1u) << int(p[0]);
+        ASSERT_TRUE(p[0] == 0 || p[2] != kUnknownPixel);
         ASSERT_TRUE(p[1] == 0 || p[1] == 255);
         ASSERT_TRUE(p[2] == 0 || p[2] == 254 || p[2] == 205);
+        hits_on_occupied += p[0] > 0 && p[2] == kOccupiedPixel;
       }
     }
   }
   EXPECT_EQ(rows, expected);
+  EXPECT_GT(hits_on_occupied, 0u);
   EXPECT_GT(test, 0u);
   EXPECT_LT(test, rows);
   // The first row: run 0's first tile, unaugmented, scene and header fields.

@@ -3,11 +3,14 @@
 // mapping::WriteDataset (no simulator): a rectangular room with an inner wall, its lidar map
 // (walls occupied, inside free, outside unknown), the same as truth, and a sparse radar map
 // (about a third of the wall cells dropped, a few ghost cells, seeded) along a straight path.
+// Its hits: 4 on each occupied radar cell, 1 on each dropped wall cell (a hit that later rays
+// freed).
 
 #include <string>
 #include <vector>
 
 #include "mapping/dataset/dataset_writer.h"
+#include "mapping/occupancy_grid.h"
 #include "mapping/patches.h"
 #include "sim/core/random.h"
 #include "sim/core/ros_map.h"
@@ -36,6 +39,7 @@ inline mapping::DatasetRun TinyRun(const std::string& name, uint64_t seed) {
   run.truth = lidar.clone();
   run.radar = run.lidar;
   run.radar.image = cv::Mat(height, width, CV_8UC1, cv::Scalar(kUnknownPixel));
+  run.radar_hits = cv::Mat(height, width, CV_8UC1, cv::Scalar(0));
   Random random(seed);
   for (int r = 0; r < height; ++r) {
     for (int c = 0; c < width; ++c) {
@@ -45,6 +49,9 @@ inline mapping::DatasetRun TinyRun(const std::string& name, uint64_t seed) {
         out = random.Bernoulli(0.65) ? kOccupiedPixel : kFreePixel;
       } else if (truth == kFreePixel) {
         out = random.Bernoulli(0.02) ? kOccupiedPixel : kFreePixel;
+      }
+      if (out == kOccupiedPixel || truth == kOccupiedPixel) {
+        run.radar_hits.at<uint8_t>(r, c) = mapping::HitPixel(out == kOccupiedPixel ? 4 : 1);
       }
     }
   }

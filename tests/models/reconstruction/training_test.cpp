@@ -51,22 +51,27 @@ std::shared_ptr<Generator> Trained(const std::string& dir, const GeneratorOption
   return g;
 }
 
-// The reconstruction part of the loss (prior and L1) of `g` on all train pairs.
-double ReconstructionLoss(Generator& g, const PatchDataset& data) {
+// The reconstruction part of the loss (prior and L1) of `g`, of `channels` input planes, on all
+// train pairs.
+double ReconstructionLoss(Generator& g, int channels, const PatchDataset& data) {
   torch::NoGradGuard no_grad;
   std::vector<int64_t> all;
   for (int64_t i = 0; i < data.train.size(); ++i) all.push_back(i);
-  const torch::Tensor out = g.forward(InputBatch(data.train, all));
+  const torch::Tensor out = g.forward(InputBatch(data.train, all, channels));
   const torch::Tensor target = TargetBatch(data.train, all, false);
   return (MapPriorLoss(out, target) + torch::l1_loss(out, target)).item<double>();
 }
 
-TEST(Training, AFewStepsOnATinySetLowerTheLoss) {
+// With the radar map and trajectory as input, and with the radar's hits as a third plane.
+class TrainingInputs : public ::testing::TestWithParam<int> {};
+
+TEST_P(TrainingInputs, AFewStepsOnATinySetLowerTheLoss) {
   const std::string dir = ::millimap::testing::TestFolder();
   tiny::WriteTinyDataset(dir + "/ds");
   TrainOptions o = TinyOptions();
   o.learning_rate = 2e-3;
   o.epochs = 4;
+  o.generator.input_channels = GetParam();
   const PatchDataset data = LoadPatchDataset(dir + "/ds", 64, false, 1);
   torch::manual_seed(o.seed);  // the trainer's initial generator
   const auto initial = MakeGenerator(o.generator);
@@ -74,10 +79,14 @@ TEST(Training, AFewStepsOnATinySetLowerTheLoss) {
   EXPECT_TRUE(done.progress.finished);
   EXPECT_EQ(done.progress.step, done.progress.total_steps);
   const auto trained = Trained(dir + "/model", o.generator);
-  EXPECT_LT(ReconstructionLoss(*trained, data), 0.8 * ReconstructionLoss(*initial, data));
+  const int channels = o.generator.input_channels;
+  EXPECT_LT(ReconstructionLoss(*trained, channels, data),
+            0.8 * ReconstructionLoss(*initial, channels, data));
   ASSERT_EQ(done.metrics.size(), 5u);  // one line per epoch
   EXPECT_LT(done.metrics.back().loss_g, done.metrics.front().loss_g);
 }
+
+INSTANTIATE_TEST_SUITE_P(Channels, TrainingInputs, ::testing::Values(2, 3));
 
 TEST(Training, CheckpointRoundTripGivesIdenticalOutputs) {
   const std::string dir = ::millimap::testing::TestFolder();
@@ -221,8 +230,16 @@ TEST(PatchDataset, EncodesTheInputChannelsAsTheAImageHoldsThem) {
   const torch::Tensor input = data.train.input[0];
   EXPECT_EQ(input[0][5][7].item<uint8_t>(), a.at<cv::Vec3b>(5, 7)[2]);   // R: radar
   EXPECT_EQ(input[1][48][30].item<uint8_t>(), a.at<cv::Vec3b>(48, 30)[1]);  // G: trajectory
-  const torch::Tensor encoded = InputBatch(data.train, {0});
+  ASSERT_EQ(input.size(0), 3);
+  cv::Mat hits;
+  cv::extractChannel(a, hits, 0);  // B: radar hits
+  EXPECT_TRUE(torch::equal(input[2], torch::from_blob(hits.data, {64, 64}, torch::kUInt8)));
+  EXPECT_GT(input[2].count_nonzero().item<int64_t>(), 0);
+  const torch::Tensor encoded = InputBatch(data.train, {0}, 2);
+  ASSERT_EQ(encoded.size(1), 2);
   EXPECT_FLOAT_EQ(encoded[0][0][5][7].item<float>(), a.at<cv::Vec3b>(5, 7)[2] / 127.5f - 1.f);
+  EXPECT_EQ(InputBatch(data.train, {0}, 3).size(1), 3);
+  EXPECT_THROW(InputBatch(data.train, {0}, 4), InputError);
 }
 
 }  // namespace
