@@ -23,3 +23,4 @@ loss:
 generator:
   input_skip: true        # the output conv also takes the input (models/reconstruction/README.md,
                           # "True poses and the input skip": main job F 0.560 -> 0.603)
+  input_channels: 3       # also the radar's hit counts ("The radar's hit counts" there)

@@ -251,9 +251,12 @@ class MillimapModuleTest(unittest.TestCase):
         self.assertEqual([r["file"] for r in dataset.manifest], [r["file"] for r in rows])
         pair = dataset[0]
         self.assertEqual(pair["input"].shape, (64, 64, 3))
-        # R: the radar map (0 occupied, 254 free, 205 unknown); B: 0.
-        self.assertTrue(set(np.unique(pair["input"][:, :, 0])) <= {0, 205, 254})
-        self.assertEqual(pair["input"][:, :, 2].max(), 0)
+        # R: the radar map (0 occupied, 254 free, 205 unknown); B: the radar's hits, only on
+        # cells the radar observed, and on every occupied one.
+        radar, hits = pair["input"][:, :, 0], pair["input"][:, :, 2]
+        self.assertTrue(set(np.unique(radar)) <= {0, 205, 254})
+        self.assertEqual(hits[radar == 205].max(initial=0), 0)
+        self.assertTrue((hits[radar == 0] > 0).all())
         self.assertEqual(pair["target"].shape, (64, 64))
         self.assertEqual(pair["truth"].shape, (64, 64))
 

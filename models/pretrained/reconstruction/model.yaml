@@ -1,15 +1,15 @@
 format: millimap-model
 version: 1
 kind: reconstruction
-code_version: "0.1.0 b11cf0a69e81-dirty"
+code_version: "0.1.0 d212175786c6-dirty"
 torch_version: "1.13.0"
-seed: 1
+seed: 2
 world_size: 1
-dataset: {path: "/work/r27/ds_fov", train_pairs: 3708, test_pairs: 489, manifest_fnv1a: "2c8968a4006f7373"}
+dataset: {path: "/work/r28/ds_hits", train_pairs: 3708, test_pairs: 489, manifest_fnv1a: "2c8968a4006f7373"}
 architecture:
   generator:
     kind: global  # global (pix2pixHD) or unet (pix2pix)
-    input_channels: 2  # radar map, trajectory (the dataset's A image, R and G)
+    input_channels: 3  # 2: radar map, trajectory (the dataset's A image, R and G); 3: also the radar's hits (B)
     output_channels: 1  # the map
     ngf: 16  # first layer's filters (pix2pixHD: 64)
     downsamplings: 3  # global: stride-2 downsamplings (pix2pixHD: 4); unet: levels
@@ -30,7 +30,7 @@ config:
   decay_epochs: 1000  # then decaying linearly to 0
   max_minutes: 30  # stop after this many minutes (0: none)
   max_steps: 0  # stop after this many steps (0: none)
-  seed: 1  # weights, shuffling, corruption
+  seed: 2  # weights, shuffling, corruption
   threads: 1  # intra-op threads per process
   validation_patches: 512  # test pairs scored after each epoch (0: all)
   loss:
@@ -41,25 +41,26 @@ config:
     prior_kernels: line  # line (milliMap's line detectors) or edge (its ablation)
     l1: 100  # L1 to the target (pix2pix: 100; milliMap: none)
     feature_network: "/work/r24/scale/features"  # the perceptual loss's feature network (`millimap train-features`)
-progress: {epoch: 19, step: 4490, total_steps: 462000, elapsed_s: 1800.196502377, finished: true}
+progress: {epoch: 20, step: 4625, total_steps: 462000, elapsed_s: 1800.370974434, finished: true}
 metrics:
-  - {epoch: 1, step: 231, loss_g: 39.557507667706645, loss_d: 0.323312657461925, val_iou_occupied: 0.12036782543229646, val_patch_iou: 0.2176661658849482, elapsed_s: 169.349745098}
-  - {epoch: 2, step: 462, loss_g: 34.586237226213726, loss_d: 0.2719077339549085, val_iou_occupied: 0.29694167852062586, val_patch_iou: 0.376828580256597, elapsed_s: 263.343739947}
-  - {epoch: 3, step: 693, loss_g: 32.50832973001323, loss_d: 0.20713605199541366, val_iou_occupied: 0.3371709418972598, val_patch_iou: 0.4093865840004396, elapsed_s: 346.940220365}
-  - {epoch: 4, step: 924, loss_g: 31.15723619006929, loss_d: 0.1931045519841182, val_iou_occupied: 0.375036436133645, val_patch_iou: 0.448282897773207, elapsed_s: 442.437137463}
-  - {epoch: 5, step: 1155, loss_g: 29.82033612304952, loss_d: 0.1838932405367042, val_iou_occupied: 0.3692356614563059, val_patch_iou: 0.43643689834018695, elapsed_s: 529.189459027}
-  - {epoch: 6, step: 1386, loss_g: 28.664205625459747, loss_d: 0.18118456325360707, val_iou_occupied: 0.3740127628250895, val_patch_iou: 0.44546519682899555, elapsed_s: 611.162941914}
-  - {epoch: 7, step: 1617, loss_g: 27.639214007885425, loss_d: 0.17862782582189096, val_iou_occupied: 0.3713472932938325, val_patch_iou: 0.4433554048943549, elapsed_s: 694.393080212}
-  - {epoch: 8, step: 1848, loss_g: 26.701487826062486, loss_d: 0.1818584328218972, val_iou_occupied: 0.37489030306709864, val_patch_iou: 0.4453272250159449, elapsed_s: 781.460190415}
-  - {epoch: 9, step: 2079, loss_g: 25.934761303327818, loss_d: 0.17792227819110407, val_iou_occupied: 0.38163129058777445, val_patch_iou: 0.45002201378500406, elapsed_s: 865.223562531}
-  - {epoch: 10, step: 2310, loss_g: 25.287793138842563, loss_d: 0.1784712551282598, val_iou_occupied: 0.3891443986246697, val_patch_iou: 0.45338658194480713, elapsed_s: 958.575641791}
-  - {epoch: 11, step: 2541, loss_g: 24.343078679336614, loss_d: 0.17805258249178593, val_iou_occupied: 0.3987328904494228, val_patch_iou: 0.46671865948934577, elapsed_s: 1045.576775861}
-  - {epoch: 12, step: 2772, loss_g: 23.638137503619834, loss_d: 0.1753399283725978, val_iou_occupied: 0.40810187341439225, val_patch_iou: 0.47393149648017996, elapsed_s: 1129.385719224}
-  - {epoch: 13, step: 3003, loss_g: 22.930238244853495, loss_d: 0.1741176052139951, val_iou_occupied: 0.4009755034197117, val_patch_iou: 0.46569367253009675, elapsed_s: 1224.412617646}
-  - {epoch: 14, step: 3234, loss_g: 22.21300710537733, loss_d: 0.1712106495644107, val_iou_occupied: 0.40277997933873005, val_patch_iou: 0.4682195345555999, elapsed_s: 1317.739786262}
-  - {epoch: 15, step: 3465, loss_g: 21.5232869763395, loss_d: 0.17124214826466203, val_iou_occupied: 0.40738048919102055, val_patch_iou: 0.47151630112062437, elapsed_s: 1410.826559107}
-  - {epoch: 16, step: 3696, loss_g: 20.87315708837468, loss_d: 0.1730830394924977, val_iou_occupied: 0.4067502043040044, val_patch_iou: 0.47207373720198786, elapsed_s: 1498.408423023}
-  - {epoch: 17, step: 3927, loss_g: 20.295173256944267, loss_d: 0.17372085795903103, val_iou_occupied: 0.4058159958979282, val_patch_iou: 0.47012509451799706, elapsed_s: 1591.917767135}
-  - {epoch: 18, step: 4158, loss_g: 19.76061099741882, loss_d: 0.17433490455795675, val_iou_occupied: 0.40666568336638315, val_patch_iou: 0.4707847949397117, elapsed_s: 1681.518185164}
-  - {epoch: 19, step: 4389, loss_g: 19.36653858861882, loss_d: 0.1775809011031023, val_iou_occupied: 0.4063604432706183, val_patch_iou: 0.4699453491821712, elapsed_s: 1762.891280979}
-  - {epoch: 19, step: 4490, loss_g: 19.149280680288182, loss_d: 0.18223010748624802, val_iou_occupied: 0.40684489300431687, val_patch_iou: 0.47070370131622646, elapsed_s: 1800.196502377}
+  - {epoch: 1, step: 231, loss_g: 40.93704466386275, loss_d: 0.33296411084535316, val_iou_occupied: 0.2604199239292963, val_patch_iou: 0.3454511497268089, elapsed_s: 84.140026549}
+  - {epoch: 2, step: 462, loss_g: 34.58857990446545, loss_d: 0.23798525226967676, val_iou_occupied: 0.3594090210927259, val_patch_iou: 0.43602236179123094, elapsed_s: 169.872972058}
+  - {epoch: 3, step: 693, loss_g: 32.34026563735235, loss_d: 0.19748463336523478, val_iou_occupied: 0.39027031250872113, val_patch_iou: 0.45941216265020773, elapsed_s: 269.631142548}
+  - {epoch: 4, step: 924, loss_g: 30.747238481199588, loss_d: 0.18179673130636093, val_iou_occupied: 0.3883455696132074, val_patch_iou: 0.4532182073268701, elapsed_s: 371.104313866}
+  - {epoch: 5, step: 1155, loss_g: 29.396100296086562, loss_d: 0.18096369401717083, val_iou_occupied: 0.40510995793836546, val_patch_iou: 0.47380521529865754, elapsed_s: 463.586969484}
+  - {epoch: 6, step: 1386, loss_g: 28.30033861300646, loss_d: 0.18024620223483998, val_iou_occupied: 0.41850885175155156, val_patch_iou: 0.4816505114006694, elapsed_s: 560.820870119}
+  - {epoch: 7, step: 1617, loss_g: 27.509486359435243, loss_d: 0.17948018927207757, val_iou_occupied: 0.40571344989761243, val_patch_iou: 0.47093279338235017, elapsed_s: 657.393138896}
+  - {epoch: 8, step: 1848, loss_g: 26.760890564361176, loss_d: 0.18210847598391694, val_iou_occupied: 0.421830235192218, val_patch_iou: 0.4861373892736787, elapsed_s: 740.818465608}
+  - {epoch: 9, step: 2079, loss_g: 26.010610225396753, loss_d: 0.18516820424046868, val_iou_occupied: 0.42585470085470084, val_patch_iou: 0.4869686125848613, elapsed_s: 830.860665125}
+  - {epoch: 10, step: 2310, loss_g: 25.301141615037793, loss_d: 0.18598566826803858, val_iou_occupied: 0.421809647864488, val_patch_iou: 0.4808708017665509, elapsed_s: 911.863008706}
+  - {epoch: 11, step: 2541, loss_g: 24.608526882155118, loss_d: 0.18491959971782965, val_iou_occupied: 0.42601214011249094, val_patch_iou: 0.48685832941517687, elapsed_s: 1003.879563554}
+  - {epoch: 12, step: 2772, loss_g: 23.701455128657354, loss_d: 0.18740436283153888, val_iou_occupied: 0.43343340022888227, val_patch_iou: 0.49457145156993915, elapsed_s: 1102.572289972}
+  - {epoch: 13, step: 3003, loss_g: 22.83931740434655, loss_d: 0.18648526798208037, val_iou_occupied: 0.43928603123890664, val_patch_iou: 0.49844848384940554, elapsed_s: 1182.847671405}
+  - {epoch: 14, step: 3234, loss_g: 22.132634200058973, loss_d: 0.18926746998127406, val_iou_occupied: 0.4405846747372622, val_patch_iou: 0.5009091927923134, elapsed_s: 1289.103434912}
+  - {epoch: 15, step: 3465, loss_g: 21.52866744169425, loss_d: 0.1874238464545894, val_iou_occupied: 0.44267461622656246, val_patch_iou: 0.5012945422833944, elapsed_s: 1378.057549295}
+  - {epoch: 16, step: 3696, loss_g: 20.78928631208676, loss_d: 0.19114950344418036, val_iou_occupied: 0.4403422429173502, val_patch_iou: 0.499352938290598, elapsed_s: 1460.176546841}
+  - {epoch: 17, step: 3927, loss_g: 20.260300706475327, loss_d: 0.19215455328747308, val_iou_occupied: 0.4433643256558148, val_patch_iou: 0.5020892246094703, elapsed_s: 1541.716399704}
+  - {epoch: 18, step: 4158, loss_g: 19.719674110412598, loss_d: 0.19499537539043468, val_iou_occupied: 0.4436038552256121, val_patch_iou: 0.5029839664415269, elapsed_s: 1621.913507943}
+  - {epoch: 19, step: 4389, loss_g: 19.258431764908167, loss_d: 0.1971675677152423, val_iou_occupied: 0.44425413330102326, val_patch_iou: 0.5035108901616148, elapsed_s: 1701.708580719}
+  - {epoch: 20, step: 4620, loss_g: 18.917465230603238, loss_d: 0.19935585245554582, val_iou_occupied: 0.44375848666597034, val_patch_iou: 0.5027491679135928, elapsed_s: 1794.616141192}
+  - {epoch: 20, step: 4625, loss_g: 18.62123794555664, loss_d: 0.18678882122039794, val_iou_occupied: 0.44374378061586334, val_patch_iou: 0.5027496472899137, elapsed_s: 1800.370974434}

@@ -33,6 +33,8 @@ TEST(TrainConfig, ShippedConfigIsTheShippedModelsTraining) {
   config.loss.feature_network = trained.loss.feature_network = "";
   EXPECT_EQ(models::TrainConfigYaml(config, 0), models::TrainConfigYaml(trained, 0));
   EXPECT_EQ(config.generator.ngf, trained.generator.ngf);
+  EXPECT_EQ(config.generator.input_channels, trained.generator.input_channels);
+  EXPECT_EQ(config.generator.input_skip, trained.generator.input_skip);
   EXPECT_EQ(config.generator.blocks, trained.generator.blocks);
   EXPECT_EQ(config.generator.downsamplings, trained.generator.downsamplings);
   EXPECT_EQ(config.discriminator.ndf, trained.discriminator.ndf);
