@@ -1,7 +1,7 @@
 #pragma once
 // Recorded runs into training-set runs (dataset_run.h), for `millimap dataset` and
-// `millimap bench dataset`: per run, the radar map, trajectory and hits (input A) and the lidar map
-// (target B) with the chosen poses, and the true map: given ROS maps (one for all runs, or one
+// `millimap bench dataset`: per run, the radar map, trajectory and hits (input A) and the lidar
+// map (target B) with the chosen poses, and the true map: given ROS maps (one for all runs, or one
 // per run), or whatever `scene_truth` makes of the run's scene. The mapping layer knows no
 // scenes: the caller supplies that function (tools/config/scene_truth.h rasterises the scene).
 

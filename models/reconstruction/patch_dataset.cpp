@@ -77,9 +77,10 @@ PatchSplit LoadSplit(const fs::path& root, const std::string& split,
   ParallelFor(0, files.size(), threads, [&](size_t i) {
     std::vector<cv::Mat> bgr;
     cv::split(ReadPatch(root / (split + "_A") / files[i], 3, size), bgr);
-    CopyPlane(bgr[2], input + (3 * i) * plane);      // R: radar
-    CopyPlane(bgr[1], input + (3 * i + 1) * plane);  // G: trajectory
-    CopyPlane(bgr[0], input + (3 * i + 2) * plane);  // B: radar hits
+    uint8_t* planes = input + kInputPlanes * i * plane;
+    CopyPlane(bgr[2], planes);              // R: radar
+    CopyPlane(bgr[1], planes + plane);      // G: trajectory
+    CopyPlane(bgr[0], planes + 2 * plane);  // B: radar hits
     CopyPlane(ReadPatch(root / (split + "_B") / files[i], 1, size), lidar + i * plane);
     if (truth != nullptr) {
       CopyPlane(ReadPatch(root / (split + "_truth") / files[i], 1, size), truth + i * plane);

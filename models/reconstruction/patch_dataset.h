@@ -1,7 +1,7 @@
 #pragma once
 // A `millimap dataset` folder in memory (layout: mapping/dataset/README.md), torch API: the
 // pairs its manifest.csv lists, per split, as 8-bit tensors. Input: the A image's R (radar map),
-// G (trajectory) and B (radar hits) channels; targets: B (lidar map) and truth.
+// G (trajectory) and B (radar hits) channels; targets: the B image (lidar map) and truth.
 
 #include <torch/torch.h>
 
