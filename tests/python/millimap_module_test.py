@@ -82,7 +82,10 @@ class MillimapModuleTest(unittest.TestCase):
         rec = self.recording
         header = rec.header
         self.assertEqual(header["format"], "millimap-recording")
-        self.assertTrue(header["complete"])
+        self.assertIs(header["complete"], True)
+        # YAML 1.2 booleans only: the pose column y stays a string.
+        self.assertEqual(header["poses"]["truth"]["columns"],
+                         ["t", "x", "y", "z", "qx", "qy", "qz", "qw"])
         radar = header["streams"]["radar"]
         frames = rec.radar_frames()
         self.assertEqual(radar["frames"], len(frames))

@@ -148,13 +148,16 @@ py::object YamlToPython(const YAML::Node& node) {
     return std::move(dict);
   }
   // A quoted scalar ("1") stays a string; plain ones become the narrowest type that reads them.
+  // Booleans are YAML 1.2's core schema (true, false and their capitalised forms): yaml-cpp's
+  // bool also reads y, n, yes, no, on and off, which would turn a column named y into True.
   if (node.Tag() != "!") {
     long long integer;
     if (YAML::convert<long long>::decode(node, integer)) return py::int_(integer);
     double number;
     if (YAML::convert<double>::decode(node, number)) return py::float_(number);
-    bool flag;
-    if (YAML::convert<bool>::decode(node, flag)) return py::bool_(flag);
+    const std::string& text = node.Scalar();
+    if (text == "true" || text == "True" || text == "TRUE") return py::bool_(true);
+    if (text == "false" || text == "False" || text == "FALSE") return py::bool_(false);
   }
   return py::str(node.Scalar());
 }

@@ -39,7 +39,8 @@ py::array ImageArray(const cv::Mat& image);
 py::array ImageArray(const RadarImage& image);
 
 // A YAML document as dicts, lists, and scalars (int, float, bool or str, in that order of
-// preference; null as None).
+// preference; bools as YAML 1.2's core schema spells them, so "y" and "on" stay strings; null as
+// None).
 py::object YamlToPython(const YAML::Node& node);
 
 // A sensor pose from a 4 x 4 homogeneous matrix or a 7-vector x y z qx qy qz qw; InputError
