@@ -153,6 +153,7 @@ void OccupancyGrid::InsertRays(const Eigen::Vector2d& origin,
       if (cell.mark == hit_mark || cell.mark == free_mark) return;  // once per scan
       cell.mark = free_mark;
       cell.log_odds = std::max(cell.log_odds + miss, clamp_min);
+      ++cell.passes;
     });
   }
   for (const int64_t index : hits_) {
@@ -208,6 +209,10 @@ float OccupancyGrid::LogOddsAt(const GridCell& cell) const {
 
 uint32_t OccupancyGrid::HitsAt(const GridCell& cell) const {
   return IsObserved(cell) ? cells_[IndexOf(cell.x, cell.y)].hits : 0;
+}
+
+uint32_t OccupancyGrid::PassesAt(const GridCell& cell) const {
+  return IsObserved(cell) ? cells_[IndexOf(cell.x, cell.y)].passes : 0;
 }
 
 CellState OccupancyGrid::StateAt(const GridCell& cell) const {

@@ -14,7 +14,9 @@
 //
 // Each cell also counts the scans that hit it, which the log-odds forget: a wall cell hit in some
 // scans and crossed by the rays of later ones (a radar's multipath points behind the wall) ends
-// free, but its hits stay counted (HitImage, an input of the reconstruction network).
+// free, but its hits stay counted (HitImage, an input of the reconstruction network). It counts
+// the scans that passed through it too (miss updates), from which the inverse sensor model can
+// be learnt against a reference map (mapping/inverse_model_fit.h).
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -95,6 +97,7 @@ class OccupancyGrid {
   bool IsObserved(const GridCell& cell) const;          // updated by at least one scan
   float LogOddsAt(const GridCell& cell) const;          // 0 where never observed
   uint32_t HitsAt(const GridCell& cell) const;          // scans that hit the cell; 0 off the grid
+  uint32_t PassesAt(const GridCell& cell) const;        // scans that passed through it (misses)
   CellState StateAt(const GridCell& cell) const;        // by the model's occupied_thresh
 
   CellBox ObservedBox() const { return observed_; }  // every observed cell lies inside
@@ -119,6 +122,7 @@ class OccupancyGrid {
     float log_odds = 0;
     uint32_t mark = 0;  // 0: never observed; 2s: hit in scan s; 2s+1: freed in scan s
     uint32_t hits = 0;  // scans that hit the cell
+    uint32_t passes = 0;  // scans whose rays passed through it without a hit (miss updates)
   };
   void EnsureCovers(const CellBox& box);
   int64_t IndexOf(int x, int y) const {

@@ -24,6 +24,18 @@ PoseSource ParsePoseSource(const std::string& text, const std::string& where) {
   ThrowInputError(where, "expected odom or truth, got '" + text + "'");
 }
 
+// Learnt by `millimap radar fit-occupancy --poses truth` on the 42 randomised training runs of
+// tools/train-reconstruction.sh (40 generated floors and the two real plans, the rig drawn from
+// configs/randomisation/radarhd.yaml, December 2026): a radar scan hit 36.5 % of the events in
+// the lidar's occupied cells and 2.35 % of those in its free ones. A hit so weighs +2.75 in
+// log-odds, 3.2 times OctoMap's +0.85; a pass -0.43, about OctoMap's -0.41.
+OccupancyModel RadarOccupancyModel() {
+  OccupancyModel model;
+  model.prob_hit = 0.9397;
+  model.prob_miss = 0.3939;
+  return model;
+}
+
 bool RecordingMapOptions::IsValid(std::string* error) const {
   auto fail = [error](const char* what) {
     if (error != nullptr) *error = what;
@@ -42,6 +54,15 @@ bool RecordingMapOptions::IsValid(std::string* error) const {
   if (!(lidar_max_range > 0)) return fail("lidar_max_range: expected a positive number of metres");
   if (!(pose_time_tolerance_s >= 0))
     return fail("pose_time_tolerance_s: expected 0 or more seconds");
+  std::string model_error;
+  if (!radar_model.IsValid(&model_error)) {
+    if (error != nullptr) *error = "radar_model." + model_error;
+    return false;
+  }
+  if (!lidar_model.IsValid(&model_error)) {
+    if (error != nullptr) *error = "lidar_model." + model_error;
+    return false;
+  }
   return true;
 }
 
@@ -49,8 +70,9 @@ std::string RecordingMapOptions::ToString() const {
   std::ostringstream s;
   s << "RecordingMapOptions{" << mapping::ToString(sensor) << ", poses " << mapping::ToString(poses)
     << ", " << resolution << " m/cell, radar radius " << radar_sensing_radius << " m, radar z ["
-    << radar_z_min << ", " << radar_z_max << "] m, lidar z [" << lidar_z_min << ", "
-    << lidar_z_max << "] m, lidar max range " << lidar_max_range << " m}";
+    << radar_z_min << ", " << radar_z_max << "] m, lidar z [" << lidar_z_min << ", " << lidar_z_max
+    << "] m, lidar max range " << lidar_max_range << " m, radar " << radar_model.ToString()
+    << ", lidar " << lidar_model.ToString() << "}";
   return s.str();
 }
 
@@ -122,6 +144,7 @@ RecordingMap MapRecording(const RecordingReader& reader, const RecordingMapOptio
 
   OccupancyGridOptions grid_options;
   grid_options.resolution = options.resolution;
+  grid_options.model = radar ? options.radar_model : options.lidar_model;
   if (radar) {
     grid_options.sensing_radius = options.radar_sensing_radius;
     grid_options.z_min = options.radar_z_min;

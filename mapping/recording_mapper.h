@@ -5,7 +5,8 @@
 //
 // - Radar: every detected point is a hit (ghosts included: a real radar cannot tell them),
 //   points beyond the sensing radius dropped (milliMap: 6 m, Lu et al. 2020); no height
-//   slice by default (a single-chip radar's elevation is coarse).
+//   slice by default (a single-chip radar's elevation is coarse); the inverse sensor model
+//   learnt against the lidar (RadarOccupancyModel).
 // - Lidar: the points inside a horizontal height slice of the world frame are hits; the rays
 //   to them clear free space.
 // Poses are the ground truth or the drifting odometry (the user's choice). A frame's pose is
@@ -42,6 +43,10 @@ const char* ToString(PoseSource source);   // "odom", "truth"
 MapSensor ParseMapSensor(const std::string& text, const std::string& where);
 PoseSource ParsePoseSource(const std::string& text, const std::string& where);
 
+// The radar map's inverse sensor model: OctoMap's clamps and threshold with prob_hit and
+// prob_miss learnt by `millimap radar fit-occupancy` (mapping/inverse_model_fit.h).
+OccupancyModel RadarOccupancyModel();
+
 struct RecordingMapOptions {
   MapSensor sensor = MapSensor::kLidar;   // which stream to map
   PoseSource poses = PoseSource::kOdometry;  // odometry (what a robot knows) or ground truth
@@ -52,6 +57,10 @@ struct RecordingMapOptions {
   double lidar_z_min = 0.2;               // m, world-frame lidar slice, above the floor slab
   double lidar_z_max = 1.8;               // m, below lintels and the ceiling
   double lidar_max_range = 30.0;          // m; longer lidar rays only clear free space
+  // The inverse sensor models. The lidar keeps OctoMap's (tuned on laser scans); the radar's is
+  // learnt against the lidar (RadarOccupancyModel).
+  OccupancyModel radar_model = RadarOccupancyModel();
+  OccupancyModel lidar_model;
   // s; a frame more than this outside the poses' time span is skipped (within it, the first or
   // last pose is used).
   double pose_time_tolerance_s = 0.05;

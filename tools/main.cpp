@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
     AddSceneShowCommand(app, context);
     AddRadarFrameCommand(app, context);
     AddRadarStatsCommand(app, context);
+    AddRadarFitOccupancyCommand(app, context);
     AddRadarImportCfgCommand(app, context);
     AddRadarCompareCommand(app, context);
     AddBenchRadarCommand(app, context);

@@ -51,6 +51,11 @@ TEST(OccupancyGrid, CountsTheScansThatHitACellAfterItIsFreed) {
   EXPECT_EQ(grid.HitsAt({9, 0}), 3u);
   EXPECT_EQ(grid.HitsAt({3, 0}), 0u);
   EXPECT_EQ(grid.HitsAt({100, 100}), 0u);  // off the grid
+  // The passes: cell 5 was crossed by the three later scans, cell 3 by all four, cell 9 by none.
+  EXPECT_EQ(grid.PassesAt({5, 0}), 3u);
+  EXPECT_EQ(grid.PassesAt({3, 0}), 4u);
+  EXPECT_EQ(grid.PassesAt({9, 0}), 0u);
+  EXPECT_EQ(grid.PassesAt({100, 100}), 0u);
   // HitImage: rows top first, as ToRosMap; HitPixel 255 (1 - 2^(-n/4)).
   const CellBox box{0, 0, 9, 0};
   const cv::Mat image = grid.HitImage(box);

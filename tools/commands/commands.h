@@ -29,6 +29,7 @@ void AddDatasetCommand(CLI::App& app, CommandContext& context);
 void AddRadarFrameCommand(CLI::App& app, CommandContext& context);
 void AddBenchRadarCommand(CLI::App& app, CommandContext& context);
 void AddRadarStatsCommand(CLI::App& app, CommandContext& context);
+void AddRadarFitOccupancyCommand(CLI::App& app, CommandContext& context);
 void AddRadarCompareCommand(CLI::App& app, CommandContext& context);
 // import bag|mcap|db3|ti-uart: in millimap-import (tools/import_commands/import_commands.h).
 void AddLocalizeCommand(CLI::App& app, CommandContext& context);

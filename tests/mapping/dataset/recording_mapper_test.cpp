@@ -66,6 +66,31 @@ TEST(RecordingMapper, RadarRunKeepsTheSensingRadius) {
   EXPECT_GT(occupied, 50);
 }
 
+// Each stream's grid takes its own inverse sensor model; a bad one is named by its key.
+TEST(RecordingMapper, EachSensorMapsWithItsOwnInverseModel) {
+  const std::string dir = TempDir("models");
+  testing::WriteSyntheticRun(dir);
+  RecordingMapOptions options;
+  options.poses = PoseSource::kTruth;
+  options.sensor = MapSensor::kRadar;
+  const RecordingMap radar = MapRecording(RecordingReader::Open(dir), options);
+  EXPECT_EQ(radar.grid.options().model.prob_hit, RadarOccupancyModel().prob_hit);
+  EXPECT_EQ(radar.grid.options().model.prob_miss, RadarOccupancyModel().prob_miss);
+  options.sensor = MapSensor::kLidar;
+  const RecordingMap lidar = MapRecording(RecordingReader::Open(dir), options);
+  EXPECT_EQ(lidar.grid.options().model.prob_hit, OccupancyModel().prob_hit);
+  EXPECT_EQ(lidar.grid.options().model.prob_miss, OccupancyModel().prob_miss);
+
+  std::string error;
+  options.radar_model.prob_miss = 0.6;
+  EXPECT_FALSE(options.IsValid(&error));
+  EXPECT_NE(error.find("radar_model.prob_miss"), std::string::npos) << error;
+  options.radar_model = RadarOccupancyModel();
+  options.lidar_model.prob_hit = 0.4;
+  EXPECT_FALSE(options.IsValid(&error));
+  EXPECT_NE(error.find("lidar_model.prob_hit"), std::string::npos) << error;
+}
+
 TEST(RecordingMapper, TrajectoryAppliesExtrinsicAndInterpolatesPoses) {
   const std::string dir = TempDir("trajectory");
   const testing::SyntheticRunOptions o;
