@@ -13,8 +13,8 @@ epochs: 1000
 decay_epochs: 1000
 max_minutes: 30
 threads: 1
-seed: 2                   # the shipped model: seed 2 of two, the higher validation IoU (0.444;
-                          # seed 1: 0.442)
+seed: 2                   # the shipped model: seed 2 of two, the higher validation IoU (0.451;
+                          # seed 1: 0.448)
 validation_patches: 512
 
 loss:

@@ -1,11 +1,11 @@
 format: millimap-model
 version: 1
 kind: reconstruction
-code_version: "0.1.0 d212175786c6-dirty"
+code_version: "0.1.0 1e61c37a306d-dirty"
 torch_version: "1.13.0"
 seed: 2
 world_size: 1
-dataset: {path: "/work/r28/ds_hits", train_pairs: 3708, test_pairs: 489, manifest_fnv1a: "2c8968a4006f7373"}
+dataset: {path: "/work/r30/ds_fit", train_pairs: 3708, test_pairs: 489, manifest_fnv1a: "2c8968a4006f7373"}
 architecture:
   generator:
     kind: global  # global (pix2pixHD) or unet (pix2pix)
@@ -41,26 +41,29 @@ config:
     prior_kernels: line  # line (milliMap's line detectors) or edge (its ablation)
     l1: 100  # L1 to the target (pix2pix: 100; milliMap: none)
     feature_network: "/work/r24/scale/features"  # the perceptual loss's feature network (`millimap train-features`)
-progress: {epoch: 20, step: 4625, total_steps: 462000, elapsed_s: 1800.370974434, finished: true}
+progress: {epoch: 23, step: 5532, total_steps: 462000, elapsed_s: 1800.088600803, finished: true}
 metrics:
-  - {epoch: 1, step: 231, loss_g: 40.93704466386275, loss_d: 0.33296411084535316, val_iou_occupied: 0.2604199239292963, val_patch_iou: 0.3454511497268089, elapsed_s: 84.140026549}
-  - {epoch: 2, step: 462, loss_g: 34.58857990446545, loss_d: 0.23798525226967676, val_iou_occupied: 0.3594090210927259, val_patch_iou: 0.43602236179123094, elapsed_s: 169.872972058}
-  - {epoch: 3, step: 693, loss_g: 32.34026563735235, loss_d: 0.19748463336523478, val_iou_occupied: 0.39027031250872113, val_patch_iou: 0.45941216265020773, elapsed_s: 269.631142548}
-  - {epoch: 4, step: 924, loss_g: 30.747238481199588, loss_d: 0.18179673130636093, val_iou_occupied: 0.3883455696132074, val_patch_iou: 0.4532182073268701, elapsed_s: 371.104313866}
-  - {epoch: 5, step: 1155, loss_g: 29.396100296086562, loss_d: 0.18096369401717083, val_iou_occupied: 0.40510995793836546, val_patch_iou: 0.47380521529865754, elapsed_s: 463.586969484}
-  - {epoch: 6, step: 1386, loss_g: 28.30033861300646, loss_d: 0.18024620223483998, val_iou_occupied: 0.41850885175155156, val_patch_iou: 0.4816505114006694, elapsed_s: 560.820870119}
-  - {epoch: 7, step: 1617, loss_g: 27.509486359435243, loss_d: 0.17948018927207757, val_iou_occupied: 0.40571344989761243, val_patch_iou: 0.47093279338235017, elapsed_s: 657.393138896}
-  - {epoch: 8, step: 1848, loss_g: 26.760890564361176, loss_d: 0.18210847598391694, val_iou_occupied: 0.421830235192218, val_patch_iou: 0.4861373892736787, elapsed_s: 740.818465608}
-  - {epoch: 9, step: 2079, loss_g: 26.010610225396753, loss_d: 0.18516820424046868, val_iou_occupied: 0.42585470085470084, val_patch_iou: 0.4869686125848613, elapsed_s: 830.860665125}
-  - {epoch: 10, step: 2310, loss_g: 25.301141615037793, loss_d: 0.18598566826803858, val_iou_occupied: 0.421809647864488, val_patch_iou: 0.4808708017665509, elapsed_s: 911.863008706}
-  - {epoch: 11, step: 2541, loss_g: 24.608526882155118, loss_d: 0.18491959971782965, val_iou_occupied: 0.42601214011249094, val_patch_iou: 0.48685832941517687, elapsed_s: 1003.879563554}
-  - {epoch: 12, step: 2772, loss_g: 23.701455128657354, loss_d: 0.18740436283153888, val_iou_occupied: 0.43343340022888227, val_patch_iou: 0.49457145156993915, elapsed_s: 1102.572289972}
-  - {epoch: 13, step: 3003, loss_g: 22.83931740434655, loss_d: 0.18648526798208037, val_iou_occupied: 0.43928603123890664, val_patch_iou: 0.49844848384940554, elapsed_s: 1182.847671405}
-  - {epoch: 14, step: 3234, loss_g: 22.132634200058973, loss_d: 0.18926746998127406, val_iou_occupied: 0.4405846747372622, val_patch_iou: 0.5009091927923134, elapsed_s: 1289.103434912}
-  - {epoch: 15, step: 3465, loss_g: 21.52866744169425, loss_d: 0.1874238464545894, val_iou_occupied: 0.44267461622656246, val_patch_iou: 0.5012945422833944, elapsed_s: 1378.057549295}
-  - {epoch: 16, step: 3696, loss_g: 20.78928631208676, loss_d: 0.19114950344418036, val_iou_occupied: 0.4403422429173502, val_patch_iou: 0.499352938290598, elapsed_s: 1460.176546841}
-  - {epoch: 17, step: 3927, loss_g: 20.260300706475327, loss_d: 0.19215455328747308, val_iou_occupied: 0.4433643256558148, val_patch_iou: 0.5020892246094703, elapsed_s: 1541.716399704}
-  - {epoch: 18, step: 4158, loss_g: 19.719674110412598, loss_d: 0.19499537539043468, val_iou_occupied: 0.4436038552256121, val_patch_iou: 0.5029839664415269, elapsed_s: 1621.913507943}
-  - {epoch: 19, step: 4389, loss_g: 19.258431764908167, loss_d: 0.1971675677152423, val_iou_occupied: 0.44425413330102326, val_patch_iou: 0.5035108901616148, elapsed_s: 1701.708580719}
-  - {epoch: 20, step: 4620, loss_g: 18.917465230603238, loss_d: 0.19935585245554582, val_iou_occupied: 0.44375848666597034, val_patch_iou: 0.5027491679135928, elapsed_s: 1794.616141192}
-  - {epoch: 20, step: 4625, loss_g: 18.62123794555664, loss_d: 0.18678882122039794, val_iou_occupied: 0.44374378061586334, val_patch_iou: 0.5027496472899137, elapsed_s: 1800.370974434}
+  - {epoch: 1, step: 231, loss_g: 40.870152923451876, loss_d: 0.3338959240616658, val_iou_occupied: 0.2689733545004968, val_patch_iou: 0.3540574733488066, elapsed_s: 68.12004877}
+  - {epoch: 2, step: 462, loss_g: 34.47567025717203, loss_d: 0.2411085188517839, val_iou_occupied: 0.3477934699212867, val_patch_iou: 0.4246596242261357, elapsed_s: 135.851545547}
+  - {epoch: 3, step: 693, loss_g: 32.23940466183088, loss_d: 0.19885628451129575, val_iou_occupied: 0.3897323762359541, val_patch_iou: 0.46052166299936326, elapsed_s: 203.795159577}
+  - {epoch: 4, step: 924, loss_g: 30.612174261183966, loss_d: 0.18102235830836483, val_iou_occupied: 0.3945892186661899, val_patch_iou: 0.4611427432930138, elapsed_s: 273.924272574}
+  - {epoch: 5, step: 1155, loss_g: 29.354049137660436, loss_d: 0.17843899550117973, val_iou_occupied: 0.4146054964539007, val_patch_iou: 0.48153796359377604, elapsed_s: 353.677930725}
+  - {epoch: 6, step: 1386, loss_g: 28.318707206032492, loss_d: 0.17665879915415983, val_iou_occupied: 0.4192069803401811, val_patch_iou: 0.48177867224911247, elapsed_s: 425.943358046}
+  - {epoch: 7, step: 1617, loss_g: 27.411090404956372, loss_d: 0.17533137765410658, val_iou_occupied: 0.40660868586225335, val_patch_iou: 0.470537424443539, elapsed_s: 497.303730982}
+  - {epoch: 8, step: 1848, loss_g: 26.576183773222425, loss_d: 0.1782191199012649, val_iou_occupied: 0.42519706971950644, val_patch_iou: 0.48746134977712235, elapsed_s: 566.127807238}
+  - {epoch: 9, step: 2079, loss_g: 25.814226852350938, loss_d: 0.18062006940186282, val_iou_occupied: 0.43330030600458735, val_patch_iou: 0.49586161550005703, elapsed_s: 638.299857904}
+  - {epoch: 10, step: 2310, loss_g: 25.157334893296806, loss_d: 0.1842461566065813, val_iou_occupied: 0.42007354048911677, val_patch_iou: 0.48145330415146087, elapsed_s: 710.371941657}
+  - {epoch: 11, step: 2541, loss_g: 24.39211642277705, loss_d: 0.1894773767043502, val_iou_occupied: 0.42675438353200906, val_patch_iou: 0.48940212770182745, elapsed_s: 791.320050371}
+  - {epoch: 12, step: 2772, loss_g: 23.983755755734133, loss_d: 0.19539995907576052, val_iou_occupied: 0.4247965657154386, val_patch_iou: 0.4882942194794317, elapsed_s: 866.596328417}
+  - {epoch: 13, step: 3003, loss_g: 23.46166652828068, loss_d: 0.19425467337235744, val_iou_occupied: 0.43981825330944996, val_patch_iou: 0.5031127749016772, elapsed_s: 941.107671296}
+  - {epoch: 14, step: 3234, loss_g: 22.856224580244586, loss_d: 0.1918998532222979, val_iou_occupied: 0.4365272819140371, val_patch_iou: 0.4976728267050004, elapsed_s: 1013.329961892}
+  - {epoch: 15, step: 3465, loss_g: 22.177562007656345, loss_d: 0.19356881781960977, val_iou_occupied: 0.4406432278828098, val_patch_iou: 0.5034703873413611, elapsed_s: 1081.546285457}
+  - {epoch: 16, step: 3696, loss_g: 21.608846606630266, loss_d: 0.1929383331111499, val_iou_occupied: 0.44618106265603386, val_patch_iou: 0.5068945630180719, elapsed_s: 1149.546077027}
+  - {epoch: 17, step: 3927, loss_g: 21.140043869679108, loss_d: 0.19132400413741282, val_iou_occupied: 0.45031040639486314, val_patch_iou: 0.5114109060093289, elapsed_s: 1220.555883129}
+  - {epoch: 18, step: 4158, loss_g: 20.55409019437187, loss_d: 0.1911632978554928, val_iou_occupied: 0.4468369018014193, val_patch_iou: 0.5095533807574699, elapsed_s: 1291.185163466}
+  - {epoch: 19, step: 4389, loss_g: 20.032973768391134, loss_d: 0.1953712943054381, val_iou_occupied: 0.4474128496873642, val_patch_iou: 0.5075368611324197, elapsed_s: 1367.077876733}
+  - {epoch: 20, step: 4620, loss_g: 19.482332014934325, loss_d: 0.19316778402952922, val_iou_occupied: 0.4488018862751549, val_patch_iou: 0.5090635121295358, elapsed_s: 1460.362528857}
+  - {epoch: 21, step: 4851, loss_g: 18.945295829277534, loss_d: 0.19366808977477995, val_iou_occupied: 0.45240322801258376, val_patch_iou: 0.5122496429574909, elapsed_s: 1549.791724806}
+  - {epoch: 22, step: 5082, loss_g: 18.459398017817247, loss_d: 0.19514836696706292, val_iou_occupied: 0.4526757721981407, val_patch_iou: 0.5122310053851119, elapsed_s: 1642.655206107}
+  - {epoch: 23, step: 5313, loss_g: 18.061732853645886, loss_d: 0.19695243520009054, val_iou_occupied: 0.45175168016072764, val_patch_iou: 0.5119021737653531, elapsed_s: 1725.209777819}
+  - {epoch: 23, step: 5532, loss_g: 17.73050962300061, loss_d: 0.2001537145136698, val_iou_occupied: 0.45083917152273073, val_patch_iou: 0.5111529546865323, elapsed_s: 1800.088600803}
