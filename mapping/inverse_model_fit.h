@@ -7,9 +7,9 @@
 //   p(hit | c) = hits / (hits + passes) in class c,  p(pass | c) = 1 - p(hit | c),
 //   prob_hit  = p(hit | occ) / (p(hit | occ) + p(hit | free)),
 //   prob_miss = p(pass | occ) / (p(pass | occ) + p(pass | free)).
-// For a sensor whose detections are sparse and whose rays reach behind walls (a radar's
-// penetration, its multipath and its azimuth error), a pass says little about a cell, and the
-// fit says how little.
+// A radar's detections are sparse, so a hit is far likelier in a wall cell than in free space,
+// while its rays reach behind walls (penetration, multipath, azimuth error), so a pass is common
+// in both; the fit weighs each event by how much it tells the classes apart.
 
 #include <cstdint>
 #include <string>

@@ -26,9 +26,9 @@ PoseSource ParsePoseSource(const std::string& text, const std::string& where) {
 
 // Learnt by `millimap radar fit-occupancy --poses truth` on the 42 randomised training runs of
 // tools/train-reconstruction.sh (40 generated floors and the two real plans, the rig drawn from
-// configs/randomisation/radarhd.yaml, December 2026): a radar scan hit 36.5 % of the events in
-// the lidar's occupied cells and 2.35 % of those in its free ones. A hit so weighs +2.75 in
-// log-odds, 3.2 times OctoMap's +0.85; a pass -0.43, about OctoMap's -0.41.
+// configs/randomisation/radarhd.yaml, December 2026): 36.5 % of the radar's events in the
+// lidar's occupied cells were hits, and 2.35 % of those in its free ones. A hit so weighs +2.75
+// in log-odds, 3.2 times OctoMap's +0.85; a pass -0.43, about OctoMap's -0.41.
 OccupancyModel RadarOccupancyModel() {
   OccupancyModel model;
   model.prob_hit = 0.9397;
